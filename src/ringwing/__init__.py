@@ -1,0 +1,33 @@
+"""ringwing: the flight of spinning ring wings (the X-Zylo and its relatives).
+
+Quick use::
+
+    import ringwing as rw
+    flight = rw.simulate(rw.Ring.preset("xzylo-painted"),
+                         rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4),
+                         aero="k-omega-sst")
+    flight.summary()["distance_m"], flight.data
+
+Heavy parts (the compiled core, scipy, pandas, matplotlib) load on first use,
+so ``import ringwing`` stays fast.
+"""
+
+from importlib import import_module
+
+from .bodies import Body, Ring
+from .flight import Flight, simulate
+from .launch import Environment, Launch
+
+__version__ = "0.1.0"
+
+_LAZY_MODULES = ("aero", "experiment", "plotting", "results", "core")
+
+__all__ = ["Body", "Environment", "Flight", "Launch", "Ring", "__version__", "simulate", *_LAZY_MODULES]
+
+
+def __getattr__(name):
+    if name in _LAZY_MODULES:
+        module = import_module(f".{name}", __name__)
+        globals()[name] = module
+        return module
+    raise AttributeError(f"module 'ringwing' has no attribute {name!r}")

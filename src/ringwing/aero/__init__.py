@@ -1,0 +1,59 @@
+"""Aerodynamics of ring wings: tabulated CFD data and analytic theories.
+
+Angles are in radians in every method (``evaluate_deg`` is the one
+convenience in degrees); coefficients are on ``S = d*l``; the centre of
+pressure is in metres behind the leading edge.  See ``docs/aero.md``.
+
+Importing this package does not import scipy; splines and integrals import
+it when first needed.
+"""
+
+from .analytic import (
+    HIRATA,
+    RibnerPivko,
+    RingWingTheory,
+    Tarr,
+    Weissinger,
+    cd_pivko,
+    cd_tarr_induced,
+    cd_tarr_viscous,
+    cd_weissinger,
+    cl_ribner_pivko,
+    cl_tarr,
+    cl_weissinger,
+    convert_coefficient,
+    hirata_implied,
+    ribner_pivko_slope,
+    tarr_viscous_coef,
+    weissinger_slope,
+)
+from .base import NU_AIR, RHO_AIR, AeroModel
+from .registry import available_models, get_model, load_table
+from .table import AeroTable
+
+__all__ = [
+    "HIRATA",
+    "NU_AIR",
+    "RHO_AIR",
+    "AeroModel",
+    "AeroTable",
+    "RibnerPivko",
+    "RingWingTheory",
+    "Tarr",
+    "Weissinger",
+    "available_models",
+    "cd_pivko",
+    "cd_tarr_induced",
+    "cd_tarr_viscous",
+    "cd_weissinger",
+    "cl_ribner_pivko",
+    "cl_tarr",
+    "cl_weissinger",
+    "convert_coefficient",
+    "get_model",
+    "hirata_implied",
+    "load_table",
+    "ribner_pivko_slope",
+    "tarr_viscous_coef",
+    "weissinger_slope",
+]

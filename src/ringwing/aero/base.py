@@ -1,0 +1,331 @@
+"""The abstract aerodynamic model of a ring wing and the checks shared by all models.
+
+An :class:`AeroModel` answers three questions for the flight core at an angle
+of attack ``aoa`` (radians, between the ring axis and the oncoming air): the
+lift coefficient, the drag coefficient and the centre of pressure (metres
+behind the leading edge, on the ring axis).  All coefficients refer to
+:attr:`AeroModel.reference_area`; for every model shipped here that is the
+paper's ``S = d*l`` (eq:liftRibnerPIVKO).
+
+Before a flight the model is compiled into a
+:class:`ringwing.core.aerokernel.AeroKernel` by :meth:`AeroModel.kernel`; the
+kernel and the methods of the model describe the same functions (the tests
+check this piece by piece).
+
+Spin corrections
+----------------
+Section 'Influence of the Model's Rotation' of the paper fits the change of
+CL and CD with the spin rate by cubic polynomials and that of the COP by a
+quadratic, all at 5 deg.  The kernel stores them as a ``(3, 4)`` array of
+multiplicative factors ``f(w) = c0 + c1*w + c2*w**2 + c3*w**3`` (``w`` in
+rad/s, rows CL, CD, COP); the methods below apply the same factors.  The
+factor multiplies the whole drag coefficient, including the viscous term
+``cd_viscous_coef * sqrt(nu / v)``.
+
+Wall shear
+----------
+The paper integrates the spin decay (eq:RotDecreaseEquation) with a mean
+wall shear stress interpolated from Sliding Mesh simulations whose numbers
+are not published.  The default used instead is the laminar flat-plate mean
+skin friction of Blasius, ``Cf = 1.328 / sqrt(Re_L)``, on the resultant
+surface speed ``U`` with ``L`` the model's reference length (the mean chord):
+``tau_w = Cf * rho * U**2 / 2 = 0.664 / sqrt(L) * rho * sqrt(nu) * U**1.5``.
+"""
+
+from __future__ import annotations
+
+import math
+from abc import ABC, abstractmethod
+
+import numpy as np
+
+from ringwing.core.aerokernel import (
+    NO_SPIN_CORRECTION,
+    SPIN_CD,
+    SPIN_CL,
+    SPIN_COP,
+    AeroKernel,
+)
+
+#: Kinematic viscosity of air at 20 degC (m^2/s), section 'Theoretical
+#: Approximations' (printed there with the wrong unit kg/m^2).
+NU_AIR = 1.516e-5
+#: Density of air at 20 degC (kg/m^3), section 'Theoretical Approximations'.
+RHO_AIR = 1.204
+#: Blasius laminar flat plate: mean skin friction ``Cf = BLASIUS_CF / sqrt(Re_L)``.
+BLASIUS_CF = 1.328
+
+
+def check_positive(field: str, value, *, allow_zero: bool = False) -> float:
+    """Return ``value`` as a float after checking it is finite and positive.
+
+    Parameters
+    ----------
+    field : str
+        Name used in the error message.
+    value : float
+        The value to check.
+    allow_zero : bool, optional
+        Accept ``0`` as well.
+
+    Raises
+    ------
+    ValueError
+        Naming the field, the value and what is allowed.
+    """
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{field}: {value!r} is not a number; a finite real number is required") from None
+    bound = ">= 0" if allow_zero else "> 0"
+    if not math.isfinite(number) or number < 0 or (number == 0 and not allow_zero):
+        raise ValueError(f"{field}: {value!r} is not allowed; a finite number {bound} is required")
+    return number
+
+
+def check_spin_poly(spin_poly) -> np.ndarray:
+    """Return a finite ``(3, 4)`` float array of spin corrections (rows CL, CD, COP).
+
+    ``None`` means no correction.  Raises :class:`ValueError` otherwise.
+    """
+    if spin_poly is None:
+        return NO_SPIN_CORRECTION.copy()
+    array = np.asarray(spin_poly, dtype=np.float64)
+    if array.shape != (3, 4) or not np.all(np.isfinite(array)):
+        raise ValueError(
+            f"spin_poly: {spin_poly!r} is not allowed; a finite (3, 4) array "
+            "(rows CL, CD, COP; columns c0..c3 in rad/s) is required"
+        )
+    return array
+
+
+def blasius_shear_coef(length: float) -> float:
+    """Wall-shear coefficient of a laminar flat plate of length ``length`` (m).
+
+    ``tau_w = coef * rho * sqrt(nu) * U**1.5`` with ``coef = 0.664 / sqrt(L)``
+    follows from Blasius' mean skin friction ``Cf = 1.328 / sqrt(U L / nu)``.
+    """
+    return 0.5 * BLASIUS_CF / math.sqrt(check_positive("length", length))
+
+
+class AeroModel(ABC):
+    """Lift, drag and centre of pressure of a ring wing against the angle of attack.
+
+    Subclasses implement the spin-free coefficients (:meth:`_cl`,
+    :meth:`_cd`, :meth:`_cop_m`) and :meth:`_pieces` (the exact piecewise
+    cubic form used by :meth:`kernel`).
+
+    Attributes
+    ----------
+    name : str
+        Short identifier of the model.
+    reference_area : float
+        Area (m^2) on which CL and CD are defined.
+    reference_length : float
+        Length (m) used for the COP fraction and for the wall-shear law
+        (the mean chord for every shipped model).
+    spin_poly : ndarray, shape (3, 4)
+        Multiplicative spin corrections (see the module docstring).
+    aoa_max : float
+        Largest angle of attack (rad) the model covers.
+    """
+
+    name: str
+    reference_area: float
+    reference_length: float
+    spin_poly: np.ndarray
+    aoa_max: float
+
+    def __init__(self, name: str, reference_area, reference_length, *, spin_poly=None, aoa_max=math.pi / 2):
+        if not isinstance(name, str) or not name.strip():
+            raise ValueError(f"name: {name!r} is not allowed; a non-empty string is required")
+        self.name = name
+        self.reference_area = check_positive("reference_area", reference_area)
+        self.reference_length = check_positive("reference_length", reference_length)
+        self.spin_poly = check_spin_poly(spin_poly)
+        self.aoa_max = check_positive("aoa_max", aoa_max)
+
+    # -- to be provided by subclasses -------------------------------------------------
+    @abstractmethod
+    def _cl(self, aoa: np.ndarray) -> np.ndarray:
+        """Spin-free lift coefficient at checked angles ``aoa`` (rad)."""
+
+    @abstractmethod
+    def _cd(self, aoa: np.ndarray) -> np.ndarray:
+        """Spin-free drag coefficient without the viscous ``sqrt(nu/v)`` term."""
+
+    @abstractmethod
+    def _cop_m(self, aoa: np.ndarray) -> np.ndarray:
+        """Spin-free centre of pressure (m behind the leading edge)."""
+
+    @abstractmethod
+    def _pieces(self):
+        """Return ``(breaks, cl_coef, cd_coef, cop_coef)`` in scipy PPoly form (COP in m)."""
+
+    @property
+    def cd_viscous_coef(self) -> float:
+        """Coefficient of ``sqrt(nu / v)`` added to CD (0: no speed-dependent drag)."""
+        return 0.0
+
+    @property
+    def shear_coef(self) -> float:
+        """Coefficient of the wall-shear law (Blasius on :attr:`reference_length`)."""
+        return blasius_shear_coef(self.reference_length)
+
+    # -- public API -------------------------------------------------------------------
+    def _check_aoa(self, aoa) -> np.ndarray:
+        """Angles of attack as a float array; reject NaN and angles outside [0, aoa_max]."""
+        array = np.asarray(aoa, dtype=np.float64)
+        if not np.all(np.isfinite(array)):
+            raise ValueError(f"aoa: {aoa!r} contains NaN or inf; finite angles in radians are required")
+        tol = 1e-12
+        if np.any(array < -tol) or np.any(array > self.aoa_max + tol):
+            raise ValueError(
+                f"aoa: {aoa!r} rad is outside the model {self.name!r}, which covers 0 to {self.aoa_max!r} rad"
+            )
+        return np.clip(array, 0.0, self.aoa_max)
+
+    def _spin_factor(self, row: int, spin) -> np.ndarray:
+        """Multiplicative correction of one row of :attr:`spin_poly` at ``spin`` (rad/s)."""
+        w = np.asarray(spin, dtype=np.float64)
+        if not np.all(np.isfinite(w)):
+            raise ValueError(f"spin: {spin!r} contains NaN or inf; a finite spin rate in rad/s is required")
+        c = self.spin_poly[row]
+        return c[0] + w * (c[1] + w * (c[2] + w * c[3]))
+
+    def cl(self, aoa, spin=0.0):
+        """Lift coefficient on :attr:`reference_area`.
+
+        Parameters
+        ----------
+        aoa : float or array_like
+            Angle of attack (rad), within ``[0, aoa_max]``.
+        spin : float or array_like, optional
+            Spin rate (rad/s) for the multiplicative spin correction.
+
+        Returns
+        -------
+        ndarray or float
+        """
+        a = self._check_aoa(aoa)
+        return self._cl(a) * self._spin_factor(SPIN_CL, spin)
+
+    def cd(self, aoa, speed=None, spin=0.0, nu=NU_AIR):
+        """Drag coefficient on :attr:`reference_area`.
+
+        Parameters
+        ----------
+        aoa : float or array_like
+            Angle of attack (rad).
+        speed : float or array_like, optional
+            Airspeed (m/s).  Only used for the viscous term
+            ``cd_viscous_coef * sqrt(nu / speed)`` (Tarr's eq:dragTarr);
+            ``None`` omits that term.  Tables already contain the viscous
+            drag at their reference Reynolds number and ignore ``speed``.
+        spin : float or array_like, optional
+            Spin rate (rad/s); the factor multiplies the whole CD.
+        nu : float, optional
+            Kinematic viscosity (m^2/s), only used with ``speed``.
+
+        Returns
+        -------
+        ndarray or float
+        """
+        a = self._check_aoa(aoa)
+        value = self._cd(a)
+        if speed is not None and self.cd_viscous_coef > 0.0:
+            v = np.asarray(speed, dtype=np.float64)
+            if not np.all(np.isfinite(v)) or np.any(v <= 0):
+                raise ValueError(f"speed: {speed!r} is not allowed; finite speeds > 0 m/s are required")
+            value = value + self.cd_viscous_coef * np.sqrt(check_positive("nu", nu) / v)
+        return value * self._spin_factor(SPIN_CD, spin)
+
+    def cop(self, aoa, spin=0.0):
+        """Centre of pressure in metres behind the leading edge, on the ring axis.
+
+        Parameters
+        ----------
+        aoa : float or array_like
+            Angle of attack (rad).
+        spin : float or array_like, optional
+            Spin rate (rad/s) for the multiplicative COP correction.
+        """
+        a = self._check_aoa(aoa)
+        return self._cop_m(a) * self._spin_factor(SPIN_COP, spin)
+
+    def wall_shear(self, surface_speed, rho=RHO_AIR, nu=NU_AIR):
+        """Mean wall shear stress (Pa) for the spin decay (eq:RotDecreaseEquation).
+
+        Laminar flat-plate mean skin friction (Blasius, ``Cf = 1.328 /
+        sqrt(Re_L)``) on the resultant surface speed, with ``L`` the
+        :attr:`reference_length`.  It replaces the paper's Sliding Mesh wall
+        shear stresses, which are not published.
+
+        Parameters
+        ----------
+        surface_speed : float or array_like
+            Resultant speed of the air over the surface,
+            ``sqrt((omega r_a)**2 + v**2)`` (m/s), >= 0.
+        rho : float, optional
+            Air density (kg/m^3).
+        nu : float, optional
+            Kinematic viscosity (m^2/s).
+        """
+        u = np.asarray(surface_speed, dtype=np.float64)
+        if not np.all(np.isfinite(u)) or np.any(u < 0):
+            raise ValueError(
+                f"surface_speed: {surface_speed!r} is not allowed; finite speeds >= 0 m/s are required"
+            )
+        rho = check_positive("rho", rho)
+        nu = check_positive("nu", nu)
+        return self.shear_coef * rho * math.sqrt(nu) * u**1.5
+
+    def evaluate_deg(self, aoa_deg, speed=None, spin=0.0, nu=NU_AIR) -> dict:
+        """Evaluate the model at angles given in degrees (a convenience at the edge).
+
+        Returns
+        -------
+        dict
+            ``{"aoa_deg", "cl", "cd", "cop_m", "cop_fraction"}`` as arrays.
+        """
+        deg = np.atleast_1d(np.asarray(aoa_deg, dtype=np.float64))
+        a = np.deg2rad(deg)
+        cop = np.atleast_1d(self.cop(a, spin))
+        return {
+            "aoa_deg": deg,
+            "cl": np.atleast_1d(self.cl(a, spin)),
+            "cd": np.atleast_1d(self.cd(a, speed, spin, nu)),
+            "cop_m": cop,
+            "cop_fraction": cop / self.reference_length,
+        }
+
+    def kernel(self) -> AeroKernel:
+        """Compile the model into the arrays the flight core evaluates.
+
+        Returns
+        -------
+        AeroKernel
+            Piecewise cubic CL, CD and COP (m) over ``[0, aoa_max]`` rad,
+            the spin corrections, the viscous drag and wall-shear
+            coefficients.
+        """
+        from ringwing.core.aerokernel import make_kernel
+
+        breaks, cl_coef, cd_coef, cop_coef = self._pieces()
+        return make_kernel(
+            breaks,
+            cl_coef,
+            cd_coef,
+            cop_coef,
+            reference_area=self.reference_area,
+            cd_viscous_coef=self.cd_viscous_coef,
+            shear_coef=self.shear_coef,
+            aoa_max=self.aoa_max,
+            spin_poly=self.spin_poly,
+        )
+
+    def __repr__(self) -> str:
+        return (
+            f"{type(self).__name__}(name={self.name!r}, reference_area={self.reference_area!r}, "
+            f"reference_length={self.reference_length!r})"
+        )

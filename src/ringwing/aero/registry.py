@@ -1,0 +1,84 @@
+"""Look up aerodynamic models by name: the shipped tables and the analytic theories."""
+
+from __future__ import annotations
+
+import os
+from functools import cache
+from pathlib import Path
+
+from .base import AeroModel
+
+DATA_DIR = Path(__file__).with_name("data")
+#: Shipped reconstructed X-Zylo tables (see :mod:`ringwing.aero.reconstruction`).
+TABLES = {"k-omega-sst": "xzylo_k_omega_sst.csv", "transition-sst": "xzylo_transition_sst.csv"}
+#: Analytic models; they need the ring's geometry.
+THEORIES = ("ribner-pivko", "weissinger", "tarr")
+DEFAULT_MODEL = "k-omega-sst"
+
+
+def available_models() -> tuple[str, ...]:
+    """Names accepted by :func:`get_model` (the default first)."""
+    return (*TABLES, *THEORIES)
+
+
+@cache
+def _load_table(path: str, extrapolate: str):
+    from .table import AeroTable
+
+    return AeroTable.load(path, extrapolate=extrapolate)
+
+
+def load_table(path, *, extrapolate: str = "error"):
+    """Load (and cache by resolved path) a CSV table.
+
+    The cache assumes the file does not change while the program runs.
+    """
+    return _load_table(str(Path(os.fspath(path)).resolve()), extrapolate)
+
+
+def get_model(name=DEFAULT_MODEL, ring=None) -> AeroModel:
+    """Return an aerodynamic model.
+
+    Parameters
+    ----------
+    name : str, os.PathLike or AeroModel, optional
+        ``"k-omega-sst"`` (default) or ``"transition-sst"`` (the shipped
+        tables), ``"ribner-pivko"``, ``"weissinger"`` or ``"tarr"`` (analytic,
+        need ``ring``), a path to a CSV table, or an :class:`AeroModel`
+        (returned as is).
+    ring : object, optional
+        Anything with ``outer_diameter`` and ``chord_mean`` in metres; needed
+        for the analytic models.
+
+    Raises
+    ------
+    ValueError
+        For an unknown name (listing the allowed ones) or a missing ring.
+    """
+    if isinstance(name, AeroModel):
+        return name
+    if isinstance(name, os.PathLike) or (isinstance(name, str) and name.lower().endswith(".csv")):
+        return load_table(name)
+    if not isinstance(name, str):
+        raise ValueError(
+            f"name: {name!r} is not allowed; a model name, a CSV path or an AeroModel is required"
+        )
+    key = name.strip().lower()
+    if key in TABLES:
+        return load_table(DATA_DIR / TABLES[key])
+    if key in THEORIES:
+        if ring is None:
+            raise ValueError(
+                f"model {key!r} needs ring=... (an object with outer_diameter and chord_mean in m)"
+            )
+        from . import analytic
+
+        cls = {
+            "ribner-pivko": analytic.RibnerPivko,
+            "weissinger": analytic.Weissinger,
+            "tarr": analytic.Tarr,
+        }[key]
+        return cls.from_ring(ring)
+    raise ValueError(
+        f"name: {name!r} is not a known aerodynamic model; allowed: {', '.join(available_models())}"
+    )

@@ -1,0 +1,406 @@
+"""Tabulated aerodynamic data (CFD results) interpolated by cubic splines.
+
+The paper interpolates its CFD results with cubic splines in MATLAB
+(caption of fig:results); MATLAB's ``spline`` uses not-a-knot end
+conditions, and so does :class:`AeroTable` (``scipy.interpolate.CubicSpline``
+with ``bc_type="not-a-knot"``) over the angle of attack in radians.
+
+File format (version 1)
+-----------------------
+A header of comment lines ``# key: value`` followed by a CSV block::
+
+    # format_version: 1
+    # name: k-omega-sst
+    # ...
+    aoa_deg,cl,cd,cop_fraction
+    0,0,0.03976,0.1972
+    ...
+
+Required keys are listed in :data:`REQUIRED_KEYS`.  A key may be repeated to
+continue a multi-line value (``provenance``).  ``#`` lines that are not of
+the form ``key: value`` are free comments.  Angles are in degrees in the
+file only; ``cop_fraction`` is the centre of pressure as a fraction of
+``reference_length_m`` behind the leading edge.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from pathlib import Path
+
+import numpy as np
+
+from ringwing.core.aerokernel import SPIN_CD, SPIN_CL, SPIN_COP
+
+from .base import AeroModel
+
+FORMAT_VERSION = "1"
+COLUMNS = ("aoa_deg", "cl", "cd", "cop_fraction")
+#: Units written for (and required of) every column.
+UNITS = {
+    "unit_aoa_deg": "deg",
+    "unit_cl": "1 (on reference_area_m2)",
+    "unit_cd": "1 (on reference_area_m2)",
+    "unit_cop_fraction": "1 (fraction of reference_length_m behind the leading edge)",
+    "unit_spin": "rad/s",
+}
+REQUIRED_KEYS = (
+    "format_version",
+    "name",
+    *UNITS,
+    "reference_area_m2",
+    "reference_length_m",
+    "reynolds_number",
+    "reference_velocity_m_s",
+    "turbulence_model",
+    "provenance",
+    "spin_poly_cl",
+    "spin_poly_cd",
+    "spin_poly_cop",
+)
+_SPIN_KEYS = {"spin_poly_cl": SPIN_CL, "spin_poly_cd": SPIN_CD, "spin_poly_cop": SPIN_COP}
+_KEY_LINE = re.compile(r"^#\s*([A-Za-z_][A-Za-z0-9_]*)\s*:\s?(.*)$")
+#: Angles of attack a table for flight must cover (rad): 0 to 90 deg.
+FLIGHT_RANGE = (0.0, math.pi / 2)
+_TOL = 1e-9
+EXTRAPOLATE = ("error", "clamp")
+
+
+def _check_column(field: str, values, n: int | None = None) -> np.ndarray:
+    array = np.asarray(values, dtype=np.float64)
+    if array.ndim != 1 or array.size < 2:
+        raise ValueError(
+            f"{field}: shape {array.shape} is not allowed; a 1-D array of >= 2 values is required"
+        )
+    if n is not None and array.size != n:
+        raise ValueError(f"{field}: {array.size} values; the same number as aoa ({n}) is required")
+    bad = ~np.isfinite(array)
+    if np.any(bad):
+        i = int(np.argmax(bad))
+        raise ValueError(f"{field}[{i}]: {array[i]!r} is not allowed; finite numbers are required")
+    return array
+
+
+_HEADER_FIELDS = {
+    "name": "name",
+    "reference_area": "reference_area_m2",
+    "reference_length": "reference_length_m",
+    "spin_poly": "spin_poly_cl",
+}
+
+
+def _error_line(message: str, header_line: dict, rows: list) -> int:
+    """Line of the file that a constructor error ``message`` ("field[i]: ...") refers to."""
+    field = message.split(":", 1)[0]
+    base, _, index = field.partition("[")
+    if base in _HEADER_FIELDS and _HEADER_FIELDS[base] in header_line:
+        return header_line[_HEADER_FIELDS[base]]
+    if index.rstrip("]").isdigit() and int(index.rstrip("]")) < len(rows):
+        return rows[int(index.rstrip("]"))][0]
+    return rows[0][0]
+
+
+class AeroTable(AeroModel):
+    """Aerodynamic coefficients tabulated against the angle of attack.
+
+    Parameters
+    ----------
+    aoa : array_like
+        Angles of attack (rad), strictly increasing, within 0 to pi/2.
+    cl, cd : array_like
+        Lift and drag coefficients on ``reference_area`` (``cd >= 0``).
+    cop_fraction : array_like
+        Centre of pressure as a fraction of ``reference_length`` behind the
+        leading edge, within 0 to 1.
+    name : str
+        Identifier of the table.
+    reference_area : float
+        Reference area (m^2) of the coefficients.
+    reference_length : float
+        Reference length (m): the mean chord.
+    reynolds_number, reference_velocity : float, optional
+        Conditions of the data (metadata; the coefficients are used at every
+        speed, as in the paper).
+    turbulence_model : str, optional
+        Turbulence model of the CFD (metadata).
+    provenance : str, optional
+        Where the numbers come from (multi-line allowed).
+    spin_poly : array_like, shape (3, 4), optional
+        Multiplicative spin corrections (see :mod:`ringwing.aero.base`).
+    extrapolate : {"error", "clamp"}, optional
+        What :meth:`kernel` does if the table does not cover 0 to 90 deg:
+        raise a :class:`ValueError` (default) or extend the end values as
+        constants to 0 and 90 deg (explicit opt-in).
+    metadata : dict, optional
+        Further ``key: value`` header entries kept and written back.
+    """
+
+    def __init__(
+        self,
+        aoa,
+        cl,
+        cd,
+        cop_fraction,
+        *,
+        name: str,
+        reference_area,
+        reference_length,
+        reynolds_number=float("nan"),
+        reference_velocity=float("nan"),
+        turbulence_model: str = "",
+        provenance: str = "",
+        spin_poly=None,
+        extrapolate: str = "error",
+        metadata: dict | None = None,
+    ):
+        aoa = _check_column("aoa", aoa)
+        n = aoa.size
+        cl = _check_column("cl", cl, n)
+        cd = _check_column("cd", cd, n)
+        cop_fraction = _check_column("cop_fraction", cop_fraction, n)
+        if np.any(np.diff(aoa) <= 0):
+            i = int(np.argmax(np.diff(aoa) <= 0)) + 1
+            raise ValueError(
+                f"aoa[{i}]: {aoa[i]!r} rad is not allowed; strictly increasing angles are required"
+            )
+        lo, hi = FLIGHT_RANGE
+        if aoa[0] < lo - _TOL or aoa[-1] > hi + _TOL:
+            raise ValueError(
+                f"aoa: range {aoa[0]!r} to {aoa[-1]!r} rad is not allowed; "
+                "angles within 0 to pi/2 are required"
+            )
+        if np.any(cd < 0):
+            i = int(np.argmax(cd < 0))
+            raise ValueError(f"cd[{i}]: {cd[i]!r} is not allowed; drag coefficients >= 0 are required")
+        if np.any((cop_fraction < 0) | (cop_fraction > 1)):
+            i = int(np.argmax((cop_fraction < 0) | (cop_fraction > 1)))
+            raise ValueError(f"cop_fraction[{i}]: {cop_fraction[i]!r} is not allowed; 0 to 1 is required")
+        if extrapolate not in EXTRAPOLATE:
+            raise ValueError(f"extrapolate: {extrapolate!r} is not allowed; one of {EXTRAPOLATE} is required")
+        self.extrapolate = extrapolate
+        covers = aoa[0] <= lo + _TOL and aoa[-1] >= hi - _TOL
+        super().__init__(
+            name,
+            reference_area,
+            reference_length,
+            spin_poly=spin_poly,
+            aoa_max=hi if (extrapolate == "clamp" or covers) else float(aoa[-1]),
+        )
+        self.aoa = aoa
+        self.aoa_deg = np.rad2deg(aoa)
+        self.cl_values, self.cd_values, self.cop_fraction_values = cl, cd, cop_fraction
+        self.reynolds_number = float(reynolds_number)
+        self.reference_velocity = float(reference_velocity)
+        self.turbulence_model = str(turbulence_model)
+        self.provenance = str(provenance)
+        self.metadata = dict(metadata or {})
+        self._splines = None
+
+    # -- interpolation ------------------------------------------------------------------
+    @property
+    def covers_flight_range(self) -> bool:
+        """True if the data span 0 to 90 deg (no extrapolation needed)."""
+        return bool(self.aoa[0] <= FLIGHT_RANGE[0] + _TOL and self.aoa[-1] >= FLIGHT_RANGE[1] - _TOL)
+
+    def _spline(self, i: int):
+        if self._splines is None:
+            from scipy.interpolate import CubicSpline
+
+            self._splines = tuple(
+                CubicSpline(self.aoa, y, bc_type="not-a-knot", extrapolate=False)
+                for y in (self.cl_values, self.cd_values, self.cop_fraction_values)
+            )
+        return self._splines[i]
+
+    def _check_aoa(self, aoa) -> np.ndarray:
+        a = super()._check_aoa(aoa)
+        if self.extrapolate == "clamp":
+            return np.clip(a, self.aoa[0], self.aoa[-1])
+        if np.any(a < self.aoa[0] - 1e-12):
+            raise ValueError(
+                f"aoa: {aoa!r} rad is below the table {self.name!r}, which starts at {self.aoa[0]!r} rad; "
+                "load it with extrapolate='clamp' to extend it"
+            )
+        return np.clip(a, self.aoa[0], self.aoa[-1])
+
+    def _cl(self, aoa):
+        return self._spline(0)(aoa)
+
+    def _cd(self, aoa):
+        return self._spline(1)(aoa)
+
+    def _cop_m(self, aoa):
+        return self._spline(2)(aoa) * self.reference_length
+
+    def _pieces(self):
+        if not self.covers_flight_range and self.extrapolate != "clamp":
+            raise ValueError(
+                f"table {self.name!r} covers {self.aoa_deg[0]:g} to {self.aoa_deg[-1]:g} deg, "
+                "but flight needs "
+                "0 to 90 deg; extend the data or load it with extrapolate='clamp' (constant extension)"
+            )
+        splines = [self._spline(i) for i in range(3)]
+        breaks = np.asarray(splines[0].x, dtype=np.float64)
+        coefs = [np.array(s.c, dtype=np.float64) for s in splines]
+        coefs[2] = coefs[2] * self.reference_length  # COP fraction -> metres
+        lo, hi = FLIGHT_RANGE
+        if breaks[0] > lo + _TOL:  # constant piece down to 0 deg
+            breaks = np.concatenate(([lo], breaks))
+            coefs = [np.hstack((self._constant_piece(c, 0), c)) for c in coefs]
+        if breaks[-1] < hi - _TOL:  # constant piece up to 90 deg
+            ends = [s(self.aoa[-1]) for s in splines]
+            ends[2] = ends[2] * self.reference_length
+            breaks = np.concatenate((breaks, [hi]))
+            coefs = [
+                np.hstack((c, [[0.0], [0.0], [0.0], [float(e)]])) for c, e in zip(coefs, ends, strict=True)
+            ]
+        return breaks, coefs[0], coefs[1], coefs[2]
+
+    @staticmethod
+    def _constant_piece(coef: np.ndarray, column: int) -> np.ndarray:
+        piece = np.zeros((4, 1))
+        piece[3, 0] = coef[3, column]  # value at the first break
+        return piece
+
+    # -- I/O ----------------------------------------------------------------------------
+    @classmethod
+    def load(cls, path, *, extrapolate: str = "error") -> AeroTable:
+        """Read a table from a CSV file (format version 1, see the module docstring).
+
+        Raises
+        ------
+        ValueError
+            For a malformed file, naming the file and the line number.
+        """
+        path = Path(path)
+        text = path.read_text(encoding="utf-8")
+        header: dict[str, str] = {}
+        header_line: dict[str, int] = {}
+        rows = []
+        columns_seen = False
+        lines = text.splitlines()
+        for lineno, raw in enumerate(lines, start=1):
+            line = raw.strip()
+            if not line:
+                continue
+            if line.startswith("#"):
+                if columns_seen:
+                    raise ValueError(f"{path}:{lineno}: comment line inside the data block")
+                match = _KEY_LINE.match(line)
+                if match:
+                    key, value = match.group(1), match.group(2).rstrip()
+                    header[key] = f"{header[key]}\n{value}" if key in header else value
+                    header_line.setdefault(key, lineno)
+                continue
+            cells = [c.strip() for c in line.split(",")]
+            if not columns_seen:
+                if tuple(cells) != COLUMNS:
+                    raise ValueError(
+                        f"{path}:{lineno}: column header {line!r}; expected {','.join(COLUMNS)!r}"
+                    )
+                columns_seen = True
+                continue
+            if len(cells) != len(COLUMNS):
+                raise ValueError(
+                    f"{path}:{lineno}: {len(cells)} columns; {len(COLUMNS)} ({','.join(COLUMNS)}) expected"
+                )
+            try:
+                row = [float(c) for c in cells]
+            except ValueError:
+                raise ValueError(f"{path}:{lineno}: non-numeric cell in {line!r}") from None
+            if not all(math.isfinite(x) for x in row):
+                raise ValueError(f"{path}:{lineno}: NaN or infinite value in {line!r}")
+            if rows and row[0] <= rows[-1][1][0]:
+                raise ValueError(
+                    f"{path}:{lineno}: aoa_deg {row[0]!r} is not greater than the previous angle"
+                )
+            rows.append((lineno, row))
+        end = len(lines)
+        if not columns_seen:
+            raise ValueError(f"{path}:{end}: no column header {','.join(COLUMNS)!r} found")
+        missing = [k for k in REQUIRED_KEYS if k not in header]
+        if missing:
+            raise ValueError(f"{path}:1: missing header key(s) {', '.join(missing)}")
+        if len(rows) < 2:
+            raise ValueError(f"{path}:{end}: at least two data rows are required, found {len(rows)}")
+
+        def fail(key: str, message: str):
+            raise ValueError(f"{path}:{header_line[key]}: {key}: {message}")
+
+        if header["format_version"].strip() != FORMAT_VERSION:
+            fail(
+                "format_version",
+                f"{header['format_version']!r} is not supported; {FORMAT_VERSION!r} is required",
+            )
+        if header["unit_aoa_deg"].strip() != "deg":
+            fail("unit_aoa_deg", f"{header['unit_aoa_deg']!r} is not allowed; 'deg' is required")
+        if header["unit_spin"].strip() != "rad/s":
+            fail("unit_spin", f"{header['unit_spin']!r} is not allowed; 'rad/s' is required")
+        numbers = {}
+        for key in ("reference_area_m2", "reference_length_m", "reynolds_number", "reference_velocity_m_s"):
+            try:
+                numbers[key] = float(header[key])
+            except ValueError:
+                fail(key, f"{header[key]!r} is not a number")
+        spin = np.zeros((3, 4))
+        for key, row_index in _SPIN_KEYS.items():
+            try:
+                values = [float(x) for x in header[key].split()]
+            except ValueError:
+                fail(key, f"{header[key]!r}: four numbers c0 c1 c2 c3 are required")
+            if len(values) != 4:
+                fail(key, f"{header[key]!r}: four numbers c0 c1 c2 c3 are required")
+            spin[row_index] = values
+        known = set(REQUIRED_KEYS)
+        data = np.array([r for _, r in rows])
+        try:
+            return cls(
+                np.deg2rad(data[:, 0]),
+                data[:, 1],
+                data[:, 2],
+                data[:, 3],
+                name=header["name"].strip(),
+                reference_area=numbers["reference_area_m2"],
+                reference_length=numbers["reference_length_m"],
+                reynolds_number=numbers["reynolds_number"],
+                reference_velocity=numbers["reference_velocity_m_s"],
+                turbulence_model=header["turbulence_model"].strip(),
+                provenance=header["provenance"],
+                spin_poly=spin,
+                extrapolate=extrapolate,
+                metadata={k: v for k, v in header.items() if k not in known},
+            )
+        except ValueError as exc:
+            raise ValueError(f"{path}:{_error_line(str(exc), header_line, rows)}: {exc}") from None
+
+    def to_csv_text(self) -> str:
+        """The table in the CSV format of :meth:`load` (deterministic text)."""
+
+        def num(x: float) -> str:
+            return f"{float(x):.10g}"
+
+        out = [f"# format_version: {FORMAT_VERSION}", f"# name: {self.name}"]
+        out += [f"# {k}: {v}" for k, v in UNITS.items()]
+        out += [
+            f"# reference_area_m2: {num(self.reference_area)}",
+            f"# reference_length_m: {num(self.reference_length)}",
+            f"# reynolds_number: {num(self.reynolds_number)}",
+            f"# reference_velocity_m_s: {num(self.reference_velocity)}",
+            f"# turbulence_model: {self.turbulence_model}",
+        ]
+        for key, row in _SPIN_KEYS.items():
+            out.append(f"# {key}: " + " ".join(f"{c:.10g}" for c in self.spin_poly[row]))
+        out += [f"# {k}: {line}" for k, v in self.metadata.items() for line in str(v).split("\n")]
+        out += [f"# provenance: {line}" for line in (self.provenance or "-").split("\n")]
+        out.append(",".join(COLUMNS))
+        for row in zip(self.aoa_deg, self.cl_values, self.cd_values, self.cop_fraction_values, strict=True):
+            out.append(",".join(num(x) for x in row))
+        return "\n".join(out) + "\n"
+
+    def save(self, path) -> Path:
+        """Write the table to ``path`` (see :meth:`to_csv_text`); return the path."""
+        path = Path(os.fspath(path))
+        path.write_text(self.to_csv_text(), encoding="utf-8")
+        return path

@@ -1,0 +1,243 @@
+"""Spinning axisymmetric bodies: the ring wing and its presets.
+
+The flight core does not know what a ring is: it flies any axisymmetric
+spinning body described by a :class:`Body` (mass, spin inertia, centre of
+mass, the radius and area on which the wall shear acts).  :class:`Ring`
+is the thin hollow cylinder of the paper and produces its :class:`Body`.
+
+Lengths are metres and masses kilograms inside; the presets are written in
+the paper's units (mm, g) and converted once here.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+from . import _validation as check
+
+MM = 1e-3
+GRAM = 1e-3
+
+
+@dataclass(frozen=True)
+class Body:
+    """What the flight core needs to know about a spinning axisymmetric body.
+
+    Attributes
+    ----------
+    mass : float
+        kg.
+    spin_inertia : float
+        Moment of inertia about the symmetry axis, kg m^2.
+    com_from_nose : float
+        Centre of mass behind the tip (the leading-edge point on the axis), m.
+    length : float
+        Axial length of the body, m; the centre of mass lies within it.
+    spin_radius : float
+        Radius at which the wall shear of the spin decay acts, m.
+    wetted_area : float
+        Area on which the wall shear acts, m^2.
+    reference_area : float
+        Area of the body's own aerodynamic reference, m^2 (informative: the
+        forces use the aerodynamic model's reference area).
+    """
+
+    mass: float
+    spin_inertia: float
+    com_from_nose: float
+    length: float
+    spin_radius: float
+    wetted_area: float
+    reference_area: float
+
+    def __post_init__(self):
+        for name in ("mass", "spin_inertia", "length", "spin_radius", "wetted_area", "reference_area"):
+            check.positive(name, getattr(self, name))
+        if not 0.0 < check.finite("com_from_nose", self.com_from_nose) < self.length:
+            raise ValueError(
+                f"com_from_nose: {self.com_from_nose!r} m is outside the body; "
+                f"it must lie in (0, {self.length!r}) m behind the tip"
+            )
+
+
+@dataclass(frozen=True)
+class Ring:
+    """A thin ring wing (hollow cylinder) with an optional wavy trailing edge.
+
+    Parameters
+    ----------
+    outer_diameter : float
+        m.
+    thickness : float
+        Wall thickness at the leading edge, m; the inner radius is the outer
+        radius minus this (the paper's ``r_i``).
+    chord_mean, chord_min, chord_max : float
+        Axial length (chord) of the ring, m: the mean and the extremes of
+        the sinusoidal trailing edge.
+    mass : float
+        kg.
+    com_from_leading_edge : float
+        Centre of mass behind the leading edge, m; must lie on the chord.
+    trailing_edge_waves : int
+        Number of full sine waves of the trailing edge (0 for a straight edge).
+    trailing_edge_amplitude : float, optional
+        Half the peak-to-peak axial extent of the trailing edge wave, m;
+        default ``(chord_max - chord_min) / 2``.
+    thickness_trailing_edge : float, optional
+        Wall thickness at the trailing edge, m (informative).
+    name : str
+        A label.
+
+    Notes
+    -----
+    Spin inertia of the hollow cylinder, ``I = m (r_i^2 + r_a^2) / 2``
+    (section 'Basic Mechanics'), assuming uniform mass distribution as the
+    paper does; the reference area ``S = d l_mean`` (eq:liftRibnerPIVKO) and
+    the wetted area (inner plus outer surface) ``2 pi (r_a + r_i) l_mean``.
+    The transverse inertia is not stored: the model keeps the angular
+    momentum on the axis (no nutation), so it would never be used.
+    """
+
+    outer_diameter: float
+    thickness: float
+    chord_mean: float
+    chord_min: float
+    chord_max: float
+    mass: float
+    com_from_leading_edge: float
+    trailing_edge_waves: int = 0
+    trailing_edge_amplitude: float | None = None
+    thickness_trailing_edge: float | None = None
+    name: str = field(default="ring", compare=False)
+
+    def __post_init__(self):
+        check.positive("outer_diameter", self.outer_diameter, " m")
+        check.positive("thickness", self.thickness, " m")
+        if self.thickness >= self.outer_diameter / 2:
+            raise ValueError(
+                f"thickness: {self.thickness!r} m is not allowed; it must be below the outer radius "
+                f"{self.outer_diameter / 2!r} m"
+            )
+        for name in ("chord_mean", "chord_min", "chord_max", "mass"):
+            check.positive(name, getattr(self, name))
+        if not self.chord_min <= self.chord_mean <= self.chord_max:
+            raise ValueError(
+                f"chord_mean: {self.chord_mean!r} m must lie between chord_min {self.chord_min!r} m "
+                f"and chord_max {self.chord_max!r} m"
+            )
+        com = check.finite("com_from_leading_edge", self.com_from_leading_edge)
+        if not 0.0 < com < self.chord_max:
+            raise ValueError(
+                f"com_from_leading_edge: {com!r} m is outside the chord; it must lie in "
+                f"(0, {self.chord_max!r}) m behind the leading edge"
+            )
+        if (
+            isinstance(self.trailing_edge_waves, bool)
+            or int(self.trailing_edge_waves) != self.trailing_edge_waves
+        ):
+            raise ValueError(f"trailing_edge_waves: {self.trailing_edge_waves!r} must be a whole number >= 0")
+        if self.trailing_edge_waves < 0:
+            raise ValueError(f"trailing_edge_waves: {self.trailing_edge_waves!r} must be >= 0")
+        if self.trailing_edge_amplitude is None:
+            object.__setattr__(self, "trailing_edge_amplitude", (self.chord_max - self.chord_min) / 2)
+        else:
+            check.non_negative("trailing_edge_amplitude", self.trailing_edge_amplitude, " m")
+        if self.thickness_trailing_edge is not None:
+            check.positive("thickness_trailing_edge", self.thickness_trailing_edge, " m")
+
+    # --- derived geometry ---------------------------------------------------
+    @property
+    def outer_radius(self) -> float:
+        """r_a, m."""
+        return self.outer_diameter / 2
+
+    @property
+    def inner_radius(self) -> float:
+        """r_i = r_a - thickness at the leading edge, m."""
+        return self.outer_radius - self.thickness
+
+    @property
+    def aspect_ratio(self) -> float:
+        """lambda = l_mean / d (the paper's definition, eq:liftRibnerPIVKO)."""
+        return self.chord_mean / self.outer_diameter
+
+    @property
+    def reference_area(self) -> float:
+        """S = d * l_mean, m^2."""
+        return self.outer_diameter * self.chord_mean
+
+    @property
+    def wetted_area(self) -> float:
+        """Inner plus outer surface, 2 pi (r_a + r_i) l_mean, m^2."""
+        return 2 * math.pi * (self.outer_radius + self.inner_radius) * self.chord_mean
+
+    @property
+    def spin_inertia(self) -> float:
+        """I = m (r_i^2 + r_a^2) / 2, kg m^2."""
+        return 0.5 * self.mass * (self.inner_radius**2 + self.outer_radius**2)
+
+    def body(self) -> Body:
+        """The :class:`Body` the flight core flies."""
+        return Body(
+            mass=self.mass,
+            spin_inertia=self.spin_inertia,
+            com_from_nose=self.com_from_leading_edge,
+            length=self.chord_max,
+            spin_radius=self.outer_radius,
+            wetted_area=self.wetted_area,
+            reference_area=self.reference_area,
+        )
+
+    def with_changes(self, **changes) -> Ring:
+        """A copy with some fields replaced (validated again)."""
+        return replace(self, **changes)
+
+    # --- presets --------------------------------------------------------------
+    @classmethod
+    def preset(cls, name: str) -> Ring:
+        """A ring from the paper, by name: ``"xzylo"`` or ``"xzylo-painted"``."""
+        check.choice("ring", name, tuple(PRESETS))
+        return PRESETS[name]
+
+    @staticmethod
+    def preset_names() -> tuple[str, ...]:
+        """Names accepted by :meth:`preset`."""
+        return tuple(PRESETS)
+
+
+#: The X-Zylo of the paper ('Relevant Data' box and section 'Preparatory
+#: Measurements'): 22.73 +- 0.16 g, COM 12.2 +- 0.1 mm behind the leading
+#: edge (the box prints "1.22 +- 0.01 mm", a unit slip for cm: the text gives
+#: 12.2 mm), d = 97.0 mm, chord 48.0-61.0 mm (mean 54.5 mm), 1 mm thick at the
+#: leading edge and 0.25 mm at the trailing edge, 5 trailing-edge waves.  The
+#: caption of fig:GeometryXZylo calls the wave "amplitude 13 mm", which is the
+#: peak-to-peak extent 61.0 - 48.0 mm; the amplitude here is half of it.
+XZYLO = Ring(
+    outer_diameter=97.0 * MM,
+    thickness=1.0 * MM,
+    chord_mean=54.5 * MM,
+    chord_min=48.0 * MM,
+    chord_max=61.0 * MM,
+    mass=22.73 * GRAM,
+    com_from_leading_edge=12.2 * MM,
+    trailing_edge_waves=5,
+    trailing_edge_amplitude=6.5 * MM,
+    thickness_trailing_edge=0.25 * MM,
+    name="xzylo",
+)
+
+#: The painted X-Zylo used in all the paper's launches (section 'Preparatory
+#: Measurements'): +1.24 g of paint, COM moved from 12.2 to 13.0 mm.  The
+#: paper writes the added mass as "10.5 %"; 1.24 g of 22.73 g is 5.5 %.
+XZYLO_PAINTED = replace(
+    XZYLO, mass=(22.73 + 1.24) * GRAM, com_from_leading_edge=13.0 * MM, name="xzylo-painted"
+)
+
+PRESETS = {"xzylo": XZYLO, "xzylo-painted": XZYLO_PAINTED}
+
+#: One-sigma uncertainties of the presets as the paper states them (SI).
+PRESET_UNCERTAINTY = {
+    "xzylo": {"mass": 0.16 * GRAM, "com_from_leading_edge": 0.1 * MM},
+    "xzylo-painted": {"mass": 0.16 * GRAM, "com_from_leading_edge": 0.1 * MM},
+}

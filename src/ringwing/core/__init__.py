@@ -1,0 +1,12 @@
+"""The numerical core: floats and arrays, SI units, no pandas, plotting or I/O.
+
+Modules: :mod:`layout` (indices of state, parameters and diagnostics),
+:mod:`aerokernel` (the compiled form of an aerodynamic model),
+:mod:`dynamics` (the right-hand side), :mod:`integrators`,
+:mod:`interpolation` (Hermite interpolation, event location) and
+:mod:`parabola` (the closed-form reference).
+"""
+
+from ._cache import ensure_fresh_cache
+
+ensure_fresh_cache()

@@ -1,0 +1,160 @@
+"""The compiled form of an aerodynamic model that the flight core evaluates.
+
+Every :class:`ringwing.aero.AeroModel` (tables, analytic ring-wing theories) is
+turned into one :class:`AeroKernel` before a flight: piecewise cubic polynomials
+over the angle of attack for the lift coefficient, the drag coefficient and the
+centre of pressure, a polynomial spin correction, a viscous drag term that
+scales with ``sqrt(nu / v)`` (Tarr's eq:dragTarr) and the coefficient of a
+wall-shear law for the spin decay (eq:RotDecreaseEquation).
+
+The layout is plain arrays so that the numba-compiled core can take it as a
+tuple; nothing here imports pandas, plotting or I/O.
+
+Conventions (SI throughout)
+---------------------------
+* ``breaks`` are angles of attack in radians, strictly increasing, and must
+  cover ``[0, aoa_max]`` where ``aoa_max = scalars[AOA_MAX]``.  Outside the
+  breaks the end polynomials are *not* used: the core stops the flight with
+  the termination code for "angle of attack outside the model".
+* ``*_coef`` follow :class:`scipy.interpolate.PPoly`: shape ``(4, m)`` for
+  ``m = len(breaks) - 1`` pieces, ``c[k, i]`` multiplies
+  ``(alpha - breaks[i]) ** (3 - k)``.  Lower-degree pieces pad with zeros.
+* ``cop_coef`` gives the centre of pressure as a distance in metres behind
+  the leading edge, on the body axis.
+* ``spin_poly`` has shape ``(3, 4)``: rows are the multiplicative corrections
+  of CL, CD and COP, ``factor = c0 + c1*w + c2*w**2 + c3*w**3`` with ``w`` the
+  spin rate in rad/s (section 'Influence of the Model's Rotation': cubic for
+  CL and CD, quadratic for the COP).  No correction is ``[1, 0, 0, 0]``.
+* ``scalars`` is ``[reference_area_m2, cd_viscous_coef, shear_coef,
+  aoa_max_rad]``:
+  - the drag coefficient used in flight is ``(cd(alpha) + cd_viscous_coef *
+    sqrt(nu / v)) * spin factor``: the spin correction multiplies the whole
+    drag coefficient, as :meth:`ringwing.aero.AeroModel.cd` does;
+  - the mean wall shear stress is ``tau_w = shear_coef * rho * sqrt(nu) *
+    U**1.5`` with ``U`` the resultant surface speed ``sqrt((omega r_a)^2 +
+    v^2)``; a laminar flat plate of length ``L`` has ``shear_coef = 0.664 /
+    sqrt(L)`` (Blasius mean skin friction ``1.328 / sqrt(Re_L)``).
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+#: Index of the reference area (m^2) in :attr:`AeroKernel.scalars`.
+REFERENCE_AREA = 0
+#: Index of the coefficient of ``sqrt(nu / v)`` added to the drag coefficient.
+CD_VISCOUS = 1
+#: Index of the wall-shear coefficient (``tau_w = c * rho * sqrt(nu) * U**1.5``).
+SHEAR = 2
+#: Index of the largest angle of attack (rad) the model covers.
+AOA_MAX = 3
+N_SCALARS = 4
+
+#: Rows of :attr:`AeroKernel.spin_poly`.
+SPIN_CL, SPIN_CD, SPIN_COP = 0, 1, 2
+
+NO_SPIN_CORRECTION = np.array([[1.0, 0.0, 0.0, 0.0]] * 3)
+
+
+class AeroKernel(NamedTuple):
+    """Arrays describing one aerodynamic model for the compiled core.
+
+    Attributes
+    ----------
+    breaks : ndarray, shape (m + 1,)
+        Angle-of-attack breakpoints in radians, strictly increasing.
+    cl_coef, cd_coef, cop_coef : ndarray, shape (4, m)
+        Piecewise cubic coefficients (scipy ``PPoly`` convention) of the lift
+        coefficient, the drag coefficient and the centre of pressure (m
+        behind the leading edge).
+    spin_poly : ndarray, shape (3, 4)
+        Multiplicative spin corrections of CL, CD and COP as cubic
+        polynomials in the spin rate (rad/s).
+    scalars : ndarray, shape (4,)
+        ``[reference_area_m2, cd_viscous_coef, shear_coef, aoa_max_rad]``.
+    """
+
+    breaks: np.ndarray
+    cl_coef: np.ndarray
+    cd_coef: np.ndarray
+    cop_coef: np.ndarray
+    spin_poly: np.ndarray
+    scalars: np.ndarray
+
+
+def make_kernel(
+    breaks,
+    cl_coef,
+    cd_coef,
+    cop_coef,
+    *,
+    reference_area: float,
+    cd_viscous_coef: float = 0.0,
+    shear_coef: float = 0.0,
+    aoa_max: float | None = None,
+    spin_poly=None,
+) -> AeroKernel:
+    """Build and check an :class:`AeroKernel` from its parts.
+
+    Parameters
+    ----------
+    breaks : array_like, shape (m + 1,)
+        Angle-of-attack breakpoints (rad), strictly increasing.
+    cl_coef, cd_coef, cop_coef : array_like, shape (k, m) with k <= 4
+        Piecewise polynomial coefficients, highest power first; fewer than
+        four rows are padded with leading zeros.
+    reference_area : float
+        Area (m^2) on which CL and CD are defined.
+    cd_viscous_coef : float, optional
+        Coefficient of ``sqrt(nu / v)`` added to CD.
+    shear_coef : float, optional
+        Wall-shear coefficient, see the module docstring.
+    aoa_max : float, optional
+        Largest angle of attack (rad) the model is valid for; default the
+        last breakpoint.
+    spin_poly : array_like, shape (3, 4), optional
+        Spin corrections; default none.
+
+    Returns
+    -------
+    AeroKernel
+    """
+    breaks = np.ascontiguousarray(breaks, dtype=np.float64)
+    if breaks.ndim != 1 or breaks.size < 2 or np.any(np.diff(breaks) <= 0):
+        raise ValueError("breaks: need at least two strictly increasing angles of attack")
+    if not np.all(np.isfinite(breaks)):
+        raise ValueError("breaks: angles of attack must be finite")
+    pieces = breaks.size - 1
+    coefs = []
+    for name, coef in (("cl_coef", cl_coef), ("cd_coef", cd_coef), ("cop_coef", cop_coef)):
+        coef = np.atleast_2d(np.asarray(coef, dtype=np.float64))
+        if coef.shape[1] != pieces or coef.shape[0] > 4:
+            raise ValueError(f"{name}: shape {coef.shape} does not match (<=4, {pieces})")
+        if not np.all(np.isfinite(coef)):
+            raise ValueError(f"{name}: coefficients must be finite")
+        padded = np.zeros((4, pieces))
+        padded[4 - coef.shape[0] :] = coef
+        coefs.append(padded)
+    if spin_poly is None:
+        spin_poly = NO_SPIN_CORRECTION
+    spin_poly = np.ascontiguousarray(spin_poly, dtype=np.float64)
+    if spin_poly.shape != (3, 4) or not np.all(np.isfinite(spin_poly)):
+        raise ValueError(f"spin_poly: need a finite (3, 4) array, got shape {spin_poly.shape}")
+    aoa_max = float(breaks[-1]) if aoa_max is None else float(aoa_max)
+    if not (breaks[0] <= 0.0 and aoa_max <= breaks[-1] and aoa_max > 0.0):
+        raise ValueError(
+            f"aoa_max: {aoa_max!r} rad must lie in (0, {breaks[-1]!r}] and breaks must start at or below 0"
+        )
+    for name, value in (
+        ("reference_area", reference_area),
+        ("cd_viscous_coef", cd_viscous_coef),
+        ("shear_coef", shear_coef),
+    ):
+        if not np.isfinite(value) or value < 0 or (name == "reference_area" and value == 0):
+            raise ValueError(
+                f"{name}: {value!r} must be finite and {'> 0' if name == 'reference_area' else '>= 0'}"
+            )
+    scalars = np.array([reference_area, cd_viscous_coef, shear_coef, aoa_max], dtype=np.float64)
+    return AeroKernel(breaks, coefs[0], coefs[1], coefs[2], spin_poly, scalars)

@@ -1,0 +1,234 @@
+"""Right-hand side of the equations of motion (section 'Basic Mechanics').
+
+One compiled function, :func:`rhs`, evaluates for one state the derivative
+of ``(P_COM, v, L)`` and fills a diagnostic vector (angle of attack, forces,
+torques...).  Everything else in the core, the integrators, the event
+location and the diagnostics along a finished trajectory, calls this one
+function, so the physics lives in exactly one place.
+
+Equations (labels of the paper)
+-------------------------------
+* acceleration ``a = (F_lift + F_drag)/m - g e_z``  (eq:TotalAcc)
+* lift along the part of the axis normal to the velocity, found by
+  Gram-Schmidt  (eq:liftDirection)
+* drag against the velocity, with the *current* speed  (eq:dragDirection;
+  the printed ``|v(t0)|`` inside the force magnitude is a typo: lift uses
+  ``|v(t_n)|`` and so must drag)
+* angle of attack ``alpha = arccos(<R_axis, v> / |v|)``  (eq:angleOfAttack)
+* ``L = I omega R_axis``; axis = normalised ``L``
+* aerodynamic torque about the COM from the COM-COP offset  (eq:TorqueChange).
+  **Sign:** a force ``F`` acting at the COP has the torque
+  ``(P_COP - P_COM) x F`` about the COM.  The paper prints
+  ``(P_COM - P_COP) x F``, the opposite sign.  Reversing the torque is the
+  same as reversing the spin direction (``(M, L) -> (-M, -L)`` leaves the
+  axis motion unchanged, and the torque is normal to ``L``), and the paper
+  never states its spin direction, so no trajectory of the paper depends on
+  the choice; we use the physically correct sign and define the default spin
+  direction from the observed drift instead (see :class:`ringwing.Launch`).
+* spin decay  (eq:RotDecreaseEquation).  As printed the equation subtracts a
+  torque from an angular momentum without a time step and is not
+  dimensionally consistent; we integrate
+  ``d|L|/dt = -tau_w A_ring r_a (omega r_a) / sqrt((omega r_a)^2 + |v|^2)``,
+  i.e. the wall shear stress times the area gives a force, times the radius
+  a torque, and the last factor is the paper's share of the surface speed
+  that is circumferential.
+"""
+
+from __future__ import annotations
+
+import math
+
+from numba import njit
+
+from . import aerokernel as ak
+from . import layout as lay
+
+
+@njit(cache=True, fastmath=False)
+def ppoly_value(breaks, coef, x):
+    """Evaluate a piecewise cubic (scipy ``PPoly`` layout) at a scalar ``x``.
+
+    ``x`` outside ``breaks`` uses the end pieces; callers check the range.
+    """
+    n = breaks.shape[0] - 1
+    lo = 0
+    hi = n
+    # binary search for breaks[i] <= x < breaks[i+1]
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        if x >= breaks[mid]:
+            lo = mid
+        else:
+            hi = mid
+    dx = x - breaks[lo]
+    return ((coef[0, lo] * dx + coef[1, lo]) * dx + coef[2, lo]) * dx + coef[3, lo]
+
+
+@njit(cache=True)
+def spin_factor(spin_poly, row, omega):
+    """Multiplicative spin correction ``c0 + c1 w + c2 w^2 + c3 w^3`` (rad/s)."""
+    return ((spin_poly[row, 3] * omega + spin_poly[row, 2]) * omega + spin_poly[row, 1]) * omega + spin_poly[
+        row, 0
+    ]
+
+
+@njit(cache=True)
+def tip_height(y, p):
+    """Height of the tip (the leading-edge point on the axis), m."""
+    lmag = math.sqrt(y[lay.LX] ** 2 + y[lay.LY] ** 2 + y[lay.LZ] ** 2)
+    return y[lay.Z] + p[lay.X_COM] * p[lay.SPIN_SIGN] * y[lay.LZ] / lmag
+
+
+@njit(cache=True)
+def rhs(y, p, kernel, dydt, diag):
+    """Derivative of the state and the diagnostics at one state.
+
+    Parameters
+    ----------
+    y : ndarray, shape (9,)
+        State ``(P_COM, v, L)``, see :mod:`ringwing.core.layout`.
+    p : ndarray, shape (N_PARAMS,)
+        Per-flight parameters.
+    kernel : AeroKernel
+        Compiled aerodynamic model.
+    dydt : ndarray, shape (9,)
+        Output: the derivative.
+    diag : ndarray, shape (N_DIAG,)
+        Output: diagnostic quantities.
+
+    Returns
+    -------
+    int
+        ``layout.OK``, or a termination code (angle of attack outside the
+        model, vanished spin, non-finite state).
+    """
+    breaks, cl_coef, cd_coef, cop_coef, spin_poly, scalars = kernel
+    vx = y[lay.VX]
+    vy = y[lay.VY]
+    vz = y[lay.VZ]
+    lx = y[lay.LX]
+    ly = y[lay.LY]
+    lz = y[lay.LZ]
+    lmag = math.sqrt(lx * lx + ly * ly + lz * lz)
+    speed = math.sqrt(vx * vx + vy * vy + vz * vz)
+    if not (math.isfinite(lmag) and math.isfinite(speed) and math.isfinite(y[lay.Z])):
+        return lay.NON_FINITE
+    if lmag <= 1e-300:
+        return lay.SPIN_STOPPED
+    sign = p[lay.SPIN_SIGN]
+    axx = sign * lx / lmag
+    axy = sign * ly / lmag
+    axz = sign * lz / lmag
+    omega = lmag / p[lay.SPIN_INERTIA]
+    mass = p[lay.MASS]
+    gravity = p[lay.GRAVITY]
+
+    dydt[lay.X] = vx
+    dydt[lay.Y] = vy
+    dydt[lay.Z] = vz
+
+    diag[lay.D_OMEGA] = omega
+    diag[lay.D_SPEED] = speed
+    diag[lay.D_AXIS_X] = axx
+    diag[lay.D_AXIS_Y] = axy
+    diag[lay.D_AXIS_Z] = axz
+    diag[lay.D_TIP_Z] = y[lay.Z] + p[lay.X_COM] * axz
+
+    # eq:angleOfAttack, alpha = arccos(<R_axis, v> / |v|), evaluated as
+    # atan2(|R_axis - v <R_axis, v>/|v|^2|, <R_axis, v>/|v|): the same angle,
+    # but without arccos's loss of precision near 0 (arccos(1 - eps) ~ sqrt(2 eps)).
+    # The first argument is the Gram-Schmidt vector of eq:liftDirection.
+    cos_aoa = (axx * vx + axy * vy + axz * vz) / speed if speed > 0.0 else 1.0
+    ex = axx - vx * cos_aoa / speed if speed > 0.0 else 0.0
+    ey = axy - vy * cos_aoa / speed if speed > 0.0 else 0.0
+    ez = axz - vz * cos_aoa / speed if speed > 0.0 else 0.0
+    enorm = math.sqrt(ex * ex + ey * ey + ez * ez)
+    aoa = math.atan2(enorm, cos_aoa)
+    diag[lay.D_AOA] = aoa
+
+    if p[lay.AERO_ON] == 0.0 or speed == 0.0:
+        # the reference parabola: gravity only, no torque, no spin decay
+        for i in range(lay.D_CL, lay.D_SPIN_TORQUE + 1):
+            diag[i] = 0.0
+        diag[lay.D_COP] = p[lay.X_COM]
+        dydt[lay.VX] = 0.0
+        dydt[lay.VY] = 0.0
+        dydt[lay.VZ] = -gravity
+        dydt[lay.LX] = 0.0
+        dydt[lay.LY] = 0.0
+        dydt[lay.LZ] = 0.0
+        diag[lay.D_AX] = 0.0
+        diag[lay.D_AY] = 0.0
+        diag[lay.D_AZ] = -gravity
+        return lay.OK
+    if aoa > scalars[ak.AOA_MAX]:
+        return lay.AOA_OUT_OF_MODEL
+
+    rho = p[lay.RHO]
+    nu = p[lay.NU]
+    qs = 0.5 * rho * speed * speed * scalars[ak.REFERENCE_AREA]
+    cl = ppoly_value(breaks, cl_coef, aoa) * spin_factor(spin_poly, ak.SPIN_CL, omega) * p[lay.CL_SCALE]
+    cd = (
+        (ppoly_value(breaks, cd_coef, aoa) + scalars[ak.CD_VISCOUS] * math.sqrt(nu / speed))
+        * spin_factor(spin_poly, ak.SPIN_CD, omega)
+        * p[lay.CD_SCALE]
+    )
+    cop = ppoly_value(breaks, cop_coef, aoa) * spin_factor(spin_poly, ak.SPIN_COP, omega) * p[lay.COP_SCALE]
+    lift = qs * cl
+    drag = qs * cd
+
+    # eq:liftDirection: lift along the Gram-Schmidt vector e (above)
+    if enorm > 1e-14:
+        fx = lift * ex / enorm
+        fy = lift * ey / enorm
+        fz = lift * ez / enorm
+    else:
+        # zero angle of attack: no lift direction, and no lift (CL(0) = 0)
+        fx = 0.0
+        fy = 0.0
+        fz = 0.0
+    # eq:dragDirection
+    fx -= drag * vx / speed
+    fy -= drag * vy / speed
+    fz -= drag * vz / speed
+
+    # eq:TotalAcc
+    ax = fx / mass
+    ay = fy / mass
+    az = fz / mass - gravity
+    dydt[lay.VX] = ax
+    dydt[lay.VY] = ay
+    dydt[lay.VZ] = az
+
+    # eq:TorqueChange with the lever arm from the COM to the COP:
+    # P(s) = P_tip - s * axis, so P_COP - P_COM = -(cop - x_com) * axis
+    arm = cop - p[lay.X_COM]
+    mx = -arm * (axy * fz - axz * fy)
+    my = -arm * (axz * fx - axx * fz)
+    mz = -arm * (axx * fy - axy * fx)
+
+    # eq:RotDecreaseEquation as a torque along -L
+    r_a = p[lay.SPIN_RADIUS]
+    rim_speed = omega * r_a
+    surface_speed = math.sqrt(rim_speed * rim_speed + speed * speed)
+    tau_w = scalars[ak.SHEAR] * rho * math.sqrt(nu) * surface_speed**1.5 * p[lay.SHEAR_SCALE]
+    spin_torque = tau_w * p[lay.WETTED_AREA] * r_a * rim_speed / surface_speed
+    dydt[lay.LX] = mx - spin_torque * lx / lmag
+    dydt[lay.LY] = my - spin_torque * ly / lmag
+    dydt[lay.LZ] = mz - spin_torque * lz / lmag
+
+    diag[lay.D_CL] = cl
+    diag[lay.D_CD] = cd
+    diag[lay.D_COP] = cop
+    diag[lay.D_ARM] = arm
+    diag[lay.D_LIFT] = lift
+    diag[lay.D_DRAG] = drag
+    diag[lay.D_TORQUE] = math.sqrt(mx * mx + my * my + mz * mz)
+    diag[lay.D_TORQUE_X] = mx
+    diag[lay.D_TORQUE_Y] = my
+    diag[lay.D_TORQUE_Z] = mz
+    diag[lay.D_SPIN_TORQUE] = spin_torque
+    diag[lay.D_AX] = ax
+    diag[lay.D_AY] = ay
+    diag[lay.D_AZ] = az
+    return lay.OK

@@ -1,0 +1,74 @@
+"""Index layout of the state vector, the per-flight parameter vector and the
+diagnostic vector used by the compiled core.
+
+The state of a flying axisymmetric spinning body (section 'Basic Mechanics'
+of the paper) is the centre-of-mass position, its velocity and the angular
+momentum vector.  The model assumes, as the paper does, that the angular
+momentum is parallel to the symmetry axis (no nutation), so the axis is
+``spin_sign * L / |L|`` and the spin rate is ``|L| / I``.
+
+All values are SI: m, m/s, kg m^2/s, kg, kg m^2, N, N m, rad.
+"""
+
+# --- state vector -----------------------------------------------------------
+X, Y, Z = 0, 1, 2  #: centre-of-mass position (m); x downrange, y to the left, z up
+VX, VY, VZ = 3, 4, 5  #: centre-of-mass velocity (m/s)
+LX, LY, LZ = 6, 7, 8  #: angular momentum (kg m^2/s)
+N_STATE = 9
+
+# --- per-flight parameters ----------------------------------------------------
+MASS = 0  #: kg
+SPIN_INERTIA = 1  #: moment of inertia about the symmetry axis, kg m^2
+X_COM = 2  #: centre of mass behind the leading edge (tip), m
+SPIN_RADIUS = 3  #: radius at which wall shear acts (outer radius r_a), m
+WETTED_AREA = 4  #: surface on which the wall shear acts (A_ring), m^2
+RHO = 5  #: air density, kg/m^3
+NU = 6  #: kinematic viscosity, m^2/s
+GRAVITY = 7  #: m/s^2
+SPIN_SIGN = 8  #: +1 when L points along the axis (right-handed spin about the flight direction), -1 opposite
+CL_SCALE = 9  #: multiplies the lift coefficient (uncertainty studies)
+CD_SCALE = 10  #: multiplies the drag coefficient
+COP_SCALE = 11  #: multiplies the centre-of-pressure distance from the leading edge
+SHEAR_SCALE = 12  #: multiplies the wall shear stress
+AERO_ON = 13  #: 1.0 with aerodynamics, 0.0 for the reference parabola (gravity only)
+N_PARAMS = 14
+
+# --- diagnostics, filled by the right-hand side ---------------------------------
+D_AOA = 0  #: angle of attack, rad (eq:angleOfAttack)
+D_CL = 1
+D_CD = 2
+D_COP = 3  #: centre of pressure behind the leading edge, m
+D_ARM = 4  #: COP minus COM along the axis, m (> 0: COP behind the COM)
+D_LIFT = 5  #: lift magnitude, N
+D_DRAG = 6  #: drag magnitude, N
+D_TORQUE = 7  #: magnitude of the aerodynamic torque about the COM, N m
+D_TORQUE_X, D_TORQUE_Y, D_TORQUE_Z = 8, 9, 10
+D_SPIN_TORQUE = 11  #: wall-shear torque reducing |L|, N m
+D_OMEGA = 12  #: spin rate, rad/s
+D_SPEED = 13  #: m/s
+D_AXIS_X, D_AXIS_Y, D_AXIS_Z = 14, 15, 16
+D_TIP_Z = 17  #: height of the tip (leading-edge point on the axis), m
+D_AX, D_AY, D_AZ = 18, 19, 20  #: acceleration, m/s^2
+N_DIAG = 21
+
+# --- integration methods ----------------------------------------------------------
+EULER, AB2, AB3, RK4, RK45 = 0, 1, 2, 3, 4
+METHODS = {"euler": EULER, "ab2": AB2, "ab3": AB3, "rk4": RK4, "rk45": RK45}
+FIXED_STEP_METHODS = ("euler", "ab2", "ab3", "rk4")
+
+# --- why a flight ended -------------------------------------------------------------
+OK = 0
+LANDED = 0  #: the tip reached the ground (the normal end)
+MAX_TIME = 1  #: still airborne at t_max
+AOA_OUT_OF_MODEL = 2  #: angle of attack above the aerodynamic model's range
+SPIN_STOPPED = 3  #: angular momentum vanished, the axis is undefined
+STEP_TOO_SMALL = 4  #: the adaptive step fell below its floor
+NON_FINITE = 5  #: a non-finite value appeared in the state
+TERMINATION = {
+    LANDED: "landed",
+    MAX_TIME: "max_time",
+    AOA_OUT_OF_MODEL: "aoa_out_of_model",
+    SPIN_STOPPED: "spin_stopped",
+    STEP_TOO_SMALL: "step_too_small",
+    NON_FINITE: "non_finite",
+}

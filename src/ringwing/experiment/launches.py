@@ -1,0 +1,122 @@
+"""The paper's measured launches (tab:LaunchComparisonStats, tab:AoAComparisonStats).
+
+:func:`load_launches` only reads the shipped file (or a user's file in the
+same format); flying the launches is the caller's business.
+"""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+from ..launch import Launch
+
+#: Columns of the launches file, in order.
+FIELDS = (
+    "id",
+    "aliases",
+    "ring",
+    "speed_m_s",
+    "speed_sigma_m_s",
+    "angle_deg",
+    "angle_sigma_deg",
+    "spin_hz",
+    "spin_sigma_hz",
+    "height_m",
+    "height_sigma_m",
+    "distance_m",
+    "distance_sigma_m",
+    "time_aloft_s",
+    "time_aloft_sigma_s",
+    "source",
+)
+
+
+@dataclass(frozen=True)
+class MeasuredLaunch:
+    """One measured launch with its one-sigma uncertainties (SI, degrees and Hz as named)."""
+
+    id: str
+    aliases: tuple[str, ...]
+    ring: str
+    speed_m_s: float
+    speed_sigma_m_s: float
+    angle_deg: float
+    angle_sigma_deg: float
+    spin_hz: float
+    spin_sigma_hz: float
+    height_m: float
+    height_sigma_m: float
+    distance_m: float
+    distance_sigma_m: float
+    time_aloft_s: float
+    time_aloft_sigma_s: float
+    source: str
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """The id and its aliases."""
+        return (self.id, *self.aliases)
+
+    def launch(self, **overrides) -> Launch:
+        """The :class:`~ringwing.Launch` of the measured values (initial AoA 0, the launcher's)."""
+        values = {
+            "speed": self.speed_m_s,
+            "angle_deg": self.angle_deg,
+            "spin_hz": self.spin_hz,
+            "height": self.height_m,
+        }
+        values.update(overrides)
+        return Launch(**values)
+
+
+def _parse_row(row: list[str], path: str, line: int) -> MeasuredLaunch:
+    if len(row) != len(FIELDS):
+        raise ValueError(f"{path}:{line}: expected {len(FIELDS)} columns, found {len(row)}")
+    values = dict(zip(FIELDS, row, strict=True))
+    parsed = {}
+    for name, text in values.items():
+        if name in ("id", "ring", "source"):
+            parsed[name] = text.strip()
+        elif name == "aliases":
+            parsed[name] = tuple(a.strip() for a in text.split(";") if a.strip())
+        else:
+            try:
+                parsed[name] = float(text)
+            except ValueError:
+                raise ValueError(f"{path}:{line}: column {name!r}: {text!r} is not a number") from None
+    return MeasuredLaunch(**parsed)
+
+
+def load_launches(path: str | Path | None = None) -> list[MeasuredLaunch]:
+    """Read measured launches; default the paper's, shipped with ringwing.
+
+    Lines starting with ``#`` are comments (provenance); the first other
+    line is the header, which must list :data:`FIELDS`.
+    """
+    if path is None:
+        source = resources.files("ringwing") / "data" / "launches.csv"
+        text, name = source.read_text(), "launches.csv"
+    else:
+        path = Path(path)
+        try:
+            text = path.read_text()
+        except OSError as exc:
+            raise ValueError(f"{path}: cannot read launches file ({exc.strerror})") from None
+        name = str(path)
+    rows = [
+        (n, line)
+        for n, line in enumerate(text.splitlines(), start=1)
+        if line.strip() and not line.startswith("#")
+    ]
+    if not rows:
+        raise ValueError(f"{name}: no header line")
+    header_line, header = rows[0]
+    if tuple(c.strip() for c in header.split(",")) != FIELDS:
+        raise ValueError(f"{name}:{header_line}: header must be {','.join(FIELDS)}")
+    launches = []
+    for number, line in rows[1:]:
+        launches.append(_parse_row(next(csv.reader([line])), name, number))
+    return launches

@@ -1,0 +1,323 @@
+"""``simulate()`` and its result, :class:`Flight`.
+
+This layer turns domain objects (a ring, a launch, an aerodynamic model,
+the air) into the arrays the compiled core integrates, and the arrays it
+returns into a table of every quantity of fig:allResultPlots a-o and a
+summary.  It neither plots nor writes files except on request.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+
+from . import _validation as check
+from .bodies import Body, Ring
+from .core import layout as lay
+from .core import parabola as closed_form
+from .core.aerokernel import AOA_MAX, AeroKernel, make_kernel
+from .launch import Environment, Launch
+
+#: Default relative tolerance of the adaptive method; the benchmark
+#: ``benchmarks/flight.py`` measures the landing error it gives.
+DEFAULT_RTOL = 1e-6
+#: Default time step of the fixed-step methods, s.
+DEFAULT_DT = 1e-3
+#: Largest step of the adaptive method, s (keeps the stored trajectory fine
+#: enough to plot and to locate torque flips).
+DEFAULT_MAX_STEP = 0.05
+#: A flight still airborne after this time ends with ``"max_time"``, s.
+DEFAULT_T_MAX = 120.0
+
+SCALE_NAMES = ("cl", "cd", "cop", "shear")
+
+
+def _gravity_only_kernel() -> AeroKernel:
+    """A valid kernel for flights without aerodynamics (its values are unused)."""
+    zero = np.zeros((1, 1))
+    return make_kernel([0.0, math.pi], zero, zero, zero, reference_area=1.0)
+
+
+def resolve_ring(ring) -> tuple[Ring | None, Body]:
+    """Accept a :class:`Ring`, a preset name or a generic :class:`Body`."""
+    if isinstance(ring, str):
+        ring = Ring.preset(ring)
+    if isinstance(ring, Ring):
+        return ring, ring.body()
+    if isinstance(ring, Body):
+        return None, ring
+    raise ValueError(f"ring: {ring!r} is not a Ring, a Body or one of the presets {Ring.preset_names()}")
+
+
+class KernelModel:
+    """A ready :class:`~ringwing.core.aerokernel.AeroKernel` used as an aerodynamic model."""
+
+    def __init__(self, kernel: AeroKernel, name: str = "kernel"):
+        self._kernel = kernel
+        self.name = name
+
+    def kernel(self) -> AeroKernel:
+        """The kernel itself."""
+        return self._kernel
+
+
+def resolve_aero(aero, ring: Ring | None):
+    """Accept ``"none"``/``None``, a model name, a CSV path, an AeroModel or an AeroKernel."""
+    if aero is None or (isinstance(aero, str) and aero == "none"):
+        return None
+    if isinstance(aero, AeroKernel):
+        return KernelModel(aero)
+    if isinstance(aero, KernelModel):
+        return aero
+    from .aero import get_model
+
+    return get_model(aero, ring=ring)
+
+
+def flight_parameters(
+    body: Body, launch: Launch, env: Environment, *, aero_on: bool, scales: dict | None = None
+) -> np.ndarray:
+    """The per-flight parameter vector of :mod:`ringwing.core.layout`."""
+    scales = dict(scales or {})
+    unknown = set(scales) - set(SCALE_NAMES)
+    if unknown:
+        raise ValueError(f"scales: unknown name(s) {sorted(unknown)}; allowed: {list(SCALE_NAMES)}")
+    p = np.zeros(lay.N_PARAMS)
+    p[lay.MASS] = body.mass
+    p[lay.SPIN_INERTIA] = body.spin_inertia
+    p[lay.X_COM] = body.com_from_nose
+    p[lay.SPIN_RADIUS] = body.spin_radius
+    p[lay.WETTED_AREA] = body.wetted_area
+    p[lay.RHO] = env.density
+    p[lay.NU] = env.kinematic_viscosity
+    p[lay.GRAVITY] = env.gravity
+    p[lay.SPIN_SIGN] = launch.spin_sign
+    for name, index in zip(
+        SCALE_NAMES, (lay.CL_SCALE, lay.CD_SCALE, lay.COP_SCALE, lay.SHEAR_SCALE), strict=True
+    ):
+        p[index] = check.positive(f"scales[{name!r}]", scales.get(name, 1.0))
+    p[lay.AERO_ON] = 1.0 if aero_on else 0.0
+    return p
+
+
+def simulate(
+    ring="xzylo-painted",
+    launch: Launch | None = None,
+    aero="k-omega-sst",
+    env: Environment | None = None,
+    method: str = "rk45",
+    *,
+    dt: float | None = None,
+    rtol: float | None = None,
+    max_step: float | None = None,
+    t_max: float = DEFAULT_T_MAX,
+    scales: dict | None = None,
+) -> Flight:
+    """Fly one launch until the tip touches the ground.
+
+    Parameters
+    ----------
+    ring : Ring, Body or str
+        The body, or a preset name (``"xzylo"``, ``"xzylo-painted"``).
+    launch : Launch
+        Launch conditions.
+    aero : str, AeroModel, path or None
+        ``"k-omega-sst"`` (default), ``"transition-sst"``, an analytic model
+        name (``"ribner-pivko"``, ``"weissinger"``, ``"tarr"``), a CSV table
+        path, an :class:`ringwing.aero.AeroModel`, or ``"none"`` for the
+        reference parabola.
+    env : Environment, optional
+        The air; default the paper's 20 C values.
+    method : str
+        ``"rk45"`` (adaptive, default), ``"euler"`` (the paper's), ``"ab2"``,
+        ``"ab3"``, ``"rk4"``.
+    dt : float, optional
+        Time step of the fixed-step methods, s (default 1e-3).
+    rtol : float, optional
+        Relative tolerance of ``rk45`` (default 1e-6).
+    max_step : float, optional
+        Largest ``rk45`` step, s (default 0.05).
+    t_max : float
+        Give up after this time aloft, s.
+    scales : dict, optional
+        Multipliers of ``"cl"``, ``"cd"``, ``"cop"`` and ``"shear"`` (the
+        wall shear stress), for uncertainty studies.
+
+    Returns
+    -------
+    Flight
+    """
+    from .core.integrators import integrate
+
+    if launch is None:
+        raise ValueError(
+            "launch: a Launch is required, e.g. Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5)"
+        )
+    if not isinstance(launch, Launch):
+        raise ValueError(f"launch: {launch!r} is not a Launch")
+    env = Environment() if env is None else env
+    if not isinstance(env, Environment):
+        raise ValueError(f"env: {env!r} is not an Environment")
+    check.choice("method", method, tuple(lay.METHODS))
+    dt = DEFAULT_DT if dt is None else check.positive("dt", dt, " s")
+    rtol = DEFAULT_RTOL if rtol is None else check.open_interval("rtol", rtol, 1e-14, 1.0)
+    max_step = DEFAULT_MAX_STEP if max_step is None else check.positive("max_step", max_step, " s")
+    t_max = check.positive("t_max", t_max, " s")
+    if dt > t_max:
+        raise ValueError(f"dt: {dt!r} s is longer than t_max {t_max!r} s")
+
+    ring_obj, body = resolve_ring(ring)
+    model = resolve_aero(aero, ring_obj)
+    kernel = _gravity_only_kernel() if model is None else model.kernel()
+    params = flight_parameters(body, launch, env, aero_on=model is not None, scales=scales)
+    y0 = launch.initial_state(body.com_from_nose, body.spin_inertia)
+    t, states, derivatives, status = integrate(
+        lay.METHODS[method], y0, params, kernel, dt, rtol, max_step, t_max
+    )
+    if len(t) == 1 and status == lay.AOA_OUT_OF_MODEL:
+        limit = math.degrees(kernel.scalars[AOA_MAX])
+        raise ValueError(
+            f"aoa_deg: the launch's angle of attack {abs(launch.aoa_deg)!r} deg is outside the aerodynamic "
+            f"model, which covers 0 to {limit:g} deg"
+        )
+    settings = {"method": method, "dt": dt, "rtol": rtol, "max_step": max_step, "t_max": t_max}
+    return Flight(
+        t,
+        states,
+        derivatives,
+        int(status),
+        body=body,
+        ring=ring_obj,
+        launch=launch,
+        env=env,
+        aero=model,
+        params=params,
+        kernel=kernel,
+        settings=settings,
+    )
+
+
+class Flight:
+    """The result of :func:`simulate`.
+
+    Attributes
+    ----------
+    t : ndarray, shape (n,)
+        Stored times, s (the integrator's steps; the last is the touchdown).
+    states, derivatives : ndarray, shape (n, 9)
+        ``(P_COM, v, L)`` and its time derivative at ``t``.
+    termination : str
+        ``"landed"`` or why the flight stopped early.
+    """
+
+    def __init__(
+        self, t, states, derivatives, status, *, body, ring, launch, env, aero, params, kernel, settings
+    ):
+        self.t = t
+        self.states = states
+        self.derivatives = derivatives
+        self.status = status
+        self.termination = lay.TERMINATION[status]
+        self.body = body
+        self.ring = ring
+        self.launch = launch
+        self.env = env
+        self.aero = aero
+        self.params = params
+        self.kernel = kernel
+        self.settings = settings
+
+    def __repr__(self) -> str:
+        return (
+            f"<Flight {self.aero_name} {self.settings['method']}: {self.termination} after "
+            f"{self.t[-1]:.3f} s, {len(self.t)} steps>"
+        )
+
+    @property
+    def aero_name(self) -> str:
+        """Name of the aerodynamic model (``"none"`` for the parabola)."""
+        return "none" if self.aero is None else self.aero.name
+
+    @property
+    def landed(self) -> bool:
+        """True when the flight ended on the ground."""
+        return self.status == lay.LANDED
+
+    @cached_property
+    def diagnostics(self) -> np.ndarray:
+        """The diagnostic vector (:mod:`ringwing.core.layout`) at every stored time."""
+        from .core.interpolation import diagnostics
+
+        return diagnostics(self.states, self.params, self.kernel)
+
+    @cached_property
+    def data(self):
+        """Every quantity of fig:allResultPlots a-o and more, as a pandas DataFrame.
+
+        Columns carry their unit in the name; :data:`ringwing.results.COLUMNS`
+        describes each.
+        """
+        from .results import flight_table
+
+        return flight_table(self.t, self.states, self.diagnostics)
+
+    def resample(self, dt: float):
+        """The flight table on a uniform time grid of step ``dt`` (s), Hermite-interpolated."""
+        from .core.interpolation import diagnostics, resample
+        from .results import flight_table
+
+        dt = check.positive("dt", dt, " s")
+        t_new = np.append(np.arange(0.0, self.t[-1], dt), self.t[-1])
+        states = resample(self.t, self.states, self.derivatives, t_new)
+        return flight_table(t_new, states, diagnostics(states, self.params, self.kernel))
+
+    def summary(self) -> dict:
+        """Distance, time aloft, heights, drift, torque flips and flight phases.
+
+        See :func:`ringwing.results.summarize` for the definitions.
+        """
+        from .results import summarize
+
+        return summarize(self)
+
+    def parabola(self, n: int = 200):
+        """The reference parabola (no aerodynamic forces) of the same launch, in closed form.
+
+        Parameters
+        ----------
+        n : int
+            Number of equally spaced times from release to its touchdown.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``t_s, x_m, y_m, z_m, vx_m_s, vy_m_s, vz_m_s, speed_m_s,
+            velocity_angle_deg``.
+        """
+        from .results import kinematics_table
+
+        y0 = self.states[0]
+        t_land = closed_form.landing_time(self.launch.height, y0[lay.VZ], self.env.gravity)
+        t = np.linspace(0.0, t_land, int(n))
+        return kinematics_table(t, closed_form.states(y0, self.env.gravity, t))
+
+    def to_csv(self, path, dt: float | None = None) -> Path:
+        """Write the flight table (resampled to ``dt`` when given) as CSV."""
+        path = Path(path)
+        table = self.data if dt is None else self.resample(dt)
+        table.to_csv(path, index=False, float_format="%.9g")
+        return path
+
+    def to_json(self, path=None, include_data: bool = False) -> str:
+        """The summary (and optionally the flight table) as JSON; written to ``path`` if given."""
+        payload = self.summary()
+        if include_data:
+            payload["data"] = {k: v.tolist() for k, v in self.data.items()}
+        text = json.dumps(payload, indent=2)
+        if path is not None:
+            Path(path).write_text(text + "\n")
+        return text

@@ -1,0 +1,224 @@
+"""Launch conditions and the surrounding air.
+
+Coordinates (fig:coordinate-system): ``x`` downrange along the launch
+heading, ``z`` up, ``y`` to the thrower's left, right-handed.  "Swerving to
+the right" is therefore motion towards negative ``y``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from . import _validation as check
+from .core import layout as lay
+
+#: Spin directions, named as the thrower sees the ring from behind.
+#: ``"cw"`` (clockwise seen from behind) is right-handed about the flight
+#: direction: the angular momentum points forward along the axis.
+SPIN_DIRECTIONS = {"cw": 1.0, "ccw": -1.0}
+
+#: Default spin direction.  The paper never states its spin direction; it
+#: reports that launch 1 first swerves to the right and later, after the
+#: torque flip, to the left (discussion of fig:allResultPlots b).  With the
+#: physically signed torque of :mod:`ringwing.core.dynamics` and the COP in
+#: front of the COM early in the flight, that is the clockwise spin; the
+#: test ``test_default_spin_swerves_right_first`` checks it.
+DEFAULT_SPIN_DIRECTION = "cw"
+
+
+@dataclass(frozen=True)
+class Launch:
+    """How the ring leaves the hand or the launcher.
+
+    Parameters
+    ----------
+    speed : float
+        Launch speed of the centre of mass, m/s (> 0).
+    angle_deg : float
+        Launch angle: between the velocity and its projection on the ground,
+        degrees, in (-90, 90).
+    spin_hz : float
+        Spin rate, Hz (> 0: the gyroscopic model needs spin).
+    height : float
+        Height of the tip (the leading-edge point on the axis) at release,
+        m (> 0: above the ground).  The paper uses 1.40 m (section
+        'Influence of the Launch Angle').
+    aoa_deg : float
+        Initial angle of attack, degrees, in (-90, 90): the axis is pitched
+        up (positive) or down from the velocity in the vertical plane of the
+        launch (section 'Human Induced Launch').  Default 0, the launcher's
+        condition (eq:RingAxisInitial).
+    heading_deg : float
+        Direction of the launch in the ground plane, degrees from the x axis
+        towards y (left), in (-180, 180].  Default 0.
+    spin_direction : str
+        ``"cw"`` or ``"ccw"`` as seen by the thrower from behind; see
+        :data:`DEFAULT_SPIN_DIRECTION`.
+    """
+
+    speed: float
+    angle_deg: float
+    spin_hz: float
+    height: float = 1.40
+    aoa_deg: float = 0.0
+    heading_deg: float = 0.0
+    spin_direction: str = DEFAULT_SPIN_DIRECTION
+
+    def __post_init__(self):
+        check.positive("speed", self.speed, " m/s")
+        check.open_interval("angle_deg", self.angle_deg, -90.0, 90.0, " deg")
+        check.positive("spin_hz", self.spin_hz, " Hz")
+        if check.finite("height", self.height) <= 0.0:
+            raise ValueError(
+                f"height: {self.height!r} m puts the release on or below the ground; it must be > 0 m"
+            )
+        check.open_interval("aoa_deg", self.aoa_deg, -90.0, 90.0, " deg")
+        heading = check.finite("heading_deg", self.heading_deg)
+        if not -180.0 < heading <= 180.0:
+            raise ValueError(f"heading_deg: {heading!r} deg is outside the allowed range (-180, 180] deg")
+        check.choice("spin_direction", self.spin_direction, tuple(SPIN_DIRECTIONS))
+
+    @property
+    def angle(self) -> float:
+        """Launch angle, rad."""
+        return math.radians(self.angle_deg)
+
+    @property
+    def aoa(self) -> float:
+        """Initial angle of attack, rad."""
+        return math.radians(self.aoa_deg)
+
+    @property
+    def heading(self) -> float:
+        """Heading, rad."""
+        return math.radians(self.heading_deg)
+
+    @property
+    def spin(self) -> float:
+        """Spin rate, rad/s."""
+        return 2.0 * math.pi * self.spin_hz
+
+    @property
+    def spin_sign(self) -> float:
+        """+1 when the angular momentum points forward along the axis."""
+        return SPIN_DIRECTIONS[self.spin_direction]
+
+    def velocity(self) -> np.ndarray:
+        """Launch velocity vector ``v(t0)`` (section 'Basic Mechanics'), m/s."""
+        horizontal = self.speed * math.cos(self.angle)
+        return np.array(
+            [
+                horizontal * math.cos(self.heading),
+                horizontal * math.sin(self.heading),
+                self.speed * math.sin(self.angle),
+            ]
+        )
+
+    def axis(self) -> np.ndarray:
+        """Unit ring axis at release: the velocity direction pitched up by ``aoa``.
+
+        With ``aoa_deg == 0`` this is eq:RingAxisInitial, ``R_axis = v/|v|``.
+        """
+        pitch = self.angle + self.aoa
+        return np.array(
+            [
+                math.cos(pitch) * math.cos(self.heading),
+                math.cos(pitch) * math.sin(self.heading),
+                math.sin(pitch),
+            ]
+        )
+
+    def initial_state(self, com_from_nose: float, spin_inertia: float) -> np.ndarray:
+        """State vector at release for a body with the given COM and inertia.
+
+        The tip starts at ``(0, 0, height)`` and the COM lies
+        ``com_from_nose`` behind it on the axis (the equation after
+        eq:RingAxisInitial); ``L = sign * I * omega * R_axis``.
+        """
+        axis = self.axis()
+        state = np.empty(lay.N_STATE)
+        state[lay.X : lay.Z + 1] = np.array([0.0, 0.0, self.height]) - com_from_nose * axis
+        state[lay.VX : lay.VZ + 1] = self.velocity()
+        state[lay.LX : lay.LZ + 1] = self.spin_sign * spin_inertia * self.spin * axis
+        return state
+
+    def with_changes(self, **changes) -> Launch:
+        """A copy with some fields replaced (validated again)."""
+        return replace(self, **changes)
+
+
+#: Specific gas constant of dry air, J/(kg K).
+R_DRY_AIR = 287.05
+#: Sutherland's law for air (White, *Viscous Fluid Flow*, 3rd ed., table 1-2).
+SUTHERLAND_MU_REF = 1.716e-5
+SUTHERLAND_T_REF = 273.15
+SUTHERLAND_S = 110.4
+
+
+@dataclass(frozen=True)
+class Environment:
+    """Still air and gravity.
+
+    Parameters
+    ----------
+    density : float
+        kg/m^3; default 1.204, the paper's value at 20 C.
+    dynamic_viscosity : float
+        kg/(m s); default 1.825e-5 (paper, 20 C).
+    gravity : float
+        m/s^2; default 9.81 (paper, +- 0.02).
+
+    Notes
+    -----
+    The kinematic viscosity is derived, ``nu = mu / rho``; the defaults give
+    1.516e-5 m^2/s, the paper's value (which it prints with the unit
+    "kg/m^2"; it is m^2/s).
+    """
+
+    density: float = 1.204
+    dynamic_viscosity: float = 1.825e-5
+    gravity: float = 9.81
+
+    def __post_init__(self):
+        check.positive("density", self.density, " kg/m^3")
+        check.positive("dynamic_viscosity", self.dynamic_viscosity, " kg/(m s)")
+        check.positive("gravity", self.gravity, " m/s^2")
+
+    @property
+    def kinematic_viscosity(self) -> float:
+        """nu = mu / rho, m^2/s."""
+        return self.dynamic_viscosity / self.density
+
+    @classmethod
+    def from_temperature_pressure(
+        cls, temperature_c: float = 20.0, pressure_pa: float = 101325.0, gravity: float = 9.81
+    ) -> Environment:
+        """Dry air as an ideal gas, viscosity by Sutherland's law.
+
+        Parameters
+        ----------
+        temperature_c : float
+            Air temperature, degrees Celsius (> -273.15).
+        pressure_pa : float
+            Pa (> 0).
+        gravity : float
+            m/s^2.
+        """
+        temperature_c = check.finite("temperature_c", temperature_c)
+        kelvin = temperature_c + 273.15
+        if kelvin <= 0.0:
+            raise ValueError(
+                f"temperature_c: {temperature_c!r} C is below absolute zero; it must be > -273.15 C"
+            )
+        pressure_pa = check.positive("pressure_pa", pressure_pa, " Pa")
+        density = pressure_pa / (R_DRY_AIR * kelvin)
+        mu = (
+            SUTHERLAND_MU_REF
+            * (kelvin / SUTHERLAND_T_REF) ** 1.5
+            * (SUTHERLAND_T_REF + SUTHERLAND_S)
+            / (kelvin + SUTHERLAND_S)
+        )
+        return cls(density=density, dynamic_viscosity=mu, gravity=gravity)

@@ -1,0 +1,148 @@
+"""Matplotlib figures that take :class:`~ringwing.flight.Flight` results.
+
+These functions only draw: every number comes from the flights passed in.
+The non-interactive Agg backend is selected when nothing else has been.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..results import COLUMNS
+
+
+def _pyplot():
+    import matplotlib
+
+    if matplotlib.get_backend().lower() not in ("agg", "module://matplotlib_inline.backend_inline"):
+        matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _label(column: str) -> str:
+    description, unit = COLUMNS[column]
+    description = description.split(" (")[0]  # drop the figure/equation reference
+    return f"{description} [{unit}]" if unit != "-" else description
+
+
+def _flights(flights):
+    if isinstance(flights, dict):
+        return list(flights.items())
+    if hasattr(flights, "data"):
+        return [(flights.aero_name, flights)]
+    return [(flight.aero_name, flight) for flight in flights]
+
+
+def plot_trajectories(flights, path=None, *, parabola: bool = True, measured=None, title: str | None = None):
+    """The xz and xy projections and the angle of attack over time (the demo figure).
+
+    Parameters
+    ----------
+    flights : Flight, list of Flight or dict label -> Flight
+        Flights to draw.
+    path : str or Path, optional
+        Where to save a PNG; the figure is returned either way.
+    parabola : bool
+        Also draw the reference parabola of the first flight
+        (:meth:`Flight.parabola`).
+    measured : dict, optional
+        ``{"distance_m": ..., "time_aloft_s": ...}`` to mark the measured landing.
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    plt = _pyplot()
+    items = _flights(flights)
+    fig, axes = plt.subplots(3, 1, figsize=(9, 10), constrained_layout=True)
+    ax_xz, ax_xy, ax_aoa = axes
+    for label, flight in items:
+        data = flight.data
+        ax_xz.plot(data["x_m"], data["z_m"], label=label)
+        ax_xy.plot(data["x_m"], data["y_m"], label=label)
+        ax_aoa.plot(data["t_s"], data["aoa_deg"], label=label)
+        for flip in flight.summary()["torque_flips"]:
+            ax_xy.plot(flip["x_m"], flip["y_m"], "k|", markersize=14)
+    if parabola and items:
+        reference = items[0][1].parabola()
+        ax_xz.plot(reference["x_m"], reference["z_m"], "k:", label="parabola (no aerodynamics)")
+    if measured is not None:
+        ax_xz.plot(measured["distance_m"], 0.0, "rv", markersize=10, label="measured landing")
+    ax_xz.set_xlabel(_label("x_m"))
+    ax_xz.set_ylabel(_label("z_m"))
+    ax_xz.set_title("side view (xz)")
+    ax_xy.set_xlabel(_label("x_m"))
+    ax_xy.set_ylabel(_label("y_m"))
+    ax_xy.set_title("top view (xy); ticks mark torque flips; negative y is to the thrower's right")
+    ax_aoa.set_xlabel(_label("t_s"))
+    ax_aoa.set_ylabel(_label("aoa_deg"))
+    ax_aoa.set_title("angle of attack")
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize="small")
+    if title:
+        fig.suptitle(title)
+    if path is not None:
+        fig.savefig(Path(path), dpi=110)
+    return fig
+
+
+#: Panels of fig:allResultPlots that a simulation alone can fill: (x, y) columns.
+ALL_RESULT_PANELS = (
+    ("x_m", "z_m"),
+    ("x_m", "y_m"),
+    ("y_m", "z_m"),
+    ("t_s", "vx_m_s"),
+    ("t_s", "vz_m_s"),
+    ("t_s", "speed_m_s"),
+    ("t_s", "velocity_angle_deg"),
+    ("t_s", "vy_m_s"),
+    ("t_s", "spin_hz"),
+    ("t_s", "acceleration_m_s2"),
+    ("t_s", "aoa_deg"),
+    ("t_s", "arm_m"),
+)
+
+
+def plot_all_results(flights, path=None, *, panels=ALL_RESULT_PANELS):
+    """A grid of panels in the manner of fig:allResultPlots (simulated quantities only).
+
+    Parameters
+    ----------
+    flights : Flight, list of Flight or dict label -> Flight
+    path : str or Path, optional
+        Where to save the figure.
+    panels : sequence of (x column, y column)
+        Any columns of :data:`ringwing.results.COLUMNS`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    for x, y in panels:
+        for column in (x, y):
+            if column not in COLUMNS:
+                raise ValueError(f"panels: unknown column {column!r}; allowed: {', '.join(COLUMNS)}")
+    plt = _pyplot()
+    items = _flights(flights)
+    cols = 3
+    rows = -(-len(panels) // cols)
+    fig, axes = plt.subplots(
+        rows, cols, figsize=(4.2 * cols, 3.2 * rows), constrained_layout=True, squeeze=False
+    )
+    for ax, (x, y) in zip(axes.flat, panels, strict=False):
+        for label, flight in items:
+            ax.plot(flight.data[x], flight.data[y], label=label)
+        ax.set_xlabel(_label(x), fontsize="small")
+        ax.set_ylabel(_label(y), fontsize="small")
+        ax.grid(True, alpha=0.3)
+    for ax in list(axes.flat)[len(panels) :]:
+        ax.set_visible(False)
+    axes.flat[0].legend(fontsize="small")
+    if path is not None:
+        fig.savefig(Path(path), dpi=110)
+    return fig

@@ -1,0 +1,51 @@
+"""Registry: model names, CSV paths, instances, caching, lazy scipy import."""
+
+import subprocess
+import sys
+
+import pytest
+
+from ringwing.aero import AeroModel, AeroTable, Tarr, Weissinger, available_models, get_model
+from ringwing.aero.registry import DATA_DIR, TABLES
+
+
+class Ring:
+    outer_diameter = 0.097
+    chord_mean = 0.0545
+
+
+def test_names_and_default():
+    assert available_models() == ("k-omega-sst", "transition-sst", "ribner-pivko", "weissinger", "tarr")
+    assert get_model().name == "k-omega-sst"
+    assert get_model("transition-sst").turbulence_model == "Transition SST"
+    assert get_model() is get_model("k-omega-sst")  # cached
+
+
+def test_theories_need_a_ring():
+    assert isinstance(get_model("weissinger", ring=Ring()), Weissinger)
+    assert isinstance(get_model("tarr", ring=Ring()), Tarr)
+    assert get_model("ribner-pivko", ring=Ring()).reference_area == pytest.approx(0.097 * 0.0545)
+    with pytest.raises(ValueError, match="needs ring"):
+        get_model("weissinger")
+
+
+def test_unknown_name_lists_allowed():
+    with pytest.raises(
+        ValueError, match="allowed: k-omega-sst, transition-sst, ribner-pivko, weissinger, tarr"
+    ):
+        get_model("sa")
+
+
+def test_instance_and_path(tmp_path):
+    model = Weissinger(0.1, 0.05)
+    assert get_model(model) is model
+    table = get_model(DATA_DIR / TABLES["transition-sst"])
+    assert isinstance(table, AeroTable) and isinstance(table, AeroModel)
+    copy = get_model("k-omega-sst").save(tmp_path / "copy.csv")
+    assert get_model(str(copy)).name == "k-omega-sst"
+
+
+def test_import_does_not_import_scipy():
+    code = "import sys, ringwing.aero; print('scipy' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"

@@ -1,0 +1,94 @@
+"""The command line: JSON output, files, and one-line errors with exit code 2."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from ringwing.cli import main
+
+SIM = ["simulate", "--ring", "xzylo-painted", "--aero", "k-omega-sst", "--speed", "15.94", "--angle", "11.77",
+       "--spin", "18.5", "--height", "1.4"]  # fmt: skip
+
+
+def run(args):
+    return subprocess.run(
+        [sys.executable, "-m", "ringwing", *args], capture_output=True, text=True, timeout=300
+    )
+
+
+def test_simulate_json_has_the_documented_keys():
+    result = run([*SIM, "--json"])
+    assert result.returncode == 0, result.stderr
+    summary = json.loads(result.stdout)
+    for key in ("distance_m", "time_aloft_s", "max_height_m", "drift_m", "landing_x_m", "landing_y_m"):
+        assert isinstance(summary[key], float)
+    assert summary["torque_flips"] and set(summary["torque_flips"][0]) >= {"t_s", "x_m", "aoa_deg"}
+
+
+def test_simulate_matches_the_api(capsys, launch1):
+    import ringwing as rw
+
+    assert main([*SIM, "--json", "--method", "rk4", "--dt", "0.002"]) == 0
+    cli = json.loads(capsys.readouterr().out)
+    api = rw.simulate("xzylo-painted", launch1, method="rk4", dt=0.002).summary()
+    assert cli["distance_m"] == api["distance_m"]
+
+
+def test_simulate_writes_csv_and_plot(tmp_path, capsys):
+    csv, png = tmp_path / "f.csv", tmp_path / "f.png"
+    assert main([*SIM, "--csv", str(csv), "--plot", str(png)]) == 0
+    assert "distance" in capsys.readouterr().out
+    header = csv.read_text().splitlines()[0].split(",")
+    assert header[:4] == ["t_s", "x_m", "y_m", "z_m"] and "aoa_deg" in header
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_parabola_from_the_cli(capsys):
+    assert main([*SIM[:3], "--aero", "none", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["aero"] == "none"
+
+
+@pytest.mark.parametrize(
+    ("args", "fragment"),
+    [
+        (["simulate", "--speed", "-3"], "speed"),
+        (["simulate", "--speed", "fast"], "--speed"),
+        (["simulate", "--angle", "95"], "angle_deg"),
+        (["simulate", "--spin", "0"], "spin_hz"),
+        (["simulate", "--height", "-1"], "height"),
+        (["simulate", "--aero", "nope"], "nope"),
+        (["simulate", "--ring", "frisbee"], "frisbee"),
+        (["simulate", "--method", "verlet"], "verlet"),
+        (["simulate", "--aero-table", "/no/such/file.csv"], "aero-table"),
+        (["simulate", "--bogus"], "--bogus"),
+        (["fly"], "fly"),
+        ([], "command"),
+    ],
+)
+def test_bad_input_is_one_line_and_exit_2(args, fragment):
+    result = run(args)
+    assert result.returncode == 2
+    assert "Traceback" not in result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and fragment in lines[0], result.stderr
+
+
+def test_launches_table(capsys):
+    assert main(["launches", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert len(rows) == 8  # launches 1-5 and L1, L2, L4 (L3 is launch 5)
+    assert any(r["launch"] == "launch5/L3" for r in rows)
+    for r in rows:
+        assert r["distance_error_pct"] == pytest.approx(
+            100 * (r["distance_simulated_m"] - r["distance_measured_m"]) / r["distance_measured_m"]
+        )
+
+
+def test_demo_writes_its_files(tmp_path):
+    result = run(["demo", "--out", str(tmp_path)])
+    assert result.returncode == 0, result.stderr
+    assert "38.9" in result.stdout and "4.33" in result.stdout
+    for name in ("launch1_k-omega-sst.csv", "launch1_transition-sst.csv", "launch1.png"):
+        assert (tmp_path / name).stat().st_size > 1000

@@ -1,0 +1,165 @@
+"""Invariants of the equations of motion (section 'Basic Mechanics')."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import ringwing as rw
+from ringwing.core import layout as lay
+from ringwing.core.aerokernel import make_kernel
+from ringwing.core.dynamics import rhs
+
+from .conftest import LAUNCH1, smooth_kernel
+
+launches = st.builds(
+    rw.Launch,
+    speed=st.floats(5.0, 30.0),
+    angle_deg=st.floats(-20.0, 45.0),
+    spin_hz=st.floats(5.0, 80.0),
+    height=st.floats(0.5, 3.0),
+    aoa_deg=st.floats(-10.0, 15.0),
+    spin_direction=st.sampled_from(["cw", "ccw"]),
+)
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    speed=st.floats(1.0, 40.0),
+    angle=st.floats(-80.0, 80.0),
+    model=st.sampled_from(["k-omega-sst", "weissinger"]),
+)
+def test_no_lift_without_angle_of_attack(speed, angle, model):
+    """With the axis along the velocity (eq:RingAxisInitial) the lift is zero: exactly."""
+    launch = rw.Launch(speed=speed, angle_deg=angle, spin_hz=20.0, height=1.0)
+    flight = rw.simulate("xzylo-painted", launch, aero=model)
+    assert flight.diagnostics[0, lay.D_AOA] < 1e-7
+    assert flight.diagnostics[0, lay.D_LIFT] == pytest.approx(0.0, abs=1e-8)
+    assert flight.diagnostics[0, lay.D_TORQUE] == pytest.approx(0.0, abs=1e-10)
+
+
+@settings(max_examples=20, deadline=None)
+@given(launch=launches, model=st.sampled_from(["k-omega-sst", "transition-sst", "tarr"]))
+def test_drag_only_slows(launch, model):
+    """Lift is normal to v, so d(|v|^2/2)/dt + g v_z = (F_drag . v)/m <= 0 at every state."""
+    flight = rw.simulate("xzylo-painted", launch, aero=model)
+    d = flight.diagnostics
+    v = flight.states[:, lay.VX : lay.VZ + 1]
+    a = d[:, lay.D_AX : lay.D_AZ + 1]
+    power_per_mass = np.einsum("ij,ij->i", a, v) + 9.81 * v[:, 2]
+    assert np.all(power_per_mass <= 1e-9)
+    assert np.all(d[:, lay.D_DRAG] > 0)
+
+
+@settings(max_examples=15, deadline=None)
+@given(launch=launches)
+def test_zero_arm_gives_no_precession(launch):
+    """COP on the COM: eq:TorqueChange vanishes and the axis keeps its direction (spin still decays)."""
+    ring = rw.Ring.preset("xzylo-painted")
+    kernel = smooth_kernel(cop_com_offset_per_rad=0.0, cop_at_zero=ring.com_from_leading_edge)
+    flight = rw.simulate(ring, launch, aero=kernel)
+    axis = flight.diagnostics[:, lay.D_AXIS_X : lay.D_AXIS_Z + 1]
+    assert np.max(np.abs(axis - axis[0])) < 1e-12
+    spin = flight.diagnostics[:, lay.D_OMEGA]
+    assert spin[-1] < spin[0]
+
+
+def test_precession_rate_is_torque_over_angular_momentum():
+    """Gyroscope: with M normal to L, |d(axis)/dt| = |M| / |L| (e.g. Goldstein, Classical Mechanics, 5.7)."""
+    launch = rw.Launch(**LAUNCH1, aoa_deg=5.0)
+    flight = rw.simulate("xzylo-painted", launch, aero="k-omega-sst")
+    y = flight.states[0]
+    f = np.empty(lay.N_STATE)
+    diag = np.empty(lay.N_DIAG)
+    rhs(y, flight.params, flight.kernel, f, diag)
+    l_vec = y[lay.LX :]
+    l_hat = l_vec / np.linalg.norm(l_vec)
+    axis_rate = (f[lay.LX :] - np.dot(f[lay.LX :], l_hat) * l_hat) / np.linalg.norm(l_vec)
+    assert np.linalg.norm(axis_rate) == pytest.approx(diag[lay.D_TORQUE] / np.linalg.norm(l_vec), rel=1e-12)
+    # the aerodynamic torque is normal to the axis: it turns L without changing |L|
+    assert abs(np.dot(diag[lay.D_TORQUE_X : lay.D_TORQUE_Z + 1], l_hat)) < 1e-15
+
+
+def test_spin_decay_rate_by_hand():
+    """d omega/dt at release from eq:RotDecreaseEquation (as a torque) with laminar flat-plate shear.
+
+    Painted X-Zylo, launch 1: omega = 2 pi 18.5 = 116.24 rad/s, r_a = 48.5 mm, r_i = 47.5 mm,
+    omega r_a = 5.6376 m/s, U = sqrt(5.6376^2 + 15.94^2) = 16.9076 m/s,
+    tau_w = 0.664 rho U^2 / sqrt(U l / nu) with l = 54.5 mm: Re = 60 791, tau_w = 0.9269 Pa;
+    A = 2 pi (r_a + r_i) l = 0.032874 m^2; T = tau_w A r_a (omega r_a / U) = 4.928e-4 N m;
+    I = m (r_a^2 + r_i^2)/2 = 23.97 g * 4.6085e-3 m^2 / 2 = 5.5233e-5 kg m^2; d omega/dt = -8.92 rad/s^2.
+    """
+    rho, nu = 1.204, 1.825e-5 / 1.204
+    omega, r_a, r_i, chord, v, m = 2 * math.pi * 18.5, 0.0485, 0.0475, 0.0545, 15.94, 0.02397
+    surface = math.hypot(omega * r_a, v)
+    tau = 0.664 * rho * surface**2 / math.sqrt(surface * chord / nu)
+    torque = tau * 2 * math.pi * (r_a + r_i) * chord * r_a * omega * r_a / surface
+    inertia = 0.5 * m * (r_a**2 + r_i**2)
+    expected = -torque / inertia
+    assert expected == pytest.approx(-8.92, abs=0.01)
+    flight = rw.simulate("xzylo-painted", rw.Launch(**LAUNCH1), aero="k-omega-sst")
+    y, f = flight.states[0], flight.derivatives[0]
+    l_hat = y[lay.LX :] / np.linalg.norm(y[lay.LX :])
+    omega_dot = np.dot(f[lay.LX :], l_hat) / flight.body.spin_inertia
+    assert omega_dot == pytest.approx(expected, rel=1e-9)
+
+
+def test_default_spin_swerves_right_first():
+    """Discussion of fig:allResultPlots b: launch 1 first swerves right (y < 0), then, after the
+    torque flip, left; the default spin direction is defined by this."""
+    flight = rw.simulate("xzylo-painted", rw.Launch(**LAUNCH1), aero="k-omega-sst")
+    summary = flight.summary()
+    assert summary["torque_flips"], "launch 1 has a torque flip"
+    flip_t = summary["torque_flips"][0]["t_s"]
+    data = flight.data
+    before = data[data["t_s"] <= flip_t]
+    assert before["vy_m_s"].iloc[-1] < 0 and before["y_m"].min() < 0
+    assert data["vy_m_s"].iloc[-1] > 0  # swerving left at the end
+    mirrored = rw.simulate("xzylo-painted", rw.Launch(**LAUNCH1, spin_direction="ccw"), aero="k-omega-sst")
+    np.testing.assert_allclose(mirrored.states[:, lay.Y], -flight.states[:, lay.Y], atol=1e-9)
+
+
+def test_aoa_beyond_the_model_ends_the_flight():
+    """A kernel valid only to 20 deg stops the flight with 'aoa_out_of_model' instead of extrapolating."""
+    kernel = smooth_kernel()
+    short = make_kernel(
+        kernel.breaks,
+        kernel.cl_coef,
+        kernel.cd_coef,
+        kernel.cop_coef,
+        reference_area=float(kernel.scalars[0]),
+        aoa_max=math.radians(20.0),
+    )
+    flight = rw.simulate("xzylo-painted", rw.Launch(**LAUNCH1, aoa_deg=15.0), aero=short)
+    assert flight.termination == "aoa_out_of_model"
+    assert flight.t[-1] > 0.5 and np.all(np.isfinite(flight.data.to_numpy()))
+    assert flight.data["aoa_deg"].max() == pytest.approx(20.0, abs=0.01)  # it ran up to the model's edge
+    with pytest.raises(ValueError, match=r"aoa_deg: .*25.0 deg is outside the aerodynamic model"):
+        rw.simulate("xzylo-painted", rw.Launch(**LAUNCH1, aoa_deg=25.0), aero=short)
+
+
+def test_flight_phases_of_launch1():
+    """Section 'First Drop and Equilibrium Phase' and fig:allResultPlots e/o: the first drop is
+    absorbed after about 0.3 s; the second drop sets in once the AoA passes about 10 deg (flow
+    separation).  Accepted: first drop end in [0.2, 0.4] s; AoA at the second drop in [8, 15] deg."""
+    flight = rw.simulate("xzylo-painted", rw.Launch(**LAUNCH1))
+    phases = flight.summary()["phases"]
+    assert phases["first_phase"] == "drop"
+    assert 0.2 <= phases["first_drop_end_s"] <= 0.4
+    start = phases["second_drop_start_s"]
+    assert start is not None and phases["first_drop_end_s"] < start < flight.t[-1]
+    aoa_at_start = np.interp(start, flight.data["t_s"], flight.data["aoa_deg"])
+    assert 8.0 <= aoa_at_start <= 15.0
+
+
+@pytest.mark.parametrize("aoa_deg", [-6.0, 0.0, 5.0, 15.0])
+def test_first_phase_lasts_about_a_quarter_second(aoa_deg):
+    """Section 'Human Induced Launch' (fig:HumanInducedLaunch, 5 deg launch angle, 16 m/s): the first
+    phase lasts approximately 0.25 s whatever the initial AoA; accepted 0.15-0.5 s.  A large initial AoA
+    makes it a rise."""
+    launch = rw.Launch(speed=16.0, angle_deg=5.0, spin_hz=50.0, height=1.4, aoa_deg=aoa_deg)
+    phases = rw.simulate("xzylo-painted", launch).summary()["phases"]
+    assert 0.15 <= phases["first_drop_end_s"] <= 0.5
+    assert phases["first_phase"] == ("rise" if aoa_deg >= 5.0 else "drop")

@@ -1,0 +1,125 @@
+"""Validators: every bad input raises ValueError naming the field and the allowed range."""
+
+import math
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+import ringwing as rw
+
+bad_numbers = st.sampled_from([math.nan, math.inf, -math.inf])
+GOOD_LAUNCH = dict(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4)
+
+
+@given(field=st.sampled_from([*GOOD_LAUNCH, "aoa_deg", "heading_deg"]), value=bad_numbers)
+def test_launch_rejects_non_finite(field, value):
+    with pytest.raises(ValueError, match=field):
+        rw.Launch(**{**GOOD_LAUNCH, field: value})
+
+
+@given(value=st.floats(max_value=0.0, allow_nan=False, allow_infinity=False))
+def test_launch_rejects_non_positive_speed_and_spin(value):
+    with pytest.raises(ValueError, match=r"speed.*> 0"):
+        rw.Launch(**{**GOOD_LAUNCH, "speed": value})
+    with pytest.raises(ValueError, match=r"spin_hz.*> 0"):
+        rw.Launch(**{**GOOD_LAUNCH, "spin_hz": value})
+
+
+@given(angle=st.floats(allow_nan=False, allow_infinity=False).filter(lambda a: not -90 < a < 90))
+def test_launch_angle_range(angle):
+    with pytest.raises(ValueError, match=r"angle_deg.*\(-90 deg, 90 deg\)"):
+        rw.Launch(**{**GOOD_LAUNCH, "angle_deg": angle})
+
+
+@given(angle=st.floats(-89.99, 89.99))
+def test_launch_angle_accepts_open_interval(angle):
+    assert rw.Launch(**{**GOOD_LAUNCH, "angle_deg": angle}).angle == pytest.approx(math.radians(angle))
+
+
+@given(height=st.floats(max_value=0.0, allow_nan=False, allow_infinity=False))
+def test_release_below_ground(height):
+    with pytest.raises(ValueError, match=r"height.*ground"):
+        rw.Launch(**{**GOOD_LAUNCH, "height": height})
+
+
+def test_spin_direction_choice():
+    with pytest.raises(ValueError, match=r"spin_direction.*'cw', 'ccw'"):
+        rw.Launch(**GOOD_LAUNCH, spin_direction="left")
+
+
+RING_FIELDS = (
+    "outer_diameter",
+    "thickness",
+    "chord_mean",
+    "chord_min",
+    "chord_max",
+    "mass",
+    "com_from_leading_edge",
+)
+
+
+@given(
+    field=st.sampled_from(RING_FIELDS),
+    value=st.one_of(bad_numbers, st.floats(max_value=0.0, allow_nan=False)),
+)
+def test_ring_rejects_bad_numbers(field, value):
+    with pytest.raises(ValueError, match=field):
+        rw.Ring.preset("xzylo").with_changes(**{field: value})
+
+
+@given(
+    com=st.one_of(
+        st.floats(max_value=0.0, allow_nan=False, allow_infinity=False),
+        st.floats(min_value=0.061, allow_nan=False, allow_infinity=False),
+    )
+)
+def test_com_outside_the_chord(com):
+    with pytest.raises(ValueError, match=r"com_from_leading_edge.*outside the chord"):
+        rw.Ring.preset("xzylo").with_changes(com_from_leading_edge=com)
+
+
+def test_ring_presets_and_derived_geometry():
+    """Values of the 'Relevant Data' box and section 'Preparatory Measurements' (mm, g)."""
+    plain, painted = rw.Ring.preset("xzylo"), rw.Ring.preset("xzylo-painted")
+    assert plain.mass == pytest.approx(22.73e-3) and painted.mass == pytest.approx(23.97e-3)
+    assert plain.com_from_leading_edge == pytest.approx(12.2e-3)
+    assert painted.com_from_leading_edge == pytest.approx(13.0e-3)
+    assert plain.inner_radius == pytest.approx(47.5e-3) and plain.outer_radius == pytest.approx(48.5e-3)
+    assert plain.reference_area == pytest.approx(0.097 * 0.0545)
+    assert plain.wetted_area == pytest.approx(2 * math.pi * 0.096 * 0.0545)
+    assert plain.spin_inertia == pytest.approx(0.5 * 22.73e-3 * (0.0475**2 + 0.0485**2))
+    assert plain.trailing_edge_waves == 5 and plain.trailing_edge_amplitude == pytest.approx(6.5e-3)
+    with pytest.raises(ValueError, match=r"ring: 'frisbee'.*'xzylo'"):
+        rw.Ring.preset("frisbee")
+
+
+@given(field=st.sampled_from(["density", "dynamic_viscosity", "gravity"]), value=bad_numbers)
+def test_environment_rejects_non_finite(field, value):
+    with pytest.raises(ValueError, match=field):
+        rw.Environment(**{field: value})
+
+
+def test_environment_defaults_and_ideal_gas():
+    """Paper, section 'Theoretical Approximations': 20 C gives rho = 1.204, mu = 1.825e-5, nu = 1.516e-5.
+
+    Ideal gas + Sutherland at 20 C, 101325 Pa: rho = 1.2041 kg/m^3 (0.01 %), mu = 1.813e-5
+    (0.6 % below the paper's value, which comes from another table)."""
+    env = rw.Environment()
+    assert env.kinematic_viscosity == pytest.approx(1.516e-5, rel=1e-3)
+    air = rw.Environment.from_temperature_pressure(20.0, 101325.0)
+    assert air.density == pytest.approx(1.204, rel=1e-3)
+    assert air.dynamic_viscosity == pytest.approx(1.825e-5, rel=0.01)
+    with pytest.raises(ValueError, match="temperature_c"):
+        rw.Environment.from_temperature_pressure(-300.0)
+
+
+def test_simulate_rejects_bad_options(launch1):
+    with pytest.raises(ValueError, match=r"method: 'verlet'"):
+        rw.simulate("xzylo", launch1, method="verlet")
+    with pytest.raises(ValueError, match=r"dt: -0.1"):
+        rw.simulate("xzylo", launch1, method="euler", dt=-0.1)
+    with pytest.raises(ValueError, match=r"scales\['cl'\]"):
+        rw.simulate("xzylo", launch1, scales={"cl": math.nan})
+    with pytest.raises(ValueError, match="scales: unknown"):
+        rw.simulate("xzylo", launch1, scales={"lift": 1.0})
