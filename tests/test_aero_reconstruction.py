@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from ringwing.aero import cd_weissinger, get_model, weissinger_slope
+from ringwing.aero import AeroTable, cd_weissinger, get_model, weissinger_slope
 from ringwing.aero import reconstruction as rec
 from ringwing.aero.registry import DATA_DIR, TABLES
 
@@ -151,9 +151,30 @@ def test_reynolds_numbers_recorded():
 
 def test_rebuilding_reproduces_shipped_files(tmp_path):
     paths = rec.write_tables(tmp_path)
-    assert sorted(p.name for p in paths) == sorted(TABLES.values())
-    for p in paths:
+    tables = [p for p in paths if p.suffix == ".csv"]
+    assert sorted(p.name for p in tables) == sorted(TABLES.values())
+    for p in tables:
         assert p.read_text(encoding="utf-8") == (DATA_DIR / p.name).read_text(encoding="utf-8")
+    for p in paths:
+        if p.suffix == ".npz":
+            shipped = np.load(DATA_DIR / "splines" / p.name)
+            rebuilt = np.load(p)
+            for key in ("cl", "cd", "cop_fraction"):
+                np.testing.assert_array_equal(rebuilt[key], shipped[key])
+
+
+@pytest.mark.parametrize("name", list(TABLES))
+def test_shipped_spline_coefficients_are_the_cubic_spline(name):
+    """The precomputed coefficients (read instead of importing scipy) are scipy's not-a-knot spline."""
+    from scipy.interpolate import CubicSpline
+
+    table = AeroTable.load(DATA_DIR / TABLES[name])
+    assert (DATA_DIR / "splines" / f"{table.data_digest()}.npz").is_file()
+    stored = table.spline_coefficients()
+    for values, coef in zip(
+        (table.cl_values, table.cd_values, table.cop_fraction_values), stored, strict=True
+    ):
+        np.testing.assert_array_equal(coef, CubicSpline(table.aoa, values, bc_type="not-a-knot").c)
 
 
 def test_spline_follows_design_curves():

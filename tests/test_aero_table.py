@@ -119,6 +119,7 @@ def test_coverage_error_and_clamp():
         table.cl(math.radians(30))
     clamped = small_table(extrapolate="clamp")
     k = clamped.kernel()
+    # CL(90 deg) != 0 after clamping: no continuation past 90 deg by symmetry (the lift would jump)
     assert k.breaks[-1] == pytest.approx(math.pi / 2) and k.scalars[3] == pytest.approx(math.pi / 2)
     a = np.deg2rad([20.0, 30.0, 60.0, 90.0])
     end = float(clamped.cl(math.radians(20)))
@@ -146,9 +147,25 @@ def test_kernel_equals_model(name):
     np.testing.assert_allclose(PPoly(k.cd_coef, k.breaks)(a), model.cd(a), rtol=1e-12)
     np.testing.assert_allclose(PPoly(k.cop_coef, k.breaks)(a), model.cop(a), rtol=1e-12)
     np.testing.assert_allclose(k.spin_poly, model.spin_poly)
-    area, cd_visc, shear, aoa_max = k.scalars
-    assert area == pytest.approx(0.097 * 0.0545) and cd_visc == 0.0 and aoa_max == pytest.approx(math.pi / 2)
+    area, cd_visc, shear, aoa_max, spin_max = k.scalars
+    assert spin_max == pytest.approx(2 * math.pi * 63.0)  # corrections held above the fastest launch
+    assert area == pytest.approx(0.097 * 0.0545) and cd_visc == 0.0 and aoa_max == pytest.approx(math.pi)
     assert shear == pytest.approx(0.664 / math.sqrt(0.0545))
+
+
+@pytest.mark.parametrize("name", list(TABLES))
+def test_kernel_beyond_90_deg_is_the_mirrored_table(name):
+    """Front-back symmetry of a straight ring (core.aerokernel.mirror_beyond_90):
+    CL(a) = -CL(pi - a), CD(a) = CD(pi - a), COP(a) = l - COP(pi - a), to round-off."""
+    model = get_model(name)
+    k = model.kernel()
+    a = np.random.default_rng(2).uniform(math.pi / 2, math.pi, 300)
+    mirrored = math.pi - a
+    np.testing.assert_allclose(PPoly(k.cl_coef, k.breaks)(a), -model.cl(mirrored), rtol=1e-10, atol=1e-13)
+    np.testing.assert_allclose(PPoly(k.cd_coef, k.breaks)(a), model.cd(mirrored), rtol=1e-10)
+    np.testing.assert_allclose(
+        PPoly(k.cop_coef, k.breaks)(a), 0.0545 - model.cop(mirrored), rtol=1e-10, atol=1e-13
+    )
 
 
 def test_wall_shear_is_blasius_on_mean_chord():

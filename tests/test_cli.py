@@ -92,3 +92,27 @@ def test_demo_writes_its_files(tmp_path):
     assert "38.9" in result.stdout and "4.33" in result.stdout
     for name in ("launch1_k-omega-sst.csv", "launch1_transition-sst.csv", "launch1.png"):
         assert (tmp_path / name).stat().st_size > 1000
+
+
+def test_flight_that_does_not_land_exits_1(tmp_path):
+    """A table covering 0-20 deg, clamped, flown past its range: the summary is printed, exit 1."""
+    import numpy as np
+
+    from ringwing.aero import get_model
+
+    full = get_model("k-omega-sst")
+    short = full.__class__(
+        np.radians(np.arange(0.0, 21.0, 1.0)),
+        full.cl(np.radians(np.arange(0.0, 21.0, 1.0))),
+        full.cd(np.radians(np.arange(0.0, 21.0, 1.0))),
+        full.cop(np.radians(np.arange(0.0, 21.0, 1.0))) / full.reference_length,
+        name="short",
+        reference_area=full.reference_area,
+        reference_length=full.reference_length,
+    )
+    path = short.save(tmp_path / "short.txt")
+    result = run([*SIM, "--aero-table", str(path), "--json"])
+    assert result.returncode == 2 and "clamp" in result.stderr  # not covering 0-90 deg
+    result = run([*SIM, "--aero-table", str(path), "--extrapolate", "clamp", "--json"])
+    summary = json.loads(result.stdout)
+    assert result.returncode == 0 and summary["termination"] == "landed"

@@ -35,9 +35,9 @@ def test_no_lift_without_angle_of_attack(speed, angle, model):
     """With the axis along the velocity (eq:RingAxisInitial) the lift is zero: exactly."""
     launch = rw.Launch(speed=speed, angle_deg=angle, spin_hz=20.0, height=1.0)
     flight = rw.simulate("xzylo-painted", launch, aero=model)
-    assert flight.diagnostics[0, lay.D_AOA] < 1e-7
-    assert flight.diagnostics[0, lay.D_LIFT] == pytest.approx(0.0, abs=1e-8)
-    assert flight.diagnostics[0, lay.D_TORQUE] == pytest.approx(0.0, abs=1e-10)
+    assert flight.diagnostics[0, lay.D_AOA] < 1e-13  # rad: round-off of the axis and velocity
+    assert flight.diagnostics[0, lay.D_LIFT] < 1e-12  # N (round-off; the weight is 0.24 N)
+    assert flight.diagnostics[0, lay.D_TORQUE] < 1e-16  # N m: the drag's round-off arm
 
 
 @settings(max_examples=20, deadline=None)
@@ -163,3 +163,74 @@ def test_first_phase_lasts_about_a_quarter_second(aoa_deg):
     phases = rw.simulate("xzylo-painted", launch).summary()["phases"]
     assert 0.15 <= phases["first_drop_end_s"] <= 0.5
     assert phases["first_phase"] == ("rise" if aoa_deg >= 5.0 else "drop")
+
+
+@pytest.mark.parametrize("heading_deg", [0.0, 90.0, 180.0, -45.0])
+def test_drift_is_measured_from_the_launch_line(heading_deg):
+    """Rotating the launch heading rotates the whole flight about z: distance, time and the
+    drift (lateral offset from the launch line) are unchanged (to 1 mm)."""
+    reference = rw.simulate("xzylo-painted", rw.Launch(**LAUNCH1)).summary()
+    turned = rw.simulate("xzylo-painted", rw.Launch(**LAUNCH1, heading_deg=heading_deg)).summary()
+    for key in ("distance_m", "drift_m", "max_drift_m", "time_aloft_s"):
+        assert turned[key] == pytest.approx(reference[key], abs=1e-3), key
+
+
+@pytest.mark.parametrize("angle_deg", [30.0, 45.0, 70.0])
+def test_steep_launches_land(angle_deg):
+    """Steep launches pass 90 deg AoA near the apex; the tables continue by front-back symmetry
+    (core.aerokernel.mirror_beyond_90) and the flight lands (the paper's fig:LaunchAngle_ParameterAnalysis
+    covers 0-90 deg launch angles)."""
+    flight = rw.simulate(
+        "xzylo-painted", rw.Launch(speed=16.0, angle_deg=angle_deg, spin_hz=50.0, height=1.4)
+    )
+    assert flight.landed
+    assert flight.data["aoa_deg"].max() > 90.0
+    assert np.all(np.isfinite(flight.data.to_numpy()))
+
+
+def test_flight_that_does_not_land_has_no_touchdown_values():
+    flight = rw.simulate("xzylo-painted", rw.Launch(**LAUNCH1), t_max=1.0)
+    summary = flight.summary()
+    assert summary["termination"] == "max_time"
+    for key in ("distance_m", "time_aloft_s", "drift_m", "landing_x_m", "landing_y_m"):
+        assert summary[key] is None
+    assert summary["end_t_s"] == pytest.approx(1.0) and summary["end_z_m"] > 1.0
+    assert '"distance_m": null' in flight.to_json()
+    budget = rw.simulate("xzylo-painted", rw.Launch(**LAUNCH1), method="euler", dt=1e-4, max_steps=100)
+    assert budget.termination == "max_steps" and len(budget.t) == 101
+
+
+def test_unstartable_launch_is_a_clear_error():
+    with pytest.raises(ValueError, match="non-finite forces at release"):
+        rw.simulate("xzylo-painted", rw.Launch(speed=1e308, angle_deg=10.0, spin_hz=18.5))
+
+
+def test_table_on_a_larger_ring_is_rescaled_and_warned():
+    """A ring of twice the X-Zylo's size (same aspect ratio) flies the table rescaled to its d*l and
+    chord, silently; another aspect ratio warns (GeometryWarning)."""
+    from ringwing.flight import GeometryWarning
+
+    xzylo = rw.Ring.preset("xzylo-painted")
+    big = xzylo.with_changes(
+        outer_diameter=2 * xzylo.outer_diameter,
+        chord_mean=2 * xzylo.chord_mean,
+        chord_min=2 * xzylo.chord_min,
+        chord_max=2 * xzylo.chord_max,
+        com_from_leading_edge=2 * xzylo.com_from_leading_edge,
+    )
+    flight = rw.simulate(big, rw.Launch(**LAUNCH1))
+    assert flight.kernel.scalars[0] == pytest.approx(big.reference_area)
+    aoa, omega = flight.diagnostics[1, lay.D_AOA], flight.diagnostics[1, lay.D_OMEGA]
+    small = rw.simulate(xzylo, rw.Launch(**LAUNCH1)).aero
+    assert flight.diagnostics[1, lay.D_COP] == pytest.approx(2 * small.cop(aoa, spin=omega), rel=1e-9)
+    long = xzylo.with_changes(chord_mean=0.06, chord_max=0.065)
+    with pytest.warns(GeometryWarning, match="aspect ratio"):
+        rw.simulate(long, rw.Launch(**LAUNCH1))
+
+
+def test_spin_corrections_are_not_extrapolated():
+    """The reconstructed spin corrections hold their 63 Hz value above 63 Hz (docs/aero.md)."""
+    model = rw.aero.get_model("k-omega-sst")
+    at_limit = model.cd(0.1, spin=2 * math.pi * 63.0)
+    assert model.cd(0.1, spin=2 * math.pi * 1000.0) == pytest.approx(at_limit)
+    assert model.cd(0.1, spin=2 * math.pi * 30.0) < at_limit

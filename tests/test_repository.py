@@ -26,7 +26,8 @@ def test_quick_start_is_two_commands_and_ci_runs_the_test_one():
 
 
 def test_ruff_is_clean():
-    pytest.importorskip("ruff")
+    import ruff  # noqa: F401  (part of the test extra: a missing ruff is a failure, not a skip)
+
     result = subprocess.run(
         [sys.executable, "-m", "ruff", "check", "src", "tests", "benchmarks"],
         cwd=ROOT,

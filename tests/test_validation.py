@@ -123,3 +123,16 @@ def test_simulate_rejects_bad_options(launch1):
         rw.simulate("xzylo", launch1, scales={"cl": math.nan})
     with pytest.raises(ValueError, match="scales: unknown"):
         rw.simulate("xzylo", launch1, scales={"lift": 1.0})
+
+
+@pytest.mark.parametrize("value", [True, "15", None, [15.0]])
+def test_non_numbers_are_rejected(value):
+    with pytest.raises(ValueError, match=r"speed: .* is not a number"):
+        rw.Launch(**{**GOOD_LAUNCH, "speed": value})
+
+
+def test_numpy_scalars_are_stored_as_floats():
+    import numpy as np
+
+    launch = rw.Launch(speed=np.float32(15.5), angle_deg=np.int64(12), spin_hz=18.5)
+    assert type(launch.speed) is float and type(launch.angle_deg) is float

@@ -12,12 +12,12 @@ from numbers import Real
 
 
 def finite(name: str, value) -> float:
-    """Return ``value`` as a float, or raise if it is not a finite real number."""
+    """Return ``value`` as a float, or raise if it is not a finite real number.
+
+    Booleans and strings are not numbers here (``True`` would silently be 1).
+    """
     if isinstance(value, bool) or not isinstance(value, Real):
-        try:
-            value = float(value)
-        except (TypeError, ValueError):
-            raise ValueError(f"{name}: {value!r} is not a number") from None
+        raise ValueError(f"{name}: {value!r} is not a number")
     value = float(value)
     if not math.isfinite(value):
         raise ValueError(f"{name}: {value!r} is not allowed; it must be a finite number")

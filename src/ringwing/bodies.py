@@ -53,8 +53,9 @@ class Body:
 
     def __post_init__(self):
         for name in ("mass", "spin_inertia", "length", "spin_radius", "wetted_area", "reference_area"):
-            check.positive(name, getattr(self, name))
-        if not 0.0 < check.finite("com_from_nose", self.com_from_nose) < self.length:
+            object.__setattr__(self, name, check.positive(name, getattr(self, name)))
+        object.__setattr__(self, "com_from_nose", check.finite("com_from_nose", self.com_from_nose))
+        if not 0.0 < self.com_from_nose < self.length:
             raise ValueError(
                 f"com_from_nose: {self.com_from_nose!r} m is outside the body; "
                 f"it must lie in (0, {self.length!r}) m behind the tip"
@@ -112,39 +113,39 @@ class Ring:
     name: str = field(default="ring", compare=False)
 
     def __post_init__(self):
-        check.positive("outer_diameter", self.outer_diameter, " m")
-        check.positive("thickness", self.thickness, " m")
+        # store plain floats so that numpy scalars or ints behave like the documented floats
+        for name in ("outer_diameter", "thickness", "chord_mean", "chord_min", "chord_max", "mass"):
+            object.__setattr__(
+                self, name, check.positive(name, getattr(self, name), " m" if name != "mass" else " kg")
+            )
+        com = check.finite("com_from_leading_edge", self.com_from_leading_edge)
+        object.__setattr__(self, "com_from_leading_edge", com)
         if self.thickness >= self.outer_diameter / 2:
             raise ValueError(
                 f"thickness: {self.thickness!r} m is not allowed; it must be below the outer radius "
                 f"{self.outer_diameter / 2!r} m"
             )
-        for name in ("chord_mean", "chord_min", "chord_max", "mass"):
-            check.positive(name, getattr(self, name))
         if not self.chord_min <= self.chord_mean <= self.chord_max:
             raise ValueError(
                 f"chord_mean: {self.chord_mean!r} m must lie between chord_min {self.chord_min!r} m "
                 f"and chord_max {self.chord_max!r} m"
             )
-        com = check.finite("com_from_leading_edge", self.com_from_leading_edge)
         if not 0.0 < com < self.chord_max:
             raise ValueError(
                 f"com_from_leading_edge: {com!r} m is outside the chord; it must lie in "
                 f"(0, {self.chord_max!r}) m behind the leading edge"
             )
-        if (
-            isinstance(self.trailing_edge_waves, bool)
-            or int(self.trailing_edge_waves) != self.trailing_edge_waves
-        ):
-            raise ValueError(f"trailing_edge_waves: {self.trailing_edge_waves!r} must be a whole number >= 0")
-        if self.trailing_edge_waves < 0:
-            raise ValueError(f"trailing_edge_waves: {self.trailing_edge_waves!r} must be >= 0")
+        waves = self.trailing_edge_waves
+        if not isinstance(waves, int) or isinstance(waves, bool) or waves < 0:
+            raise ValueError(f"trailing_edge_waves: {waves!r} is not allowed; it must be a whole number >= 0")
         if self.trailing_edge_amplitude is None:
-            object.__setattr__(self, "trailing_edge_amplitude", (self.chord_max - self.chord_min) / 2)
+            amplitude = (self.chord_max - self.chord_min) / 2
         else:
-            check.non_negative("trailing_edge_amplitude", self.trailing_edge_amplitude, " m")
+            amplitude = check.non_negative("trailing_edge_amplitude", self.trailing_edge_amplitude, " m")
+        object.__setattr__(self, "trailing_edge_amplitude", amplitude)
         if self.thickness_trailing_edge is not None:
-            check.positive("thickness_trailing_edge", self.thickness_trailing_edge, " m")
+            thin = check.positive("thickness_trailing_edge", self.thickness_trailing_edge, " m")
+            object.__setattr__(self, "thickness_trailing_edge", thin)
 
     # --- derived geometry ---------------------------------------------------
     @property

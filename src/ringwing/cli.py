@@ -37,6 +37,12 @@ def _add_flight_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--aero-table", metavar="FILE", help="fly a user's CSV aerodynamic table instead of --aero"
     )
+    parser.add_argument(
+        "--extrapolate",
+        choices=("error", "clamp"),
+        default="error",
+        help="for --aero-table: a table not covering 0-90 deg is an error (default) or clamped",
+    )
     parser.add_argument("--speed", type=float, default=LAUNCH1["speed"], help="launch speed, m/s")
     parser.add_argument("--angle", type=float, default=LAUNCH1["angle"], help="launch angle, degrees")
     parser.add_argument("--spin", type=float, default=LAUNCH1["spin"], help="spin rate, Hz")
@@ -93,16 +99,22 @@ def _launch_from(args):
 
 def _format_summary(summary: dict) -> str:
     run = f"{summary['method']}, {summary['steps']} steps, {summary['termination']}"
-    lines = [
-        f"aerodynamics     {summary['aero']}  ({run})",
-        f"distance         {summary['distance_m']:8.3f} m",
-        f"time aloft       {summary['time_aloft_s']:8.3f} s",
-        f"max height       {summary['max_height_m']:8.3f} m",
-        f"drift at landing {summary['drift_m']:8.3f} m   "
-        f"(largest {summary['max_drift_m']:.3f} m; negative = right)",
-        f"landing point    x = {summary['landing_x_m']:.3f} m, y = {summary['landing_y_m']:.3f} m",
-        f"landing spin     {summary['landing_spin_hz']:8.2f} Hz",
-    ]
+    lines = [f"aerodynamics     {summary['aero']}  ({run})"]
+    if summary["termination"] == "landed":
+        lines += [
+            f"distance         {summary['distance_m']:8.3f} m",
+            f"time aloft       {summary['time_aloft_s']:8.3f} s",
+            f"max height       {summary['max_height_m']:8.3f} m",
+            f"drift at landing {summary['drift_m']:8.3f} m   "
+            f"(largest {summary['max_drift_m']:.3f} m; negative = right)",
+            f"landing point    x = {summary['landing_x_m']:.3f} m, y = {summary['landing_y_m']:.3f} m",
+            f"landing spin     {summary['landing_spin_hz']:8.2f} Hz",
+        ]
+    else:
+        lines.append(
+            f"did not land     stopped at t = {summary['end_t_s']:.3f} s, x = {summary['end_x_m']:.2f} m, "
+            f"z = {summary['end_z_m']:.2f} m"
+        )
     phases = summary["phases"]
     if phases["equilibrium_start_s"] is not None:
         end = phases["second_drop_start_s"]
@@ -120,9 +132,13 @@ def _format_summary(summary: dict) -> str:
 def cmd_simulate(args) -> int:
     from .flight import simulate
 
-    aero = args.aero_table if args.aero_table else args.aero
-    if args.aero_table and not Path(args.aero_table).is_file():
-        raise UsageError(f"--aero-table: {args.aero_table!r} is not a file")
+    aero = args.aero
+    if args.aero_table:
+        from .aero import load_table
+
+        if not Path(args.aero_table).is_file():
+            raise UsageError(f"--aero-table: {args.aero_table!r} is not a file")
+        aero = load_table(Path(args.aero_table), extrapolate=args.extrapolate)
     flight = simulate(
         args.ring, _launch_from(args), aero=aero, method=args.method, dt=args.dt, rtol=args.rtol
     )
@@ -133,7 +149,13 @@ def cmd_simulate(args) -> int:
         from .plotting import plot_trajectories
 
         plot_trajectories(flight, args.plot)
-    print(json.dumps(summary) if args.json else _format_summary(summary))
+    print(json.dumps(summary, allow_nan=False) if args.json else _format_summary(summary))
+    if not flight.landed:
+        print(
+            f"ringwing: the flight did not land ({flight.termination} at t = {flight.t[-1]:.3f} s)",
+            file=sys.stderr,
+        )
+        return 1
     return 0
 
 

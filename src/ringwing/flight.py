@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+import warnings
 from functools import cached_property
 from pathlib import Path
 
@@ -19,7 +20,7 @@ from . import _validation as check
 from .bodies import Body, Ring
 from .core import layout as lay
 from .core import parabola as closed_form
-from .core.aerokernel import AOA_MAX, AeroKernel, make_kernel
+from .core.aerokernel import AOA_MAX, CD_VISCOUS, REFERENCE_AREA, SHEAR, SPIN_MAX, AeroKernel, make_kernel
 from .launch import Environment, Launch
 
 #: Default relative tolerance of the adaptive method; the benchmark
@@ -32,6 +33,8 @@ DEFAULT_DT = 1e-3
 DEFAULT_MAX_STEP = 0.05
 #: A flight still airborne after this time ends with ``"max_time"``, s.
 DEFAULT_T_MAX = 120.0
+#: Step budget of one flight (accepted and rejected steps); then ``"max_steps"``.
+DEFAULT_MAX_STEPS = 1_000_000
 
 SCALE_NAMES = ("cl", "cd", "cop", "shear")
 
@@ -70,12 +73,60 @@ def resolve_aero(aero, ring: Ring | None):
     if aero is None or (isinstance(aero, str) and aero == "none"):
         return None
     if isinstance(aero, AeroKernel):
-        return KernelModel(aero)
+        # checked again: a hand-made kernel gets the same validation as a model's
+        k = aero
+        checked = make_kernel(
+            k.breaks,
+            k.cl_coef,
+            k.cd_coef,
+            k.cop_coef,
+            reference_area=float(k.scalars[REFERENCE_AREA]),
+            cd_viscous_coef=float(k.scalars[CD_VISCOUS]),
+            shear_coef=float(k.scalars[SHEAR]),
+            aoa_max=float(k.scalars[AOA_MAX]),
+            spin_poly=k.spin_poly,
+            spin_max=float(k.scalars[SPIN_MAX]),
+        )
+        return KernelModel(checked)
     if isinstance(aero, KernelModel):
         return aero
     from .aero import get_model
 
-    return get_model(aero, ring=ring)
+    return fit_to_ring(get_model(aero, ring=ring), ring)
+
+
+class GeometryWarning(UserWarning):
+    """An aerodynamic table is flown on a ring that is not geometrically similar to its own."""
+
+
+#: Relative difference of aspect ratio above which :func:`fit_to_ring` warns.
+ASPECT_RATIO_TOLERANCE = 0.02
+
+
+def fit_to_ring(model, ring: Ring | None):
+    """Put a model on the ring's reference area ``d l`` and mean chord.
+
+    The coefficients are non-dimensional, so a table made for the X-Zylo
+    applies to a geometrically similar ring of another size after this
+    rescaling (``AeroModel.for_geometry``); for a ring of another aspect
+    ratio it is only a guess, and a :class:`GeometryWarning` says so.
+    """
+    if ring is None or not hasattr(model, "for_geometry"):
+        return model
+    area, length = ring.reference_area, ring.chord_mean
+    if math.isclose(model.reference_area, area, rel_tol=1e-9) and math.isclose(
+        model.reference_length, length, rel_tol=1e-9
+    ):
+        return model
+    model_aspect = model.reference_length**2 / model.reference_area
+    if abs(ring.aspect_ratio / model_aspect - 1.0) > ASPECT_RATIO_TOLERANCE:
+        warnings.warn(
+            f"aero: {model.name!r} was made for an aspect ratio l/d = {model_aspect:.3f}; flown on a ring "
+            f"with l/d = {ring.aspect_ratio:.3f} after rescaling to its d*l and chord",
+            GeometryWarning,
+            stacklevel=3,
+        )
+    return model.for_geometry(area, length)
 
 
 def flight_parameters(
@@ -115,6 +166,7 @@ def simulate(
     rtol: float | None = None,
     max_step: float | None = None,
     t_max: float = DEFAULT_T_MAX,
+    max_steps: int = DEFAULT_MAX_STEPS,
     scales: dict | None = None,
 ) -> Flight:
     """Fly one launch until the tip touches the ground.
@@ -143,6 +195,8 @@ def simulate(
         Largest ``rk45`` step, s (default 0.05).
     t_max : float
         Give up after this time aloft, s.
+    max_steps : int
+        Give up after this many steps (``termination = "max_steps"``).
     scales : dict, optional
         Multipliers of ``"cl"``, ``"cd"``, ``"cop"`` and ``"shear"`` (the
         wall shear stress), for uncertainty studies.
@@ -167,6 +221,8 @@ def simulate(
     rtol = DEFAULT_RTOL if rtol is None else check.open_interval("rtol", rtol, 1e-14, 1.0)
     max_step = DEFAULT_MAX_STEP if max_step is None else check.positive("max_step", max_step, " s")
     t_max = check.positive("t_max", t_max, " s")
+    if isinstance(max_steps, bool) or not isinstance(max_steps, int) or max_steps < 1:
+        raise ValueError(f"max_steps: {max_steps!r} is not allowed; it must be a whole number >= 1")
     if dt > t_max:
         raise ValueError(f"dt: {dt!r} s is longer than t_max {t_max!r} s")
 
@@ -176,15 +232,18 @@ def simulate(
     params = flight_parameters(body, launch, env, aero_on=model is not None, scales=scales)
     y0 = launch.initial_state(body.com_from_nose, body.spin_inertia)
     t, states, derivatives, status = integrate(
-        lay.METHODS[method], y0, params, kernel, dt, rtol, max_step, t_max
+        lay.METHODS[method], y0, params, kernel, dt, rtol, max_step, t_max, max_steps
     )
-    if len(t) == 1 and status == lay.AOA_OUT_OF_MODEL:
-        limit = math.degrees(kernel.scalars[AOA_MAX])
-        raise ValueError(
-            f"aoa_deg: the launch's angle of attack {abs(launch.aoa_deg)!r} deg is outside the aerodynamic "
-            f"model, which covers 0 to {limit:g} deg"
-        )
-    settings = {"method": method, "dt": dt, "rtol": rtol, "max_step": max_step, "t_max": t_max}
+    if len(t) == 1 and status != lay.LANDED:
+        _raise_for_initial_state(status, launch, kernel)
+    settings = {
+        "method": method,
+        "dt": dt,
+        "rtol": rtol,
+        "max_step": max_step,
+        "t_max": t_max,
+        "max_steps": max_steps,
+    }
     return Flight(
         t,
         states,
@@ -199,6 +258,19 @@ def simulate(
         kernel=kernel,
         settings=settings,
     )
+
+
+def _raise_for_initial_state(status: int, launch: Launch, kernel: AeroKernel) -> None:
+    """Explain why a flight could not take its first step."""
+    if status == lay.AOA_OUT_OF_MODEL:
+        limit = math.degrees(kernel.scalars[AOA_MAX])
+        raise ValueError(
+            f"aoa_deg: the launch's angle of attack {abs(launch.aoa_deg)!r} deg is outside the aerodynamic "
+            f"model, which covers 0 to {limit:g} deg"
+        )
+    if status == lay.NON_FINITE:
+        raise ValueError(f"launch: {launch!r} gives non-finite forces at release (speed or spin too large)")
+    raise ValueError(f"launch: the flight could not start ({lay.TERMINATION[status]})")
 
 
 class Flight:
@@ -317,7 +389,7 @@ class Flight:
         payload = self.summary()
         if include_data:
             payload["data"] = {k: v.tolist() for k, v in self.data.items()}
-        text = json.dumps(payload, indent=2)
+        text = json.dumps(payload, indent=2, allow_nan=False)
         if path is not None:
             Path(path).write_text(text + "\n")
         return text

@@ -68,18 +68,25 @@ class Launch:
     spin_direction: str = DEFAULT_SPIN_DIRECTION
 
     def __post_init__(self):
-        check.positive("speed", self.speed, " m/s")
-        check.open_interval("angle_deg", self.angle_deg, -90.0, 90.0, " deg")
-        check.positive("spin_hz", self.spin_hz, " Hz")
-        if check.finite("height", self.height) <= 0.0:
+        checked = {
+            "speed": check.positive("speed", self.speed, " m/s"),
+            "angle_deg": check.open_interval("angle_deg", self.angle_deg, -90.0, 90.0, " deg"),
+            "spin_hz": check.positive("spin_hz", self.spin_hz, " Hz"),
+            "height": check.finite("height", self.height),
+            "aoa_deg": check.open_interval("aoa_deg", self.aoa_deg, -90.0, 90.0, " deg"),
+            "heading_deg": check.finite("heading_deg", self.heading_deg),
+        }
+        if checked["height"] <= 0.0:
             raise ValueError(
                 f"height: {self.height!r} m puts the release on or below the ground; it must be > 0 m"
             )
-        check.open_interval("aoa_deg", self.aoa_deg, -90.0, 90.0, " deg")
-        heading = check.finite("heading_deg", self.heading_deg)
-        if not -180.0 < heading <= 180.0:
-            raise ValueError(f"heading_deg: {heading!r} deg is outside the allowed range (-180, 180] deg")
+        if not -180.0 < checked["heading_deg"] <= 180.0:
+            raise ValueError(
+                f"heading_deg: {self.heading_deg!r} deg is outside the allowed range (-180, 180] deg"
+            )
         check.choice("spin_direction", self.spin_direction, tuple(SPIN_DIRECTIONS))
+        for name, value in checked.items():  # store plain floats (numpy scalars, ints in)
+            object.__setattr__(self, name, value)
 
     @property
     def angle(self) -> float:
@@ -183,9 +190,8 @@ class Environment:
     gravity: float = 9.81
 
     def __post_init__(self):
-        check.positive("density", self.density, " kg/m^3")
-        check.positive("dynamic_viscosity", self.dynamic_viscosity, " kg/(m s)")
-        check.positive("gravity", self.gravity, " m/s^2")
+        for name, unit in (("density", " kg/m^3"), ("dynamic_viscosity", " kg/(m s)"), ("gravity", " m/s^2")):
+            object.__setattr__(self, name, check.positive(name, getattr(self, name), unit))
 
     @property
     def kinematic_viscosity(self) -> float:

@@ -237,6 +237,26 @@ def flight_phases(flight) -> dict:
     return result
 
 
+def lateral_offset(flight, x, y):
+    """Signed distance to the left of the launch line (the heading through the origin), m."""
+    heading = flight.launch.heading
+    return -np.asarray(x) * math.sin(heading) + np.asarray(y) * math.cos(heading)
+
+
+#: Grid step (s) on which the largest drift is sought between stored steps.
+DRIFT_GRID_STEP = 0.001
+
+
+def _largest_drift(flight) -> float:
+    """Signed lateral offset of largest magnitude, on a fine Hermite-interpolated grid."""
+    from .core.interpolation import resample
+
+    t = np.append(np.arange(0.0, flight.t[-1], DRIFT_GRID_STEP), flight.t[-1])
+    states = resample(flight.t, flight.states, flight.derivatives, t)
+    lateral = lateral_offset(flight, states[:, lay.X], states[:, lay.Y])
+    return float(lateral[int(np.argmax(np.abs(lateral)))])
+
+
 def summarize(flight) -> dict:
     """The summary of a flight (the keys of ``ringwing simulate --json``).
 
@@ -250,31 +270,48 @@ def summarize(flight) -> dict:
     max_height_m
         Highest COM position.
     drift_m, max_drift_m
-        Lateral (y) COM position at touchdown, and the signed y of largest
+        Lateral COM offset from the launch line (the heading through the
+        launch point) at touchdown, and the signed offset of largest
         magnitude during the flight; negative is to the thrower's right.
+    landing_x_m, landing_y_m
+        The COM at touchdown.
     torque_flips
         See :func:`torque_flips`.
     phases
         See :func:`flight_phases`.
+
+    A flight that did not land (``termination`` other than ``"landed"``) has
+    ``None`` for every touchdown quantity; ``end_t_s``, ``end_x_m``,
+    ``end_y_m``, ``end_z_m`` say where it stopped.
     """
     last = flight.states[-1]
     diag_last = flight.diagnostics[-1]
-    summary = {
-        "termination": flight.termination,
-        "aero": flight.aero_name,
-        "method": flight.settings["method"],
+    landed = flight.landed
+    touchdown = {
         "distance_m": float(math.hypot(last[lay.X], last[lay.Y])),
         "time_aloft_s": float(flight.t[-1]),
-        "max_height_m": _extremum(flight, lay.Z, lay.VZ),
-        "drift_m": float(last[lay.Y]),
-        "max_drift_m": _extremum(flight, lay.Y, lay.VY),
+        "drift_m": float(lateral_offset(flight, last[lay.X], last[lay.Y])),
         "landing_x_m": float(last[lay.X]),
         "landing_y_m": float(last[lay.Y]),
         "landing_speed_m_s": float(np.linalg.norm(last[lay.VX : lay.VZ + 1])),
         "landing_spin_hz": float(diag_last[lay.D_OMEGA] / (2 * math.pi)),
         "landing_aoa_deg": float(math.degrees(diag_last[lay.D_AOA])),
+    }
+    if not landed:
+        touchdown = dict.fromkeys(touchdown)
+    summary = {
+        "termination": flight.termination,
+        "aero": flight.aero_name,
+        "method": flight.settings["method"],
+        **touchdown,
+        "max_height_m": _extremum(flight, lay.Z, lay.VZ),
+        "max_drift_m": _largest_drift(flight),
         "torque_flips": torque_flips(flight) if flight.aero is not None else [],
         "phases": flight_phases(flight),
         "steps": len(flight.t) - 1,
+        "end_t_s": float(flight.t[-1]),
+        "end_x_m": float(last[lay.X]),
+        "end_y_m": float(last[lay.Y]),
+        "end_z_m": float(last[lay.Z]),
     }
     return summary

@@ -34,6 +34,7 @@ surface speed ``U`` with ``L`` the model's reference length (the mean chord):
 
 from __future__ import annotations
 
+import copy
 import math
 from abc import ABC, abstractmethod
 
@@ -52,6 +53,8 @@ from ringwing.core.aerokernel import (
 NU_AIR = 1.516e-5
 #: Density of air at 20 degC (kg/m^3), section 'Theoretical Approximations'.
 RHO_AIR = 1.204
+#: Largest |CL| at 90 deg for which a model is continued past 90 deg by symmetry.
+MIRROR_CL_TOLERANCE = 0.01
 #: Blasius laminar flat plate: mean skin friction ``Cf = BLASIUS_CF / sqrt(Re_L)``.
 BLASIUS_CF = 1.328
 
@@ -136,6 +139,17 @@ class AeroModel(ABC):
     spin_poly: np.ndarray
     aoa_max: float
 
+    #: What the flight does past 90 deg angle of attack: ``"stop"`` ends it
+    #: (``termination = "aoa_out_of_model"``), ``"mirror"`` continues with the
+    #: front-back symmetry of a straight ring
+    #: (:func:`ringwing.core.aerokernel.mirror_beyond_90`), provided
+    #: ``|CL(90 deg)| <= MIRROR_CL_TOLERANCE`` so that the lift does not jump
+    #: (a clamped or foreign table with lift at 90 deg stops instead).
+    beyond_90 = "stop"
+    #: Spin rate (rad/s) above which the spin corrections are held constant:
+    #: fitted polynomials are not extrapolated past the data they came from.
+    spin_max = math.inf
+
     def __init__(self, name: str, reference_area, reference_length, *, spin_poly=None, aoa_max=math.pi / 2):
         if not isinstance(name, str) or not name.strip():
             raise ValueError(f"name: {name!r} is not allowed; a non-empty string is required")
@@ -190,6 +204,7 @@ class AeroModel(ABC):
         w = np.asarray(spin, dtype=np.float64)
         if not np.all(np.isfinite(w)):
             raise ValueError(f"spin: {spin!r} contains NaN or inf; a finite spin rate in rad/s is required")
+        w = np.clip(w, -self.spin_max, self.spin_max)
         c = self.spin_poly[row]
         return c[0] + w * (c[1] + w * (c[2] + w * c[3]))
 
@@ -309,10 +324,19 @@ class AeroModel(ABC):
             the spin corrections, the viscous drag and wall-shear
             coefficients.
         """
-        from ringwing.core.aerokernel import make_kernel
+        # a model does not change once built (for_geometry makes a copy), so the
+        # kernel is built once per geometry and option set: simulate() asks for it every flight
+        key = (self.reference_area, self.reference_length, self.beyond_90, self.spin_max, self.aoa_max)
+        cache = self.__dict__.setdefault("_kernel_cache", {})
+        if key not in cache:
+            cache[key] = self._build_kernel()
+        return cache[key]
+
+    def _build_kernel(self) -> AeroKernel:
+        from ringwing.core.aerokernel import make_kernel, mirror_beyond_90
 
         breaks, cl_coef, cd_coef, cop_coef = self._pieces()
-        return make_kernel(
+        kernel = make_kernel(
             breaks,
             cl_coef,
             cd_coef,
@@ -322,7 +346,32 @@ class AeroModel(ABC):
             shear_coef=self.shear_coef,
             aoa_max=self.aoa_max,
             spin_poly=self.spin_poly,
+            spin_max=self.spin_max,
         )
+        # CL at 90 deg from the kernel's last piece (no scipy needed)
+        cl_90 = float(np.polyval(kernel.cl_coef[:, -1], kernel.breaks[-1] - kernel.breaks[-2]))
+        if (
+            self.beyond_90 == "mirror"
+            and abs(self.aoa_max - math.pi / 2) < 1e-12
+            and abs(cl_90) <= MIRROR_CL_TOLERANCE
+        ):
+            kernel = mirror_beyond_90(kernel, self.reference_length)
+        return kernel
+
+    def for_geometry(self, reference_area: float, reference_length: float) -> AeroModel:
+        """The same non-dimensional model on another reference area and length.
+
+        Coefficients are non-dimensional and the COP (for tables) and the
+        wall-shear length scale with the reference length, so a geometrically
+        similar ring of other size flies with the same table (its Reynolds
+        number differs; the paper neglects that too, section 'Aerodynamic
+        Forces').
+        """
+        clone = copy.copy(self)
+        clone._kernel_cache = {}
+        clone.reference_area = check_positive("reference_area", reference_area)
+        clone.reference_length = check_positive("reference_length", reference_length)
+        return clone
 
     def __repr__(self) -> str:
         return (

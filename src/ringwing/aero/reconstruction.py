@@ -285,6 +285,12 @@ def _solve_transition_drag_width() -> float:
 ALPHA_TRANSITION_DRAG = _solve_transition_drag_width()
 
 
+#: The spin corrections are held constant above the fastest launch of the paper
+#: (launch 4, 63 +- 3 Hz, tab:LaunchComparisonStats): the polynomial is a
+#: documented choice and is not extrapolated past the spins it was chosen for.
+SPIN_CORRECTION_MAX_HZ = 63.0
+
+
 def spin_poly() -> np.ndarray:
     """The (3, 4) spin corrections (rows CL, CD, COP) of both tables."""
     poly = np.zeros((3, 4))
@@ -322,6 +328,7 @@ def _metadata() -> dict:
         "diameter_m": f"{DIAMETER:.10g}",
         "kinematic_viscosity_m2_s": f"{NU_REF:.10g}",
         "reynolds_number_paper_box": f"{REYNOLDS_PAPER_BOX:.10g}",
+        "spin_correction_max_hz": f"{SPIN_CORRECTION_MAX_HZ:.10g}",
     }
 
 
@@ -378,7 +385,12 @@ def write_tables(directory=DATA_DIR) -> list[Path]:
     """Write the reconstructed tables as CSV files into ``directory``; return the paths."""
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
-    return [table.save(directory / FILES[name]) for name, table in build_tables().items()]
+    paths = []
+    for name, table in build_tables().items():
+        paths.append(table.save(directory / FILES[name]))
+        # the coefficients of the reloaded file (the CSV rounds the numbers)
+        paths.append(AeroTable.load(paths[-1]).save_spline_coefficients(directory / "splines"))
+    return paths
 
 
 def main() -> None:  # pragma: no cover - thin command-line wrapper

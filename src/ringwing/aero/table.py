@@ -25,6 +25,7 @@ file only; ``cop_fraction`` is the centre of pressure as a fraction of
 
 from __future__ import annotations
 
+import hashlib
 import math
 import os
 import re
@@ -34,7 +35,10 @@ import numpy as np
 
 from ringwing.core.aerokernel import SPIN_CD, SPIN_CL, SPIN_COP
 
-from .base import AeroModel
+from .base import AeroModel, check_positive
+
+#: Precomputed spline coefficients of the shipped tables, by data digest.
+SPLINE_DIR = Path(__file__).resolve().parent / "data" / "splines"
 
 FORMAT_VERSION = "1"
 COLUMNS = ("aoa_deg", "cl", "cd", "cop_fraction")
@@ -137,6 +141,11 @@ class AeroTable(AeroModel):
         Further ``key: value`` header entries kept and written back.
     """
 
+    #: Tables covering 0-90 deg continue past 90 deg by front-back symmetry
+    #: (:func:`ringwing.core.aerokernel.mirror_beyond_90`); set ``"stop"`` to end
+    #: such flights instead.
+    beyond_90 = "mirror"
+
     def __init__(
         self,
         aoa,
@@ -196,7 +205,11 @@ class AeroTable(AeroModel):
         self.turbulence_model = str(turbulence_model)
         self.provenance = str(provenance)
         self.metadata = dict(metadata or {})
+        if "spin_correction_max_hz" in self.metadata:
+            limit = check_positive("spin_correction_max_hz", float(self.metadata["spin_correction_max_hz"]))
+            self.spin_max = 2 * math.pi * limit
         self._splines = None
+        self._coefficients = None
 
     # -- interpolation ------------------------------------------------------------------
     @property
@@ -213,6 +226,38 @@ class AeroTable(AeroModel):
                 for y in (self.cl_values, self.cd_values, self.cop_fraction_values)
             )
         return self._splines[i]
+
+    def data_digest(self) -> str:
+        """SHA-256 of the tabulated numbers (AoA, CL, CD, COP fraction) as float64."""
+        data = np.stack([self.aoa, self.cl_values, self.cd_values, self.cop_fraction_values])
+        return hashlib.sha256(np.ascontiguousarray(data, dtype="<f8").tobytes()).hexdigest()
+
+    def spline_coefficients(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """PPoly coefficients ``(4, m)`` of the CL, CD and COP-fraction splines.
+
+        For the shipped tables they are read from ``data/splines/<digest>.npz``,
+        written by ``python -m ringwing.aero.reconstruction`` with the same
+        :class:`scipy.interpolate.CubicSpline` and checked by the tests: this
+        keeps scipy.interpolate (about 0.4 s to import) out of a command-line
+        flight.  Any other table computes them here.
+        """
+        if self._coefficients is None:
+            cached = SPLINE_DIR / f"{self.data_digest()}.npz"
+            if cached.is_file():
+                with np.load(cached) as stored:
+                    self._coefficients = (stored["cl"], stored["cd"], stored["cop_fraction"])
+            else:
+                self._coefficients = tuple(np.array(self._spline(i).c, dtype=np.float64) for i in range(3))
+        return self._coefficients
+
+    def save_spline_coefficients(self, directory=None) -> Path:
+        """Write :meth:`spline_coefficients` (computed with scipy) to ``directory/<digest>.npz``."""
+        directory = SPLINE_DIR if directory is None else Path(directory)
+        directory.mkdir(parents=True, exist_ok=True)
+        coefs = [np.array(self._spline(i).c, dtype=np.float64) for i in range(3)]
+        path = directory / f"{self.data_digest()}.npz"
+        np.savez(path, cl=coefs[0], cd=coefs[1], cop_fraction=coefs[2])
+        return path
 
     def _check_aoa(self, aoa) -> np.ndarray:
         a = super()._check_aoa(aoa)
@@ -241,17 +286,20 @@ class AeroTable(AeroModel):
                 "but flight needs "
                 "0 to 90 deg; extend the data or load it with extrapolate='clamp' (constant extension)"
             )
-        splines = [self._spline(i) for i in range(3)]
-        breaks = np.asarray(splines[0].x, dtype=np.float64)
-        coefs = [np.array(s.c, dtype=np.float64) for s in splines]
+        breaks = self.aoa.copy()  # the spline's knots are the data points
+        coefs = [c.copy() for c in self.spline_coefficients()]
         coefs[2] = coefs[2] * self.reference_length  # COP fraction -> metres
         lo, hi = FLIGHT_RANGE
         if breaks[0] > lo + _TOL:  # constant piece down to 0 deg
             breaks = np.concatenate(([lo], breaks))
             coefs = [np.hstack((self._constant_piece(c, 0), c)) for c in coefs]
         if breaks[-1] < hi - _TOL:  # constant piece up to 90 deg
-            ends = [s(self.aoa[-1]) for s in splines]
-            ends[2] = ends[2] * self.reference_length
+            # the spline passes through the data: its end values are the last row
+            ends = [
+                self.cl_values[-1],
+                self.cd_values[-1],
+                self.cop_fraction_values[-1] * self.reference_length,
+            ]
             breaks = np.concatenate((breaks, [hi]))
             coefs = [
                 np.hstack((c, [[0.0], [0.0], [0.0], [float(e)]])) for c, e in zip(coefs, ends, strict=True)

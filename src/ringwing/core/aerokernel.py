@@ -26,18 +26,21 @@ Conventions (SI throughout)
   spin rate in rad/s (section 'Influence of the Model's Rotation': cubic for
   CL and CD, quadratic for the COP).  No correction is ``[1, 0, 0, 0]``.
 * ``scalars`` is ``[reference_area_m2, cd_viscous_coef, shear_coef,
-  aoa_max_rad]``:
+  aoa_max_rad, spin_max_rad_s]``:
   - the drag coefficient used in flight is ``(cd(alpha) + cd_viscous_coef *
     sqrt(nu / v)) * spin factor``: the spin correction multiplies the whole
     drag coefficient, as :meth:`ringwing.aero.AeroModel.cd` does;
   - the mean wall shear stress is ``tau_w = shear_coef * rho * sqrt(nu) *
     U**1.5`` with ``U`` the resultant surface speed ``sqrt((omega r_a)^2 +
     v^2)``; a laminar flat plate of length ``L`` has ``shear_coef = 0.664 /
-    sqrt(L)`` (Blasius mean skin friction ``1.328 / sqrt(Re_L)``).
+    sqrt(L)`` (Blasius mean skin friction ``1.328 / sqrt(Re_L)``);
+  - the spin corrections are evaluated at ``min(omega, spin_max)``: a fitted
+    polynomial is not extrapolated beyond the spin rates it was made for.
 """
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -50,7 +53,9 @@ CD_VISCOUS = 1
 SHEAR = 2
 #: Index of the largest angle of attack (rad) the model covers.
 AOA_MAX = 3
-N_SCALARS = 4
+#: Index of the spin rate (rad/s) above which the spin corrections stay constant.
+SPIN_MAX = 4
+N_SCALARS = 5
 
 #: Rows of :attr:`AeroKernel.spin_poly`.
 SPIN_CL, SPIN_CD, SPIN_COP = 0, 1, 2
@@ -72,8 +77,9 @@ class AeroKernel(NamedTuple):
     spin_poly : ndarray, shape (3, 4)
         Multiplicative spin corrections of CL, CD and COP as cubic
         polynomials in the spin rate (rad/s).
-    scalars : ndarray, shape (4,)
-        ``[reference_area_m2, cd_viscous_coef, shear_coef, aoa_max_rad]``.
+    scalars : ndarray, shape (5,)
+        ``[reference_area_m2, cd_viscous_coef, shear_coef, aoa_max_rad,
+        spin_max_rad_s]``.
     """
 
     breaks: np.ndarray
@@ -95,6 +101,7 @@ def make_kernel(
     shear_coef: float = 0.0,
     aoa_max: float | None = None,
     spin_poly=None,
+    spin_max: float = math.inf,
 ) -> AeroKernel:
     """Build and check an :class:`AeroKernel` from its parts.
 
@@ -116,6 +123,9 @@ def make_kernel(
         last breakpoint.
     spin_poly : array_like, shape (3, 4), optional
         Spin corrections; default none.
+    spin_max : float, optional
+        Spin rate (rad/s) above which the corrections are held constant;
+        default no limit.
 
     Returns
     -------
@@ -156,5 +166,71 @@ def make_kernel(
             raise ValueError(
                 f"{name}: {value!r} must be finite and {'> 0' if name == 'reference_area' else '>= 0'}"
             )
-    scalars = np.array([reference_area, cd_viscous_coef, shear_coef, aoa_max], dtype=np.float64)
+    if math.isnan(spin_max) or spin_max <= 0:
+        raise ValueError(f"spin_max: {spin_max!r} rad/s must be > 0 (inf for no limit)")
+    scalars = np.array([reference_area, cd_viscous_coef, shear_coef, aoa_max, spin_max], dtype=np.float64)
     return AeroKernel(breaks, coefs[0], coefs[1], coefs[2], spin_poly, scalars)
+
+
+def _reflected_pieces(breaks, coef, sign, offset):
+    """Pieces of ``offset + sign * f(pi - alpha)`` over ``[pi - breaks[-1], pi - breaks[0]]``."""
+    widths = np.diff(breaks)
+    out = np.zeros_like(coef)
+    for i in range(coef.shape[1]):
+        # piece i of f is P(s), s = alpha - breaks[i] in [0, h]; at pi - alpha the reflected
+        # piece, in its own local variable u in [0, h], is P(h - u)
+        reflected = np.poly1d(coef[:, i])(np.poly1d([-1.0, widths[i]]))
+        padded = np.zeros(4)
+        padded[4 - reflected.coeffs.size :] = reflected.coeffs
+        out[:, i] = sign * padded
+        out[3, i] += offset
+    return out[:, ::-1]
+
+
+def mirror_beyond_90(kernel: AeroKernel, reference_length: float) -> AeroKernel:
+    """Extend a kernel that covers 0 to 90 deg to 180 deg by front-back symmetry.
+
+    A straight thin ring flying tail first at ``alpha > 90 deg`` meets the air
+    as the same ring, nose first, at ``pi - alpha`` with its axis reversed.
+    Reversing the axis reverses the Gram-Schmidt lift direction of
+    eq:liftDirection and measures the COP from the other edge, so
+
+    ``CL(alpha) = -CL(pi - alpha)``, ``CD(alpha) = CD(pi - alpha)``,
+    ``COP(alpha) = l - COP(pi - alpha)``.
+
+    This is an approximation for the X-Zylo, whose leading and trailing edges
+    differ (thick weighted front, wavy trailing edge); it matters only for
+    steep launches, where the ring passes 90 deg near the apex.  The paper's
+    tables stop at 90 deg and do not say how its simulation continued.
+
+    Parameters
+    ----------
+    kernel : AeroKernel
+        Covering exactly ``[0, pi/2]`` (its last breakpoint and ``aoa_max``
+        at 90 deg).
+    reference_length : float
+        Length ``l`` from which the COP is mirrored, m (the mean chord).
+
+    Returns
+    -------
+    AeroKernel
+        Covering ``[0, pi]``.
+    """
+    half = math.pi / 2
+    if abs(kernel.breaks[-1] - half) > 1e-12 or abs(kernel.scalars[AOA_MAX] - half) > 1e-12:
+        raise ValueError("mirror_beyond_90: the kernel must end exactly at 90 deg")
+    breaks = np.concatenate([kernel.breaks, math.pi - kernel.breaks[-2::-1]])
+    return make_kernel(
+        breaks,
+        np.hstack([kernel.cl_coef, _reflected_pieces(kernel.breaks, kernel.cl_coef, -1.0, 0.0)]),
+        np.hstack([kernel.cd_coef, _reflected_pieces(kernel.breaks, kernel.cd_coef, 1.0, 0.0)]),
+        np.hstack(
+            [kernel.cop_coef, _reflected_pieces(kernel.breaks, kernel.cop_coef, -1.0, reference_length)]
+        ),
+        reference_area=float(kernel.scalars[REFERENCE_AREA]),
+        cd_viscous_coef=float(kernel.scalars[CD_VISCOUS]),
+        shear_coef=float(kernel.scalars[SHEAR]),
+        aoa_max=math.pi,
+        spin_poly=kernel.spin_poly,
+        spin_max=float(kernel.scalars[SPIN_MAX]),
+    )

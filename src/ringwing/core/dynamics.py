@@ -132,7 +132,7 @@ def rhs(y, p, kernel, dydt, diag):
     diag[lay.D_AXIS_X] = axx
     diag[lay.D_AXIS_Y] = axy
     diag[lay.D_AXIS_Z] = axz
-    diag[lay.D_TIP_Z] = y[lay.Z] + p[lay.X_COM] * axz
+    diag[lay.D_TIP_Z] = tip_height(y, p)
 
     # eq:angleOfAttack, alpha = arccos(<R_axis, v> / |v|), evaluated as
     # atan2(|R_axis - v <R_axis, v>/|v|^2|, <R_axis, v>/|v|): the same angle,
@@ -167,13 +167,14 @@ def rhs(y, p, kernel, dydt, diag):
     rho = p[lay.RHO]
     nu = p[lay.NU]
     qs = 0.5 * rho * speed * speed * scalars[ak.REFERENCE_AREA]
-    cl = ppoly_value(breaks, cl_coef, aoa) * spin_factor(spin_poly, ak.SPIN_CL, omega) * p[lay.CL_SCALE]
+    spin = min(omega, scalars[ak.SPIN_MAX])  # the corrections are not extrapolated
+    cl = ppoly_value(breaks, cl_coef, aoa) * spin_factor(spin_poly, ak.SPIN_CL, spin) * p[lay.CL_SCALE]
     cd = (
         (ppoly_value(breaks, cd_coef, aoa) + scalars[ak.CD_VISCOUS] * math.sqrt(nu / speed))
-        * spin_factor(spin_poly, ak.SPIN_CD, omega)
+        * spin_factor(spin_poly, ak.SPIN_CD, spin)
         * p[lay.CD_SCALE]
     )
-    cop = ppoly_value(breaks, cop_coef, aoa) * spin_factor(spin_poly, ak.SPIN_COP, omega) * p[lay.COP_SCALE]
+    cop = ppoly_value(breaks, cop_coef, aoa) * spin_factor(spin_poly, ak.SPIN_COP, spin) * p[lay.COP_SCALE]
     lift = qs * cl
     drag = qs * cd
 

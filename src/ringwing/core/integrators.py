@@ -132,7 +132,7 @@ def _euler_step(y, f, h, diag, out):
 
 
 @njit(cache=True)
-def integrate_fixed(method, y0, p, kernel, dt, t_max):
+def integrate_fixed(method, y0, p, kernel, dt, t_max, max_steps):
     """Fixed-step integration (``euler``, ``ab2``, ``ab3``, ``rk4``).
 
     Returns
@@ -142,7 +142,8 @@ def integrate_fixed(method, y0, p, kernel, dt, t_max):
         States and their derivatives at the stored times; the last row is
         the touchdown when ``status == LANDED``.
     status : int
-        A termination code of :mod:`ringwing.core.layout`.
+        A termination code of :mod:`ringwing.core.layout`; ``MAX_STEPS`` once
+        ``max_steps`` steps are taken without landing.
     """
     n_state = lay.N_STATE
     capacity = min(int(t_max / dt) + 3, 1 << 14)
@@ -173,6 +174,9 @@ def integrate_fixed(method, y0, p, kernel, dt, t_max):
         t_old = step * dt
         if t_old >= t_max:
             status = lay.MAX_TIME
+            break
+        if step >= max_steps:
+            status = lay.MAX_STEPS
             break
         cur = n - 1
         yc = y[cur]
@@ -233,12 +237,14 @@ def _error_norm(y, y_new, err, atol, rtol):
 
 
 @njit(cache=True)
-def integrate_rk45(y0, p, kernel, rtol, max_step, t_max):
+def integrate_rk45(y0, p, kernel, rtol, max_step, t_max, max_steps):
     """Adaptive Dormand-Prince 5(4) integration; returns like :func:`integrate_fixed`.
 
     The error of each step is measured against ``atol + rtol * |y|`` per
-    component with ``atol = rtol * (1 m, 1 m/s, |L0|)``, so ``rtol`` alone
-    sets the accuracy in every unit.
+    component with ``atol = rtol * (1 m, 1 m/s, |L0|)``, so ``rtol`` sets
+    the accuracy in every unit (unless ``max_step`` keeps the steps smaller
+    than the accuracy needs).  ``max_steps`` counts accepted and rejected
+    steps.
     """
     n_state = lay.N_STATE
     capacity = 512
@@ -270,10 +276,15 @@ def integrate_rk45(y0, p, kernel, rtol, max_step, t_max):
     h = min(FIRST_STEP, max_step)
     t_cur = 0.0
     status = lay.MAX_TIME
+    attempts = 0
     while True:
         if t_cur >= t_max:
             status = lay.MAX_TIME
             break
+        if attempts >= max_steps:
+            status = lay.MAX_STEPS
+            break
+        attempts += 1
         h = min(h, max_step, t_max - t_cur)
         if h < MIN_STEP:
             status = lay.STEP_TOO_SMALL
@@ -343,12 +354,12 @@ def integrate_rk45(y0, p, kernel, rtol, max_step, t_max):
 
 
 @njit(cache=True)
-def integrate(method, y0, p, kernel, dt, rtol, max_step, t_max):
+def integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps):
     """Integrate one flight with the method code of :data:`layout.METHODS`.
 
     ``dt`` is used by the fixed-step methods, ``rtol`` and ``max_step`` by
     ``rk45``.  See :func:`integrate_fixed` for the returned arrays.
     """
     if method == lay.RK45:
-        return integrate_rk45(y0, p, kernel, rtol, max_step, t_max)
-    return integrate_fixed(method, y0, p, kernel, dt, t_max)
+        return integrate_rk45(y0, p, kernel, rtol, max_step, t_max, max_steps)
+    return integrate_fixed(method, y0, p, kernel, dt, t_max, max_steps)

@@ -51,7 +51,8 @@ def _root_function(kind, y0, f0, y1, f1, h, theta, p, kernel, work, dwork, diag)
         return tip_height(work, p)
     if kind < ROOT_TIP_HEIGHT:
         return work[-2 - kind]
-    rhs(work, p, kernel, dwork, diag)
+    if rhs(work, p, kernel, dwork, diag) != lay.OK:
+        return math.nan
     return diag[kind]
 
 
@@ -66,7 +67,9 @@ def locate_root(kind, y0, f0, y1, f1, h, p, kernel, g0, g1):
     Returns
     -------
     float
-        ``theta`` in ``[0, 1]``.
+        ``theta`` in ``[0, 1]``; if the function cannot be evaluated inside
+        the step (the model is undefined there), the linear interpolation
+        ``g0 / (g0 - g1)`` of the end values.
     """
     if g1 == 0.0:
         return 1.0
@@ -78,6 +81,8 @@ def locate_root(kind, y0, f0, y1, f1, h, p, kernel, g0, g1):
     for _ in range(ROOT_MAX_ITER):
         c = b - gb * (b - a) / (gb - ga)
         gc = _root_function(kind, y0, f0, y1, f1, h, c, p, kernel, work, dwork, diag)
+        if not math.isfinite(gc):
+            return g0 / (g0 - g1)
         if gc == 0.0 or abs(b - a) < ROOT_XTOL:
             break
         if gc * gb < 0.0:

@@ -64,6 +64,7 @@ AOA_OUT_OF_MODEL = 2  #: angle of attack above the aerodynamic model's range
 SPIN_STOPPED = 3  #: angular momentum vanished, the axis is undefined
 STEP_TOO_SMALL = 4  #: the adaptive step fell below its floor
 NON_FINITE = 5  #: a non-finite value appeared in the state
+MAX_STEPS = 6  #: the step budget ran out (a very small dt, or a very slow spin)
 TERMINATION = {
     LANDED: "landed",
     MAX_TIME: "max_time",
@@ -71,4 +72,5 @@ TERMINATION = {
     SPIN_STOPPED: "spin_stopped",
     STEP_TOO_SMALL: "step_too_small",
     NON_FINITE: "non_finite",
+    MAX_STEPS: "max_steps",
 }
