@@ -20,7 +20,7 @@ from .launch import Environment, Launch
 
 __version__ = "0.1.0"
 
-_LAZY_MODULES = ("aero", "experiment", "plotting", "results", "core")
+_LAZY_MODULES = ("aero", "analysis", "experiment", "plotting", "results", "core")
 
 __all__ = ["Body", "Environment", "Flight", "Launch", "Ring", "__version__", "simulate", *_LAZY_MODULES]
 

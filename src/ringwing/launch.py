@@ -115,46 +115,81 @@ class Launch:
 
     def velocity(self) -> np.ndarray:
         """Launch velocity vector ``v(t0)`` (section 'Basic Mechanics'), m/s."""
-        horizontal = self.speed * math.cos(self.angle)
-        return np.array(
-            [
-                horizontal * math.cos(self.heading),
-                horizontal * math.sin(self.heading),
-                self.speed * math.sin(self.angle),
-            ]
-        )
+        return launch_vectors(self.speed, self.angle, self.aoa, self.heading)[0]
 
     def axis(self) -> np.ndarray:
         """Unit ring axis at release: the velocity direction pitched up by ``aoa``.
 
         With ``aoa_deg == 0`` this is eq:RingAxisInitial, ``R_axis = v/|v|``.
         """
-        pitch = self.angle + self.aoa
-        return np.array(
-            [
-                math.cos(pitch) * math.cos(self.heading),
-                math.cos(pitch) * math.sin(self.heading),
-                math.sin(pitch),
-            ]
-        )
+        return launch_vectors(self.speed, self.angle, self.aoa, self.heading)[1]
 
     def initial_state(self, com_from_nose: float, spin_inertia: float) -> np.ndarray:
-        """State vector at release for a body with the given COM and inertia.
-
-        The tip starts at ``(0, 0, height)`` and the COM lies
-        ``com_from_nose`` behind it on the axis (the equation after
-        eq:RingAxisInitial); ``L = sign * I * omega * R_axis``.
-        """
-        axis = self.axis()
-        state = np.empty(lay.N_STATE)
-        state[lay.X : lay.Z + 1] = np.array([0.0, 0.0, self.height]) - com_from_nose * axis
-        state[lay.VX : lay.VZ + 1] = self.velocity()
-        state[lay.LX : lay.LZ + 1] = self.spin_sign * spin_inertia * self.spin * axis
-        return state
+        """State vector at release for a body with the given COM and inertia (see :func:`initial_states`)."""
+        return initial_states(
+            self.speed, self.angle, self.spin, self.height, self.aoa, self.heading, self.spin_sign,
+            com_from_nose, spin_inertia,
+        )  # fmt: skip
 
     def with_changes(self, **changes) -> Launch:
         """A copy with some fields replaced (validated again)."""
         return replace(self, **changes)
+
+
+def launch_vectors(speed, angle, aoa, heading):
+    """Launch velocity and unit axis for scalars or arrays (SI, radians).
+
+    ``v(t0) = speed (cos a cos psi, cos a sin psi, sin a)`` (section 'Basic
+    Mechanics', with the heading ``psi``); the axis is the velocity direction
+    pitched up by the initial angle of attack in the vertical plane.
+
+    Returns
+    -------
+    velocity, axis : ndarray, shape (..., 3)
+    """
+    speed, angle, aoa, heading = np.broadcast_arrays(
+        *(np.asarray(v, dtype=float) for v in (speed, angle, aoa, heading))
+    )
+    pitch = angle + aoa
+    velocity = np.stack(
+        [
+            speed * np.cos(angle) * np.cos(heading),
+            speed * np.cos(angle) * np.sin(heading),
+            speed * np.sin(angle),
+        ],
+        axis=-1,
+    )
+    axis = np.stack(
+        [np.cos(pitch) * np.cos(heading), np.cos(pitch) * np.sin(heading), np.sin(pitch)], axis=-1
+    )
+    return velocity, axis
+
+
+def initial_states(speed, angle, spin, height, aoa, heading, spin_sign, com_from_nose, spin_inertia):
+    """State vectors at release, for scalars or arrays of launches (SI, radians, rad/s).
+
+    The tip starts at ``(0, 0, height)`` and the COM lies ``com_from_nose``
+    behind it on the axis (the equation after eq:RingAxisInitial);
+    ``L = sign * I * omega * R_axis``.
+
+    Returns
+    -------
+    ndarray, shape (..., 9)
+    """
+    velocity, axis = launch_vectors(speed, angle, aoa, heading)
+    shape = velocity.shape[:-1]
+    state = np.empty((*shape, lay.N_STATE))
+    tip = np.zeros((*shape, 3))
+    tip[..., 2] = height
+    state[..., lay.X : lay.Z + 1] = tip - np.asarray(com_from_nose, dtype=float)[..., None] * axis
+    state[..., lay.VX : lay.VZ + 1] = velocity
+    momentum = (
+        np.asarray(spin_sign, dtype=float)
+        * np.asarray(spin_inertia, dtype=float)
+        * np.asarray(spin, dtype=float)
+    )
+    state[..., lay.LX : lay.LZ + 1] = momentum[..., None] * axis
+    return state
 
 
 #: Specific gas constant of dry air, J/(kg K).

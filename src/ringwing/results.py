@@ -60,17 +60,8 @@ KINEMATIC_COLUMNS = (
     "velocity_angle_deg",
 )
 
-#: Flight phases (section 'First Drop and Equilibrium Phase', fig:allResultPlots
-#: e, h, o).  The vertical load factor ``n = (a_z + g) / g`` is the share of
-#: the weight that the aerodynamic force carries.  The first phase (a drop
-#: after the launcher's 0 deg AoA, a rise after a launch with a large AoA)
-#: ends when ``n`` settles: ``|dn/dt|`` first falls to ``PHASE_SETTLE_RATE``.
-#: The equilibrium lasts until ``n`` has fallen ``PHASE_DROP_LOAD`` below the
-#: largest value it reached since: the start of the second drop.
-PHASE_SETTLE_RATE = 0.5  # 1/s
-PHASE_DROP_LOAD = 0.1
-#: Time step (s) on which the phase rule is evaluated (Hermite-resampled).
-PHASE_GRID_STEP = 0.005
+#: The phase rule's constants live with its compiled implementation.
+PHASE_RULE = "ringwing.core.summary.PHASE_SETTLE_RATE"
 
 
 def kinematics_table(t, states):
@@ -125,136 +116,76 @@ def flight_table(t, states, diag):
     return table[list(COLUMNS)]
 
 
-def _crossings(values):
-    """Indices ``i`` where ``values`` changes sign between ``i`` and ``i + 1``."""
-    s = np.sign(values)
-    return np.flatnonzero((s[:-1] * s[1:] < 0) | ((s[:-1] != 0) & (s[1:] == 0)))
-
-
-def _refine(flight, i, kind, g0, g1):
-    """Time and state where a quantity crosses zero inside step ``i``."""
-    from .core.interpolation import hermite, locate_root
-
-    h = flight.t[i + 1] - flight.t[i]
-    y0, f0 = flight.states[i], flight.derivatives[i]
-    y1, f1 = flight.states[i + 1], flight.derivatives[i + 1]
-    theta = locate_root(kind, y0, f0, y1, f1, h, flight.params, flight.kernel, g0, g1)
-    state = np.empty(lay.N_STATE)
-    hermite(y0, f0, y1, f1, h, theta, state)
-    return flight.t[i] + theta * h, state
+def _none_if_nan(value):
+    return None if math.isnan(value) else float(value)
 
 
 def torque_flips(flight) -> list[dict]:
     """Every time the COP passes the COM (the "torque flip", discussion of fig:allResultPlots b).
 
     Located on the Hermite interpolant of the step in which the arm
-    ``COP - COM`` changes sign.
+    ``COP - COM`` changes sign (:func:`ringwing.core.summary.torque_flips`).
     """
-    from .core.interpolation import diagnostics
+    from .core.summary import torque_flips as locate
 
-    arm = flight.diagnostics[:, lay.D_ARM]
-    flips = []
-    for i in _crossings(arm):
-        t, state = _refine(flight, i, lay.D_ARM, arm[i], arm[i + 1])
-        diag = diagnostics(state[None, :], flight.params, flight.kernel)[0]
-        flips.append(
-            {
-                "t_s": float(t),
-                "x_m": float(state[lay.X]),
-                "y_m": float(state[lay.Y]),
-                "z_m": float(state[lay.Z]),
-                "aoa_deg": float(math.degrees(diag[lay.D_AOA])),
-                "cop_behind_com_after": bool(arm[i + 1] > arm[i]),
-            }
-        )
-    return flips
+    if flight.aero is None:
+        return []
+    flight_arrays = (flight.t, flight.states, flight.derivatives, flight.params, flight.kernel)
+    flips = locate(*flight_arrays, flight.diagnostics)
+    return [
+        {
+            "t_s": float(row[0]),
+            "x_m": float(row[1]),
+            "y_m": float(row[2]),
+            "z_m": float(row[3]),
+            "aoa_deg": float(math.degrees(row[4])),
+            "cop_behind_com_after": bool(row[5] > 0),
+        }
+        for row in flips
+    ]
 
 
-def _extremum(flight, position, velocity):
-    """The position of largest magnitude over the flight (signed), refined where the velocity vanishes."""
-    from .core.interpolation import root_of_state
+def summary_vector(flight) -> np.ndarray:
+    """The compiled summary (:mod:`ringwing.core.summary`) of one flight."""
+    from .core import summary as cs
 
-    values = flight.states[:, position]
-    best_index = int(np.argmax(np.abs(values)))
-    best = float(values[best_index])
-    vel = flight.states[:, velocity]
-    for i in _crossings(vel):
-        _, state = _refine(flight, i, root_of_state(velocity), vel[i], vel[i + 1])
-        if abs(state[position]) > abs(best):
-            best = float(state[position])
-    return best
+    out = np.empty(cs.N_SUMMARY)
+    cs.summarize(
+        flight.t, flight.states, flight.derivatives, flight.status, flight.params, flight.kernel,
+        flight.launch.heading, out,
+    )  # fmt: skip
+    return out
+
+
+def phases_from_vector(vector: np.ndarray) -> dict:
+    """The ``phases`` entry of a summary from the compiled summary vector."""
+    from .core import summary as cs
+
+    rise = vector[cs.S_FIRST_PHASE_RISE]
+    end = _none_if_nan(vector[cs.S_FIRST_PHASE_END])
+    second = _none_if_nan(vector[cs.S_SECOND_DROP])
+    aoa = vector[cs.S_EQUILIBRIUM_AOA]
+    return {
+        "first_phase": None if math.isnan(rise) else ("rise" if rise > 0 else "drop"),
+        "first_drop_end_s": end,
+        "equilibrium_start_s": end,
+        "equilibrium_end_s": (second if second is not None else float(vector[cs.S_END_T])) if end else None,
+        "equilibrium_aoa_deg": None if math.isnan(aoa) else float(math.degrees(aoa)),
+        "equilibrium_load": _none_if_nan(vector[cs.S_EQUILIBRIUM_LOAD]),
+        "second_drop_start_s": second,
+    }
 
 
 def flight_phases(flight) -> dict:
-    """First phase, equilibrium and second drop by the rule of :data:`PHASE_SETTLE_RATE`.
+    """First phase (drop or rise), equilibrium and second drop.
 
-    Returns
-    -------
-    dict
-        ``first_phase`` (``"drop"`` or ``"rise"``), ``first_drop_end_s``
-        (the end of the first phase, drop or rise), ``equilibrium_start_s``,
-        ``equilibrium_end_s``, ``equilibrium_aoa_deg`` (median angle of
-        attack over the equilibrium), ``equilibrium_load`` (``n`` at its
-        start) and ``second_drop_start_s``; ``None`` where the flight has no
-        such phase (no aerodynamics, or a flight too short).
+    The rule (:data:`ringwing.core.summary.PHASE_SETTLE_RATE`): with the
+    vertical load factor ``n = (a_z + g)/g``, the first phase ends when
+    ``|dn/dt|`` first falls to 0.5 /s; the equilibrium lasts until ``n`` has
+    fallen 0.1 below the largest value it reached since, which starts the
+    second drop.  Times are ``None`` where the flight has no such phase.
     """
-    from .core.interpolation import diagnostics, resample
-
-    result = dict.fromkeys(
-        (
-            "first_drop_end_s",
-            "equilibrium_start_s",
-            "equilibrium_end_s",
-            "equilibrium_aoa_deg",
-            "equilibrium_load",
-            "second_drop_start_s",
-        )
-    )
-    result["first_phase"] = None
-    if flight.aero is None or flight.t[-1] < 4 * PHASE_GRID_STEP:
-        return result
-    t = np.append(np.arange(0.0, flight.t[-1], PHASE_GRID_STEP), flight.t[-1])
-    diag = diagnostics(resample(flight.t, flight.states, flight.derivatives, t), flight.params, flight.kernel)
-    gravity = flight.env.gravity
-    load = (diag[:, lay.D_AZ] + gravity) / gravity
-    rate = np.gradient(load, t)
-    settled = np.flatnonzero(np.abs(rate[1:]) <= PHASE_SETTLE_RATE) + 1
-    if settled.size == 0:
-        return result
-    start = int(settled[0])
-    result["first_phase"] = "rise" if load[start] < load[0] else "drop"
-    running_max = np.maximum.accumulate(load[start:])
-    dropped = np.flatnonzero(load[start:] < running_max - PHASE_DROP_LOAD)
-    stop = start + int(dropped[0]) if dropped.size else len(t) - 1
-    result.update(
-        first_drop_end_s=float(t[start]),
-        equilibrium_start_s=float(t[start]),
-        equilibrium_end_s=float(t[stop]),
-        equilibrium_aoa_deg=float(np.degrees(np.median(diag[start : stop + 1, lay.D_AOA]))),
-        equilibrium_load=float(load[start]),
-        second_drop_start_s=float(t[stop]) if dropped.size else None,
-    )
-    return result
-
-
-def lateral_offset(flight, x, y):
-    """Signed distance to the left of the launch line (the heading through the origin), m."""
-    heading = flight.launch.heading
-    return -np.asarray(x) * math.sin(heading) + np.asarray(y) * math.cos(heading)
-
-
-#: Grid step (s) on which the largest drift is sought between stored steps.
-DRIFT_GRID_STEP = 0.001
-
-
-def _largest_drift(flight) -> float:
-    """Signed lateral offset of largest magnitude, on a fine Hermite-interpolated grid."""
-    from .core.interpolation import resample
-
-    t = np.append(np.arange(0.0, flight.t[-1], DRIFT_GRID_STEP), flight.t[-1])
-    states = resample(flight.t, flight.states, flight.derivatives, t)
-    lateral = lateral_offset(flight, states[:, lay.X], states[:, lay.Y])
-    return float(lateral[int(np.argmax(np.abs(lateral)))])
+    return phases_from_vector(summary_vector(flight))
 
 
 def summarize(flight) -> dict:
@@ -272,7 +203,8 @@ def summarize(flight) -> dict:
     drift_m, max_drift_m
         Lateral COM offset from the launch line (the heading through the
         launch point) at touchdown, and the signed offset of largest
-        magnitude during the flight; negative is to the thrower's right.
+        magnitude during the flight (sought on a 1 ms grid); negative is to
+        the thrower's right.
     landing_x_m, landing_y_m
         The COM at touchdown.
     torque_flips
@@ -284,34 +216,34 @@ def summarize(flight) -> dict:
     ``None`` for every touchdown quantity; ``end_t_s``, ``end_x_m``,
     ``end_y_m``, ``end_z_m`` say where it stopped.
     """
-    last = flight.states[-1]
-    diag_last = flight.diagnostics[-1]
+    from .core import summary as cs
+
+    v = summary_vector(flight)
     landed = flight.landed
     touchdown = {
-        "distance_m": float(math.hypot(last[lay.X], last[lay.Y])),
-        "time_aloft_s": float(flight.t[-1]),
-        "drift_m": float(lateral_offset(flight, last[lay.X], last[lay.Y])),
-        "landing_x_m": float(last[lay.X]),
-        "landing_y_m": float(last[lay.Y]),
-        "landing_speed_m_s": float(np.linalg.norm(last[lay.VX : lay.VZ + 1])),
-        "landing_spin_hz": float(diag_last[lay.D_OMEGA] / (2 * math.pi)),
-        "landing_aoa_deg": float(math.degrees(diag_last[lay.D_AOA])),
+        "distance_m": float(v[cs.S_DISTANCE]),
+        "time_aloft_s": float(v[cs.S_END_T]),
+        "drift_m": float(v[cs.S_DRIFT]),
+        "landing_x_m": float(v[cs.S_END_X]),
+        "landing_y_m": float(v[cs.S_END_Y]),
+        "landing_speed_m_s": float(v[cs.S_END_SPEED]),
+        "landing_spin_hz": float(v[cs.S_END_SPIN] / (2 * math.pi)),
+        "landing_aoa_deg": float(math.degrees(v[cs.S_END_AOA])),
     }
     if not landed:
         touchdown = dict.fromkeys(touchdown)
-    summary = {
+    return {
         "termination": flight.termination,
         "aero": flight.aero_name,
         "method": flight.settings["method"],
         **touchdown,
-        "max_height_m": _extremum(flight, lay.Z, lay.VZ),
-        "max_drift_m": _largest_drift(flight),
-        "torque_flips": torque_flips(flight) if flight.aero is not None else [],
-        "phases": flight_phases(flight),
-        "steps": len(flight.t) - 1,
-        "end_t_s": float(flight.t[-1]),
-        "end_x_m": float(last[lay.X]),
-        "end_y_m": float(last[lay.Y]),
-        "end_z_m": float(last[lay.Z]),
+        "max_height_m": float(v[cs.S_MAX_HEIGHT]),
+        "max_drift_m": float(v[cs.S_MAX_DRIFT]),
+        "torque_flips": torque_flips(flight),
+        "phases": phases_from_vector(v),
+        "steps": int(v[cs.S_STEPS]),
+        "end_t_s": float(v[cs.S_END_T]),
+        "end_x_m": float(v[cs.S_END_X]),
+        "end_y_m": float(v[cs.S_END_Y]),
+        "end_z_m": float(v[cs.S_END_Z]),
     }
-    return summary

@@ -44,24 +44,34 @@ from . import aerokernel as ak
 from . import layout as lay
 
 
-@njit(cache=True, fastmath=False)
-def ppoly_value(breaks, coef, x):
-    """Evaluate a piecewise cubic (scipy ``PPoly`` layout) at a scalar ``x``.
-
-    ``x`` outside ``breaks`` uses the end pieces; callers check the range.
-    """
-    n = breaks.shape[0] - 1
+@njit(cache=True)
+def piece_index(breaks, x):
+    """Index ``i`` of the piece with ``breaks[i] <= x < breaks[i + 1]`` (end pieces outside)."""
     lo = 0
-    hi = n
-    # binary search for breaks[i] <= x < breaks[i+1]
-    while hi - lo > 1:
+    hi = breaks.shape[0] - 1
+    while hi - lo > 1:  # binary search
         mid = (lo + hi) >> 1
         if x >= breaks[mid]:
             lo = mid
         else:
             hi = mid
-    dx = x - breaks[lo]
-    return ((coef[0, lo] * dx + coef[1, lo]) * dx + coef[2, lo]) * dx + coef[3, lo]
+    return lo
+
+
+@njit(cache=True)
+def piece_value(coef, i, dx):
+    """Cubic piece ``i`` of a ``PPoly`` coefficient array at ``dx`` from its left break."""
+    return ((coef[0, i] * dx + coef[1, i]) * dx + coef[2, i]) * dx + coef[3, i]
+
+
+@njit(cache=True)
+def ppoly_value(breaks, coef, x):
+    """Evaluate a piecewise cubic (scipy ``PPoly`` layout) at a scalar ``x``.
+
+    ``x`` outside ``breaks`` uses the end pieces; callers check the range.
+    """
+    i = piece_index(breaks, x)
+    return piece_value(coef, i, x - breaks[i])
 
 
 @njit(cache=True)
@@ -168,13 +178,15 @@ def rhs(y, p, kernel, dydt, diag):
     nu = p[lay.NU]
     qs = 0.5 * rho * speed * speed * scalars[ak.REFERENCE_AREA]
     spin = min(omega, scalars[ak.SPIN_MAX])  # the corrections are not extrapolated
-    cl = ppoly_value(breaks, cl_coef, aoa) * spin_factor(spin_poly, ak.SPIN_CL, spin) * p[lay.CL_SCALE]
+    piece = piece_index(breaks, aoa)  # CL, CD and COP share their breakpoints
+    dx = aoa - breaks[piece]
+    cl = piece_value(cl_coef, piece, dx) * spin_factor(spin_poly, ak.SPIN_CL, spin) * p[lay.CL_SCALE]
     cd = (
-        (ppoly_value(breaks, cd_coef, aoa) + scalars[ak.CD_VISCOUS] * math.sqrt(nu / speed))
+        (piece_value(cd_coef, piece, dx) + scalars[ak.CD_VISCOUS] * math.sqrt(nu / speed))
         * spin_factor(spin_poly, ak.SPIN_CD, spin)
         * p[lay.CD_SCALE]
     )
-    cop = ppoly_value(breaks, cop_coef, aoa) * spin_factor(spin_poly, ak.SPIN_COP, spin) * p[lay.COP_SCALE]
+    cop = piece_value(cop_coef, piece, dx) * spin_factor(spin_poly, ak.SPIN_COP, spin) * p[lay.COP_SCALE]
     lift = qs * cl
     drag = qs * cd
 
@@ -212,7 +224,7 @@ def rhs(y, p, kernel, dydt, diag):
     r_a = p[lay.SPIN_RADIUS]
     rim_speed = omega * r_a
     surface_speed = math.sqrt(rim_speed * rim_speed + speed * speed)
-    tau_w = scalars[ak.SHEAR] * rho * math.sqrt(nu) * surface_speed**1.5 * p[lay.SHEAR_SCALE]
+    tau_w = scalars[ak.SHEAR] * rho * math.sqrt(nu * surface_speed) * surface_speed * p[lay.SHEAR_SCALE]
     spin_torque = tau_w * p[lay.WETTED_AREA] * r_a * rim_speed / surface_speed
     dydt[lay.LX] = mx - spin_torque * lx / lmag
     dydt[lay.LY] = my - spin_torque * ly / lmag

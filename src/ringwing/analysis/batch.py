@@ -1,0 +1,347 @@
+"""``simulate_many``: the batch engine under every study.
+
+N launches of one ring model and one aerodynamic model, any mix of launch,
+ring, air and aerodynamic-scale parameters (:mod:`.parameters`), flown by the
+compiled parallel loop :func:`ringwing.core.batch.fly_batch` in chunks
+(:func:`.execution.run_tasks`: locally, or on a dask cluster, with
+checkpoints and a progress bar).  There is no Python loop over flights.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import math
+
+import numpy as np
+
+from .. import __version__
+from ..core import layout as lay
+from ..core import summary as cs
+from ..flight import (
+    DEFAULT_DT,
+    DEFAULT_MAX_STEP,
+    DEFAULT_MAX_STEPS,
+    DEFAULT_RTOL,
+    DEFAULT_T_MAX,
+    resolve_aero,
+    resolve_ring,
+)
+from ..launch import Environment, Launch
+from .parameters import PARAMETERS, batch_inputs
+
+#: Flights per task (a chunk flown in one compiled call; one dask task each).
+DEFAULT_CHUNK = 2000
+
+#: Summary columns of a batch table: name -> index in the compiled summary.
+SUMMARY_COLUMNS = {
+    "distance_m": cs.S_DISTANCE,
+    "time_aloft_s": cs.S_END_T,
+    "drift_m": cs.S_DRIFT,
+    "max_drift_m": cs.S_MAX_DRIFT,
+    "max_height_m": cs.S_MAX_HEIGHT,
+    "landing_x_m": cs.S_END_X,
+    "landing_y_m": cs.S_END_Y,
+    "end_z_m": cs.S_END_Z,
+    "landing_speed_m_s": cs.S_END_SPEED,
+    "torque_flips": cs.S_FLIPS,
+    "first_flip_t_s": cs.S_FLIP_T,
+    "first_flip_x_m": cs.S_FLIP_X,
+    "first_drop_end_s": cs.S_FIRST_PHASE_END,
+    "second_drop_start_s": cs.S_SECOND_DROP,
+    "steps": cs.S_STEPS,
+}
+#: Summary columns converted at the edge (rad -> deg, rad/s -> Hz).
+CONVERTED_COLUMNS = {
+    "landing_spin_hz": (cs.S_END_SPIN, 1 / (2 * math.pi)),
+    "landing_aoa_deg": (cs.S_END_AOA, 180 / math.pi),
+    "first_flip_aoa_deg": (cs.S_FLIP_AOA, 180 / math.pi),
+    "equilibrium_aoa_deg": (cs.S_EQUILIBRIUM_AOA, 180 / math.pi),
+}
+
+#: Codes of every state component and diagnostic, for full trajectories.
+ALL_CODES = np.arange(lay.N_STATE + lay.N_DIAG, dtype=np.int64)
+
+
+def fly_task(task: dict) -> dict:
+    """Fly one chunk (top-level so that dask workers can import it)."""
+    from ..core.batch import fly_batch
+
+    summaries, grid = fly_batch(
+        int(task["method"]),
+        task["y0s"],
+        task["params"],
+        task["headings"],
+        task["kernel"],
+        float(task["dt"]),
+        float(task["rtol"]),
+        float(task["max_step"]),
+        float(task["t_max"]),
+        int(task["max_steps"]),
+        task["t_grid"],
+        task["codes"],
+    )
+    return {"summaries": summaries, "grid": grid}
+
+
+def _digest(*arrays, text: str = "") -> str:
+    sha = hashlib.sha256(text.encode())
+    for a in arrays:
+        a = np.ascontiguousarray(a)
+        sha.update(str(a.dtype).encode() + str(a.shape).encode())
+        sha.update(a.tobytes())
+    return sha.hexdigest()
+
+
+@dataclasses.dataclass
+class BatchResult:
+    """Flights of :func:`simulate_many`.
+
+    Attributes
+    ----------
+    values : dict
+        The varied parameters (name -> array of length n, units of
+        :data:`.parameters.PARAMETERS`).
+    summaries : ndarray, shape (n, N_SUMMARY)
+        The compiled summaries (:mod:`ringwing.core.summary`).
+    t_grid : ndarray, shape (m,)
+        Common sampling times (s), empty if no trajectories were asked for.
+    grid : ndarray, shape (n, m, k)
+        Sampled quantities: ``grid_codes`` (state components, then
+        diagnostics); after its touchdown a flight keeps its touchdown values.
+    study : dict
+        The definition of the batch (for saving and re-running).
+    """
+
+    values: dict
+    summaries: np.ndarray
+    t_grid: np.ndarray
+    grid: np.ndarray
+    grid_codes: np.ndarray
+    study: dict
+
+    @property
+    def n(self) -> int:
+        """Number of flights."""
+        return self.summaries.shape[0]
+
+    @property
+    def landed(self) -> np.ndarray:
+        """True where the flight ended on the ground."""
+        return self.summaries[:, cs.S_STATUS] == lay.LANDED
+
+    def column(self, name: str) -> np.ndarray:
+        """One summary column (see :data:`SUMMARY_COLUMNS`) as an array."""
+        if name in SUMMARY_COLUMNS:
+            return self.summaries[:, SUMMARY_COLUMNS[name]].copy()
+        if name in CONVERTED_COLUMNS:
+            index, factor = CONVERTED_COLUMNS[name]
+            return self.summaries[:, index] * factor
+        raise ValueError(f"column: {name!r} is not a summary column; allowed: {', '.join(self.columns())}")
+
+    @staticmethod
+    def columns() -> list[str]:
+        """Names of the summary columns."""
+        return [*SUMMARY_COLUMNS, *CONVERTED_COLUMNS]
+
+    def table(self):
+        """One row per flight: the varied parameters, then the summary (pandas DataFrame).
+
+        Touchdown quantities of a flight that did not land are NaN (missing),
+        and ``termination`` says why; ``first_flip_*`` and the phase times
+        are NaN where the flight has no such event.
+        """
+        import pandas as pd
+
+        columns = {PARAMETERS[name].column: np.asarray(v) for name, v in self.values.items()}
+        for name in self.columns():
+            columns[name] = self.column(name)
+        status = self.summaries[:, cs.S_STATUS].astype(int)
+        columns["termination"] = [lay.TERMINATION[s] for s in status]
+        rise = self.summaries[:, cs.S_FIRST_PHASE_RISE]
+        columns["first_phase"] = np.where(np.isnan(rise), None, np.where(rise > 0, "rise", "drop"))
+        return pd.DataFrame(columns)
+
+    def trajectories(self, columns=None):
+        """Long table of the sampled trajectories: one row per flight and time.
+
+        Parameters
+        ----------
+        columns : list of str, optional
+            Columns of :data:`ringwing.results.COLUMNS` (default all that the
+            sampled codes give).
+
+        Returns
+        -------
+        pandas.DataFrame
+            ``flight``, ``aloft`` (False once landed) and the columns.
+        """
+        import pandas as pd
+
+        if self.grid.shape[1] == 0:
+            raise ValueError("trajectories: none were sampled; pass trajectories=True to simulate_many")
+        frames = []
+        for i, table in enumerate(self.flight_tables()):
+            table.insert(0, "aloft", self.t_grid <= self.summaries[i, cs.S_END_T])
+            table.insert(0, "flight", i)
+            frames.append(table if columns is None else table[["flight", "aloft", "t_s", *columns]])
+        return pd.concat(frames, ignore_index=True)
+
+    def flight_tables(self) -> list:
+        """The flight table (:func:`ringwing.results.flight_table`) of every flight on the grid."""
+        from ..results import flight_table
+
+        if not np.array_equal(self.grid_codes, ALL_CODES):
+            raise ValueError("flight_tables: needs every quantity sampled (trajectories=True)")
+        states = self.grid[:, :, : lay.N_STATE]
+        diag = self.grid[:, :, lay.N_STATE :]
+        return [flight_table(self.t_grid, states[i], diag[i]) for i in range(self.n)]
+
+
+def simulate_many(
+    ring="xzylo-painted",
+    launch: Launch | None = None,
+    aero="k-omega-sst",
+    env: Environment | None = None,
+    method: str = "rk45",
+    *,
+    values: dict | None = None,
+    trajectories: bool = False,
+    output_dt: float = 0.01,
+    t_grid=None,
+    dt: float | None = None,
+    rtol: float | None = None,
+    max_step: float | None = None,
+    t_max: float = DEFAULT_T_MAX,
+    max_steps: int = DEFAULT_MAX_STEPS,
+    chunk_size: int = DEFAULT_CHUNK,
+    client=None,
+    scheduler: str | None = None,
+    checkpoint=None,
+    progress: bool | None = None,
+) -> BatchResult:
+    """Fly many launches in one call.
+
+    Parameters
+    ----------
+    ring, launch, aero, env, method
+        The nominal flight, as for :func:`ringwing.simulate` (one
+        aerodynamic model for all flights).
+    values : dict, optional
+        Parameter name -> array of length n (or scalar), in the units of
+        :data:`ringwing.analysis.parameters.PARAMETERS`; e.g.
+        ``{"angle": np.linspace(0, 30, 61), "cop": 1.05}``.
+    trajectories : bool
+        Also sample every quantity of every flight on a common time grid.
+    output_dt : float
+        Step of that grid, s (from 0 to the longest flight's end is not
+        known in advance, so the grid runs to ``t_max`` unless ``t_grid``
+        is given; use ``t_grid`` for long ``t_max``).
+    t_grid : array_like, optional
+        Explicit sampling times, s.
+    dt, rtol, max_step, t_max, max_steps
+        Integration settings, as for :func:`ringwing.simulate`.
+    chunk_size : int
+        Flights per task.
+    client, scheduler : optional
+        A ``distributed.Client`` or a scheduler address ``"tcp://host:port"``
+        to run the chunks on a dask cluster (``pip install "ringwing[dask]"``).
+    checkpoint : path, optional
+        Directory in which finished chunks are saved; calling again with
+        the same arguments resumes (:func:`.execution.run_tasks`).
+    progress : bool, optional
+        Show a progress bar (default: when standard error is a terminal).
+
+    Returns
+    -------
+    BatchResult
+    """
+    from ..flight import _gravity_only_kernel
+    from .execution import run_tasks
+
+    if launch is None:
+        raise ValueError("launch: a Launch is required")
+    env = Environment() if env is None else env
+    if method not in lay.METHODS:
+        raise ValueError(f"method: {method!r} is not allowed; choose one of {', '.join(lay.METHODS)}")
+    if isinstance(chunk_size, bool) or not isinstance(chunk_size, int) or chunk_size < 1:
+        raise ValueError(f"chunk_size: {chunk_size!r} must be a whole number >= 1")
+    ring_obj, body = resolve_ring(ring)
+    model = resolve_aero(aero, ring_obj)
+    kernel = _gravity_only_kernel() if model is None else model.kernel()
+    values = dict(values or {})
+    y0s, params, headings = batch_inputs(ring_obj or body, launch, env, values, aero_on=model is not None)
+    n = y0s.shape[0]
+    if trajectories:
+        grid_t = (
+            np.arange(0.0, t_max + 0.5 * output_dt, output_dt)
+            if t_grid is None
+            else np.asarray(t_grid, float)
+        )
+        codes = ALL_CODES
+    else:
+        grid_t = np.empty(0)
+        codes = np.empty(0, dtype=np.int64)
+    settings = {
+        "method": lay.METHODS[method],
+        "dt": DEFAULT_DT if dt is None else float(dt),
+        "rtol": DEFAULT_RTOL if rtol is None else float(rtol),
+        "max_step": DEFAULT_MAX_STEP if max_step is None else float(max_step),
+        "t_max": float(t_max),
+        "max_steps": int(max_steps),
+    }
+    for name in ("dt", "rtol", "max_step", "t_max"):
+        if not (math.isfinite(settings[name]) and settings[name] > 0):
+            raise ValueError(f"{name}: {settings[name]!r} must be a finite number > 0")
+    tasks = []
+    for start in range(0, n, chunk_size):
+        part = slice(start, min(n, start + chunk_size))
+        tasks.append(
+            {
+                **settings,
+                "y0s": y0s[part],
+                "params": params[part],
+                "headings": headings[part],
+                "kernel": kernel,
+                "t_grid": grid_t,
+                "codes": codes,
+            }
+        )
+    study = {
+        "kind": "simulate_many",
+        "ringwing_version": __version__,
+        "ring": dataclasses.asdict(ring_obj or body),
+        "launch": dataclasses.asdict(launch),
+        "env": dataclasses.asdict(env),
+        "aero": "none" if model is None else model.name,
+        "method": method,
+        "settings": {k: v for k, v in settings.items() if k != "method"},
+        "values": {k: np.asarray(v, float).tolist() for k, v in values.items()},
+        "trajectories": bool(trajectories),
+    }
+    key = _digest(
+        y0s, params, headings, grid_t, codes, *kernel, text=json.dumps(study, sort_keys=True, default=str)
+    )
+    results = run_tasks(
+        fly_task,
+        tasks,
+        client=client,
+        scheduler=scheduler,
+        checkpoint=checkpoint,
+        study_key=key,
+        progress=progress,
+        task_sizes=[t["y0s"].shape[0] for t in tasks],
+    )
+    summaries = (
+        np.concatenate([np.asarray(r["summaries"]) for r in results])
+        if results
+        else np.empty((0, cs.N_SUMMARY))
+    )
+    grid = (
+        np.concatenate([np.asarray(r["grid"]) for r in results])
+        if results
+        else np.empty((0, grid_t.size, codes.size))
+    )
+    shown = {name: np.broadcast_to(np.asarray(v, float), (n,)).copy() for name, v in values.items()}
+    return BatchResult(shown, summaries, grid_t, grid, codes, study)

@@ -1,0 +1,77 @@
+"""Many flights at once: one compiled, parallel loop over launches.
+
+Each row of ``y0s`` and ``params`` is one flight of the same aerodynamic
+model; the rows are independent and run in parallel on all cores (numba
+``prange``).  Each flight is integrated by :func:`integrators.integrate` and
+summarised by :func:`summary.summarize`, the functions a single
+``simulate()`` uses, so a batch reproduces single flights to round-off.
+
+Optionally the flights are sampled on a common time grid: any state
+component (code ``i < N_STATE``) or diagnostic (code ``N_STATE + d``).
+After its touchdown a flight keeps its touchdown values (it lies where it
+landed); :data:`GRID_ALOFT` marks which samples were in the air.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit, prange
+
+from . import layout as lay
+from .integrators import integrate
+from .interpolation import diagnostics, resample
+from .summary import N_SUMMARY, summarize
+
+
+@njit(cache=True)
+def _sample(t, y, f, p, kernel, t_grid, codes, out):
+    """Values of the requested quantities on ``t_grid``, frozen after the last time."""
+    m = t_grid.shape[0]
+    inside = np.empty(m)
+    for j in range(m):
+        inside[j] = min(t_grid[j], t[-1])
+    states = resample(t, y, f, inside)
+    diag = diagnostics(states, p, kernel)
+    for j in range(m):
+        for c in range(codes.shape[0]):
+            code = codes[c]
+            out[j, c] = states[j, code] if code < lay.N_STATE else diag[j, code - lay.N_STATE]
+
+
+@njit(cache=True, parallel=True)
+def fly_batch(method, y0s, params, headings, kernel, dt, rtol, max_step, t_max, max_steps, t_grid, codes):
+    """Integrate and summarise every row.
+
+    Parameters
+    ----------
+    method : int
+        Integration method code (:data:`layout.METHODS`).
+    y0s : ndarray, shape (n, N_STATE)
+        Initial states.
+    params : ndarray, shape (n, N_PARAMS)
+        Per-flight parameters.
+    headings : ndarray, shape (n,)
+        Launch headings (rad), for the lateral drift.
+    kernel : AeroKernel
+        The aerodynamic model shared by all rows.
+    dt, rtol, max_step, t_max, max_steps
+        As for :func:`integrators.integrate`.
+    t_grid : ndarray, shape (m,)
+        Common sampling times (s); may be empty.
+    codes : ndarray of int64, shape (k,)
+        Quantities to sample (see the module docstring); may be empty.
+
+    Returns
+    -------
+    summaries : ndarray, shape (n, N_SUMMARY)
+    grid : ndarray, shape (n, m, k)
+    """
+    n = y0s.shape[0]
+    summaries = np.empty((n, N_SUMMARY))
+    grid = np.empty((n, t_grid.shape[0], codes.shape[0]))
+    for i in prange(n):
+        t, y, f, status = integrate(method, y0s[i], params[i], kernel, dt, rtol, max_step, t_max, max_steps)
+        summarize(t, y, f, status, params[i], kernel, headings[i], summaries[i])
+        if codes.shape[0] > 0 and t_grid.shape[0] > 0:
+            _sample(t, y, f, params[i], kernel, t_grid, codes, grid[i])
+    return summaries, grid
