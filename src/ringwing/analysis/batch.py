@@ -62,6 +62,23 @@ CONVERTED_COLUMNS = {
 
 #: Codes of every state component and diagnostic, for full trajectories.
 ALL_CODES = np.arange(lay.N_STATE + lay.N_DIAG, dtype=np.int64)
+#: Flight-table columns that one sampled code gives directly: name -> (code, factor).
+GRID_COLUMNS = {
+    "x_m": (lay.X, 1.0),
+    "y_m": (lay.Y, 1.0),
+    "z_m": (lay.Z, 1.0),
+    "vx_m_s": (lay.VX, 1.0),
+    "vy_m_s": (lay.VY, 1.0),
+    "vz_m_s": (lay.VZ, 1.0),
+    "speed_m_s": (lay.N_STATE + lay.D_SPEED, 1.0),
+    "aoa_deg": (lay.N_STATE + lay.D_AOA, 180 / math.pi),
+    "spin_hz": (lay.N_STATE + lay.D_OMEGA, 1 / (2 * math.pi)),
+    "cop_m": (lay.N_STATE + lay.D_COP, 1.0),
+    "arm_m": (lay.N_STATE + lay.D_ARM, 1.0),
+    "lift_n": (lay.N_STATE + lay.D_LIFT, 1.0),
+    "drag_n": (lay.N_STATE + lay.D_DRAG, 1.0),
+    "tip_z_m": (lay.N_STATE + lay.D_TIP_Z, 1.0),
+}
 
 
 def fly_task(task: dict) -> dict:
@@ -188,6 +205,16 @@ class BatchResult:
             frames.append(table if columns is None else table[["flight", "aloft", "t_s", *columns]])
         return pd.concat(frames, ignore_index=True)
 
+    def sampled(self, column: str) -> np.ndarray:
+        """One quantity of :data:`GRID_COLUMNS` on the grid, shape ``(n, m)``, in the column's unit."""
+        if column not in GRID_COLUMNS:
+            raise ValueError(f"column: {column!r} cannot be sampled; allowed: {', '.join(GRID_COLUMNS)}")
+        code, factor = GRID_COLUMNS[column]
+        where = np.flatnonzero(self.grid_codes == code)
+        if where.size == 0:
+            raise ValueError(f"column: {column!r} was not sampled in this batch")
+        return self.grid[:, :, where[0]] * factor
+
     def flight_tables(self) -> list:
         """The flight table (:func:`ringwing.results.flight_table`) of every flight on the grid."""
         from ..results import flight_table
@@ -207,7 +234,7 @@ def simulate_many(
     method: str = "rk45",
     *,
     values: dict | None = None,
-    trajectories: bool = False,
+    trajectories=False,
     output_dt: float = 0.01,
     t_grid=None,
     dt: float | None = None,
@@ -232,8 +259,9 @@ def simulate_many(
         Parameter name -> array of length n (or scalar), in the units of
         :data:`ringwing.analysis.parameters.PARAMETERS`; e.g.
         ``{"angle": np.linspace(0, 30, 61), "cop": 1.05}``.
-    trajectories : bool
-        Also sample every quantity of every flight on a common time grid.
+    trajectories : bool or list of str
+        Also sample every quantity of every flight on a common time grid
+        (``True``), or only the listed columns of :data:`GRID_COLUMNS`.
     output_dt : float
         Step of that grid, s (from 0 to the longest flight's end is not
         known in advance, so the grid runs to ``t_max`` unless ``t_grid``
@@ -273,13 +301,19 @@ def simulate_many(
     values = dict(values or {})
     y0s, params, headings = batch_inputs(ring_obj or body, launch, env, values, aero_on=model is not None)
     n = y0s.shape[0]
-    if trajectories:
+    if trajectories is not False:
         grid_t = (
             np.arange(0.0, t_max + 0.5 * output_dt, output_dt)
             if t_grid is None
             else np.asarray(t_grid, float)
         )
-        codes = ALL_CODES
+        if trajectories is True:
+            codes = ALL_CODES
+        else:
+            unknown = [c for c in trajectories if c not in GRID_COLUMNS]
+            if unknown:
+                raise ValueError(f"trajectories: cannot sample {unknown}; allowed: {', '.join(GRID_COLUMNS)}")
+            codes = np.array(sorted({GRID_COLUMNS[c][0] for c in trajectories}), dtype=np.int64)
     else:
         grid_t = np.empty(0)
         codes = np.empty(0, dtype=np.int64)
@@ -318,7 +352,7 @@ def simulate_many(
         "method": method,
         "settings": {k: v for k, v in settings.items() if k != "method"},
         "values": {k: np.asarray(v, float).tolist() for k, v in values.items()},
-        "trajectories": bool(trajectories),
+        "trajectories": trajectories if isinstance(trajectories, bool) else list(trajectories),
     }
     key = _digest(
         y0s, params, headings, grid_t, codes, *kernel, text=json.dumps(study, sort_keys=True, default=str)

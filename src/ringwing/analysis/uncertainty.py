@@ -1,0 +1,531 @@
+"""Uncertainty of a prediction: the paper's corridor and Monte Carlo.
+
+The corridor is the method of the paper's appendix 'Error Approximation for
+the Simulation': the nominal flight plus one flight at ``+delta`` and one at
+``-delta`` for every uncertain parameter, compared at equal times; per output
+quantity and time, the deviations above the nominal are added in quadrature
+into the upper bound and those below into the lower bound ("it is checked
+that all differences contributing to the errors are of the same sign"), and
+the bounds are the corners of the bounding box.  For each parameter the
+larger of its two same-signed deviations counts once.  It is a
+linearisation: see :func:`compare` and docs/uncertainty.md for where it
+under- and over-states the spread that Monte Carlo finds.
+
+Both compare flights at equal times on a common grid (the paper's fixed time
+step); after its touchdown a flight keeps its touchdown values.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from ..core import summary as cs
+from ..launch import Environment
+from .batch import BatchResult, simulate_many
+from .parameters import PARAMETERS, SCALE_PARAMETERS, nominal_values, paper_uncertainties, parameter
+
+#: Summary quantities that get a corridor / statistics.
+OUTPUTS = (
+    "distance_m",
+    "time_aloft_s",
+    "drift_m",
+    "max_drift_m",
+    "max_height_m",
+    "landing_x_m",
+    "landing_y_m",
+)
+#: Normal draws are accepted when nominal +- this many sigma stays in the parameter's domain.
+NORMAL_SIGMAS = 6.0
+
+
+def _resolve_objects(ring, launch, aero, env):
+    from ..flight import resolve_ring
+
+    ring_obj, body = resolve_ring(ring)
+    return ring_obj or body, launch, env or Environment()
+
+
+def check_uncertainties(nominal: dict, uncertainties: dict, *, sigmas: float = 1.0) -> dict:
+    """Validate ``name -> delta`` before any work: known names, ``delta >= 0``, and
+    ``nominal +- sigmas * delta`` inside the parameter's domain (e.g. a mass that
+    could go below zero is refused).  Scale parameters take relative deltas."""
+    checked = {}
+    for name, delta in uncertainties.items():
+        p = parameter(name)
+        if (
+            isinstance(delta, bool)
+            or not isinstance(delta, int | float)
+            or not math.isfinite(delta)
+            or delta < 0
+        ):
+            raise ValueError(
+                f"uncertainty of {name}: {delta!r} is not allowed; it must be a finite number >= 0"
+            )
+        if name not in nominal:
+            raise ValueError(f"uncertainty of {name}: this body has no {name}")
+        centre = nominal[name]
+        for value in (centre - sigmas * delta, centre + sigmas * delta):
+            try:
+                p.check(np.array([value]))
+            except ValueError:
+                raise ValueError(
+                    f"uncertainty of {name}: {centre:g} +- {sigmas:g} x {delta:g} {p.unit} leaves the "
+                    f"allowed range of {name} ({p.low:g}, {p.high:g}) {p.unit}"
+                ) from None
+        checked[name] = float(delta)
+    return checked
+
+
+def rss_bounds(deviations_plus: np.ndarray, deviations_minus: np.ndarray):
+    """Upper and lower half-widths from the +delta and -delta deviations (axis 0: parameters).
+
+    For each parameter the largest deviation above the nominal (of its two
+    runs) enters the upper sum and the largest below enters the lower sum;
+    both sums are root-sum-squares (appendix 'Error Approximation for the
+    Simulation').
+    """
+    plus = np.asarray(deviations_plus, dtype=float)
+    minus = np.asarray(deviations_minus, dtype=float)
+    above = np.maximum(0.0, np.maximum(plus, minus))
+    below = np.maximum(0.0, np.maximum(-plus, -minus))
+    return np.sqrt(np.sum(above**2, axis=0)), np.sqrt(np.sum(below**2, axis=0))
+
+
+@dataclasses.dataclass
+class CorridorResult:
+    """The paper's uncertainty corridor around one prediction.
+
+    Attributes
+    ----------
+    nominal, upper, lower : pandas.DataFrame
+        Every column of the flight table (:data:`ringwing.results.COLUMNS`)
+        on the common time grid up to the nominal touchdown: the nominal
+        flight and the corners of the bounding box.
+    summary : dict
+        ``{output: (nominal, lower, upper)}`` for :data:`OUTPUTS`.
+    contributions : pandas.DataFrame
+        Per uncertain parameter, the deviation of every output at ``+delta``
+        and ``-delta``.
+    uncertainties : dict
+        The deltas used.
+    batch : BatchResult
+        The flights (nominal first, then +delta, -delta per parameter).
+    """
+
+    nominal: object
+    upper: object
+    lower: object
+    summary: dict
+    contributions: object
+    uncertainties: dict
+    batch: BatchResult
+
+    def to_dict(self) -> dict:
+        """Flat JSON-ready numbers: ``distance_m``, ``distance_lo_m``, ``distance_hi_m``, ..."""
+        out = {}
+        for name, (value, lo, hi) in self.summary.items():
+            stem, unit = name.rsplit("_", 1)
+            out[name] = value
+            out[f"{stem}_lo_{unit}"] = lo
+            out[f"{stem}_hi_{unit}"] = hi
+        out["uncertainties"] = dict(self.uncertainties)
+        return out
+
+
+def _perturbed_values(nominal: dict, uncertainties: dict, base: dict | None = None, points: int = 1):
+    """Values for the nominal and the +-delta flights (per point when ``base`` varies)."""
+    base = {k: np.broadcast_to(np.asarray(v, float), (points,)) for k, v in (base or {}).items()}
+    names = list(uncertainties)
+    runs = 1 + 2 * len(names)
+    values = {}
+    for name in set(names) | set(base):
+        centre = base.get(name, np.full(points, nominal[name]))
+        column = np.repeat(centre[None, :], runs, axis=0)
+        if name in uncertainties:
+            i = names.index(name)
+            column[1 + 2 * i] += uncertainties[name]
+            column[2 + 2 * i] -= uncertainties[name]
+        values[name] = column.ravel()  # run-major: run r, point j at r * points + j
+    return values, names, runs
+
+
+def corridor(
+    ring="xzylo-painted",
+    launch=None,
+    aero="k-omega-sst",
+    env=None,
+    method: str = "rk45",
+    *,
+    uncertainties: dict | None = None,
+    output_dt: float = 0.01,
+    **batch_kwargs,
+) -> CorridorResult:
+    """The paper's corridor (appendix 'Error Approximation for the Simulation').
+
+    Parameters
+    ----------
+    ring, launch, aero, env, method
+        The nominal flight, as for :func:`ringwing.simulate`.
+    uncertainties : dict, optional
+        Parameter name -> delta (units of
+        :data:`~ringwing.analysis.parameters.PARAMETERS`; relative for
+        ``cl``, ``cd``, ``cop``, ``shear``); default the paper's values for
+        launch 1 and the CFD margins of ``aero``
+        (:func:`~ringwing.analysis.parameters.paper_uncertainties`).
+    output_dt : float
+        Time step of the common grid, s.
+    **batch_kwargs
+        Passed to :func:`~ringwing.analysis.batch.simulate_many`.
+
+    Returns
+    -------
+    CorridorResult
+    """
+    import pandas as pd
+
+    body, launch, env = _resolve_objects(ring, launch, aero, env)
+    if launch is None:
+        raise ValueError("launch: a Launch is required")
+    nominal = nominal_values(body, launch, env)
+    uncertainties = paper_uncertainties(aero) if uncertainties is None else dict(uncertainties)
+    if "thickness" in uncertainties and "thickness" not in nominal:
+        uncertainties.pop("thickness")  # a generic body has no wall thickness
+    uncertainties = check_uncertainties(nominal, uncertainties)
+    values, names, _ = _perturbed_values(nominal, uncertainties)
+    first = simulate_many(ring, launch, aero, env, method, values=values, **batch_kwargs)
+    t_end = float(first.summaries[0, cs.S_END_T])
+    t_grid = np.append(np.arange(0.0, t_end, output_dt), t_end)
+    batch = simulate_many(
+        ring, launch, aero, env, method, values=values, trajectories=True, t_grid=t_grid, **batch_kwargs
+    )
+    tables = batch.flight_tables()
+    columns = [c for c in tables[0].columns if c != "t_s"]
+    stacked = np.stack([t[columns].to_numpy() for t in tables])  # (runs, time, column)
+    dev = stacked[1:] - stacked[0]
+    up, down = rss_bounds(dev[0::2], dev[1::2])
+    nominal_table = tables[0]
+    upper = nominal_table.copy()
+    lower = nominal_table.copy()
+    upper[columns] = stacked[0] + up
+    lower[columns] = stacked[0] - down
+
+    summary = {}
+    rows = []
+    for output in OUTPUTS:
+        col = batch.column(output)
+        d = col[1:] - col[0]
+        hi, lo = rss_bounds(d[0::2, None], d[1::2, None])
+        summary[output] = (float(col[0]), float(col[0] - lo[0]), float(col[0] + hi[0]))
+    for i, name in enumerate(names):
+        row = {"parameter": name, "delta": uncertainties[name], "unit": PARAMETERS[name].unit}
+        for output in OUTPUTS:
+            col = batch.column(output)
+            row[f"{output}_plus"] = float(col[1 + 2 * i] - col[0])
+            row[f"{output}_minus"] = float(col[2 + 2 * i] - col[0])
+        rows.append(row)
+    return CorridorResult(nominal_table, upper, lower, summary, pd.DataFrame(rows), uncertainties, batch)
+
+
+# --- Monte Carlo ---------------------------------------------------------------------
+
+
+def draw(nominal: dict, uncertainties: dict, n: int, seed: int, distribution="normal", correlation=None):
+    """Seeded draws of the uncertain parameters.
+
+    Parameters
+    ----------
+    nominal, uncertainties : dict
+        Nominal values and one-sigma (normal) or half-width (uniform) deltas.
+    n, seed : int
+        Number of draws and the seed of :func:`numpy.random.default_rng`.
+    distribution : str or dict
+        ``"normal"`` or ``"uniform"``, for all or per parameter.
+    correlation : dict or ndarray, optional
+        ``{("speed", "angle"): 0.3, ...}`` or a full matrix in the order of
+        ``uncertainties``: the draws share a Gaussian copula (a uniform
+        parameter is the normal CDF of its correlated normal, scaled).
+
+    Returns
+    -------
+    dict
+        Name -> array of ``n`` values.
+    """
+    from scipy.special import ndtr
+
+    names = list(uncertainties)
+    k = len(names)
+    dists = {name: distribution for name in names} if isinstance(distribution, str) else dict(distribution)
+    for name in names:
+        if dists.get(name, "normal") not in ("normal", "uniform"):
+            raise ValueError(f"distribution of {name}: {dists[name]!r}; allowed: 'normal', 'uniform'")
+    matrix = np.eye(k)
+    if correlation is not None:
+        if isinstance(correlation, dict):
+            for (a, b), rho in correlation.items():
+                if a not in names or b not in names:
+                    raise ValueError(f"correlation: {a!r} and {b!r} must both be uncertain parameters")
+                matrix[names.index(a), names.index(b)] = matrix[names.index(b), names.index(a)] = rho
+        else:
+            matrix = np.asarray(correlation, dtype=float)
+            if matrix.shape != (k, k):
+                raise ValueError(f"correlation: shape {matrix.shape} does not match {k} uncertain parameters")
+        if not np.allclose(matrix, matrix.T) or np.any(np.abs(matrix) > 1) or np.any(np.diag(matrix) != 1):
+            raise ValueError(
+                "correlation: must be symmetric with ones on the diagonal and entries in [-1, 1]"
+            )
+        try:
+            chol = np.linalg.cholesky(matrix)
+        except np.linalg.LinAlgError:
+            raise ValueError("correlation: the matrix is not positive definite") from None
+    else:
+        chol = matrix
+    rng = np.random.default_rng(seed)
+    z = rng.standard_normal((n, k)) @ chol.T
+    out = {}
+    for i, name in enumerate(names):
+        delta = uncertainties[name]
+        if dists.get(name, "normal") == "normal":
+            out[name] = nominal[name] + delta * z[:, i]
+        else:
+            out[name] = nominal[name] + delta * (2.0 * ndtr(z[:, i]) - 1.0)
+        parameter(name).check(out[name])
+    return out
+
+
+def landing_ellipse(x: np.ndarray, y: np.ndarray, confidence: float = 0.95) -> dict:
+    """The dispersion ellipse of landing points: centre, semi-axes at ``confidence``, orientation.
+
+    For a bivariate normal the ellipse ``d^T C^-1 d = chi2_2(confidence)``
+    holds that share of the points; semi-axes ``sqrt(chi2 * eigenvalues of C)``.
+    """
+    from scipy.stats import chi2
+
+    cov = np.cov(np.vstack([x, y]))
+    values, vectors = np.linalg.eigh(cov)
+    scale = chi2.ppf(confidence, 2)
+    major = vectors[:, 1]
+    return {
+        "center_x_m": float(np.mean(x)),
+        "center_y_m": float(np.mean(y)),
+        "semi_major_m": float(math.sqrt(max(values[1], 0.0) * scale)),
+        "semi_minor_m": float(math.sqrt(max(values[0], 0.0) * scale)),
+        "angle_deg": float(math.degrees(math.atan2(major[1], major[0])) % 180.0),
+        "confidence": confidence,
+    }
+
+
+def statistics(values: np.ndarray, confidence: float = 0.95) -> dict:
+    """Mean and standard deviation with confidence intervals, and percentiles.
+
+    Mean: Student's t interval; standard deviation: chi-square interval
+    (normal theory); percentiles 5, 16, 50, 84, 95.
+    """
+    from scipy.stats import chi2, t
+
+    values = np.asarray(values, dtype=float)
+    n = values.size
+    mean = float(np.mean(values))
+    std = float(np.std(values, ddof=1)) if n > 1 else 0.0
+    alpha = 1.0 - confidence
+    half = float(t.ppf(1 - alpha / 2, n - 1) * std / math.sqrt(n)) if n > 1 else math.inf
+    if n > 1:
+        std_lo = math.sqrt((n - 1) * std**2 / chi2.ppf(1 - alpha / 2, n - 1))
+        std_hi = math.sqrt((n - 1) * std**2 / chi2.ppf(alpha / 2, n - 1))
+    else:
+        std_lo = std_hi = math.inf
+    pct = np.percentile(values, [5, 15.87, 50, 84.13, 95])
+    return {
+        "mean": mean,
+        "mean_ci": (mean - half, mean + half),
+        "std": std,
+        "std_ci": (std_lo, std_hi),
+        "p05": float(pct[0]),
+        "p16": float(pct[1]),
+        "median": float(pct[2]),
+        "p84": float(pct[3]),
+        "p95": float(pct[4]),
+    }
+
+
+@dataclasses.dataclass
+class MonteCarloResult:
+    """Monte Carlo flights of one launch.
+
+    Attributes
+    ----------
+    samples : pandas.DataFrame
+        One row per flight: the drawn parameters and the summary.
+    stats : dict
+        Output -> :func:`statistics`.
+    ellipse : dict
+        :func:`landing_ellipse` of the landing points.
+    bands : pandas.DataFrame or None
+        Percentiles over time of the sampled quantities (columns
+        ``<quantity>_p05``, ``_p50``, ``_p95``), when trajectories were asked for.
+    n, seed : int
+    uncertainties : dict
+    batch : BatchResult
+    """
+
+    samples: object
+    stats: dict
+    ellipse: dict
+    bands: object
+    n: int
+    seed: int
+    uncertainties: dict
+    batch: BatchResult
+
+    def to_dict(self) -> dict:
+        """JSON-ready: ``n``, ``seed``, ``distance_mean_m``, ``distance_std_m``, ``landing_ellipse``, ..."""
+        out = {"n": self.n, "seed": self.seed}
+        for output, s in self.stats.items():
+            stem, unit = output.rsplit("_", 1)
+            out[f"{stem}_mean_{unit}"] = s["mean"]
+            out[f"{stem}_std_{unit}"] = s["std"]
+            out[f"{stem}_mean_ci_{unit}"] = list(s["mean_ci"])
+            out[f"{stem}_p05_{unit}"] = s["p05"]
+            out[f"{stem}_p95_{unit}"] = s["p95"]
+        out["landing_ellipse"] = self.ellipse
+        out["landed"] = int(self.batch.landed.sum())
+        out["uncertainties"] = dict(self.uncertainties)
+        return out
+
+
+#: Quantities whose percentile bands Monte Carlo gives over time.
+BAND_COLUMNS = ("x_m", "y_m", "z_m", "speed_m_s", "aoa_deg", "spin_hz")
+
+
+def monte_carlo(
+    ring="xzylo-painted",
+    launch=None,
+    aero="k-omega-sst",
+    env=None,
+    method: str = "rk45",
+    *,
+    n: int = 1000,
+    seed: int = 0,
+    uncertainties: dict | None = None,
+    distribution="normal",
+    correlation=None,
+    bands: bool = False,
+    output_dt: float = 0.02,
+    confidence: float = 0.95,
+    **batch_kwargs,
+) -> MonteCarloResult:
+    """Monte Carlo around one launch: seeded, reproducible, on any scheduler.
+
+    Parameters
+    ----------
+    n, seed : int
+        Number of flights and the seed; the same seed gives the same numbers
+        locally and on a cluster (the draws are made here, before chunking).
+    uncertainties, distribution, correlation
+        See :func:`draw`; default the paper's uncertainties.
+    bands : bool
+        Percentile bands over time (5, 50, 95 %) of :data:`BAND_COLUMNS`.
+    confidence : float
+        Of the confidence intervals and the landing ellipse.
+    **batch_kwargs
+        Passed to :func:`~ringwing.analysis.batch.simulate_many` (``client``,
+        ``scheduler``, ``checkpoint``, ``progress``, ``chunk_size``...).
+    """
+    import pandas as pd
+
+    if isinstance(n, bool) or not isinstance(n, int) or n < 2:
+        raise ValueError(f"n: {n!r} is not allowed; Monte Carlo needs a whole number >= 2")
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise ValueError(f"seed: {seed!r} is not allowed; it must be a whole number >= 0")
+    body, launch, env = _resolve_objects(ring, launch, aero, env)
+    if launch is None:
+        raise ValueError("launch: a Launch is required")
+    nominal = nominal_values(body, launch, env)
+    uncertainties = paper_uncertainties(aero) if uncertainties is None else dict(uncertainties)
+    if "thickness" in uncertainties and "thickness" not in nominal:
+        uncertainties.pop("thickness")
+    dists = {k: distribution for k in uncertainties} if isinstance(distribution, str) else dict(distribution)
+    for name, delta in list(uncertainties.items()):
+        sigmas = NORMAL_SIGMAS if dists.get(name, "normal") == "normal" else 1.0
+        check_uncertainties(nominal, {name: delta}, sigmas=sigmas)
+    values = draw(nominal, uncertainties, n, seed, distribution, correlation)
+    if bands:
+        probe = simulate_many(
+            ring, launch, aero, env, method, values={}, **{**batch_kwargs, "progress": False}
+        )
+        t_end = 1.5 * float(probe.summaries[0, cs.S_END_T])
+        t_grid = np.append(np.arange(0.0, t_end, output_dt), t_end)
+        batch = simulate_many(
+            ring,
+            launch,
+            aero,
+            env,
+            method,
+            values=values,
+            trajectories=list(BAND_COLUMNS),
+            t_grid=t_grid,
+            **batch_kwargs,
+        )
+    else:
+        batch = simulate_many(ring, launch, aero, env, method, values=values, **batch_kwargs)
+    landed = batch.landed
+    stats = {output: statistics(batch.column(output)[landed], confidence) for output in OUTPUTS}
+    ellipse = landing_ellipse(
+        batch.column("landing_x_m")[landed], batch.column("landing_y_m")[landed], confidence
+    )
+    band_table = None
+    if bands:
+        band_table = pd.DataFrame({"t_s": batch.t_grid})
+        for column in BAND_COLUMNS:
+            stacked = batch.sampled(column)
+            for pct in (5, 50, 95):
+                band_table[f"{column}_p{pct:02d}"] = np.percentile(stacked, pct, axis=0)
+    return MonteCarloResult(batch.table(), stats, ellipse, band_table, n, seed, uncertainties, batch)
+
+
+def compare(corridor_result: CorridorResult, mc: MonteCarloResult):
+    """The corridor (a linearisation) beside Monte Carlo's one-sigma interval (16-84 %).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Per output: nominal, corridor lower/upper, Monte Carlo p16/median/p84
+        and the ratio of the corridor's width to Monte Carlo's.
+    """
+    import pandas as pd
+
+    rows = []
+    for output in OUTPUTS:
+        value, lo, hi = corridor_result.summary[output]
+        s = mc.stats[output]
+        width = s["p84"] - s["p16"]
+        rows.append(
+            {
+                "output": output,
+                "nominal": value,
+                "corridor_lo": lo,
+                "corridor_hi": hi,
+                "mc_p16": s["p16"],
+                "mc_median": s["median"],
+                "mc_p84": s["p84"],
+                "width_ratio": (hi - lo) / width if width > 0 else math.inf,
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+__all__ = [
+    "SCALE_PARAMETERS",
+    "CorridorResult",
+    "MonteCarloResult",
+    "check_uncertainties",
+    "compare",
+    "corridor",
+    "draw",
+    "landing_ellipse",
+    "monte_carlo",
+    "rss_bounds",
+    "statistics",
+]
