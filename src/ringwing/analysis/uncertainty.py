@@ -232,7 +232,9 @@ def corridor(
 # --- Monte Carlo ---------------------------------------------------------------------
 
 
-def draw(nominal: dict, uncertainties: dict, n: int, seed: int, distribution="normal", correlation=None):
+def draw(
+    nominal: dict, uncertainties: dict, n: int, seed: int, distribution="normal", correlation=None, check=True
+):
     """Seeded draws of the uncertain parameters.
 
     Parameters
@@ -247,6 +249,9 @@ def draw(nominal: dict, uncertainties: dict, n: int, seed: int, distribution="no
         ``{("speed", "angle"): 0.3, ...}`` or a full matrix in the order of
         ``uncertainties``: the draws share a Gaussian copula (a uniform
         parameter is the normal CDF of its correlated normal, scaled).
+
+    check : bool
+        Check every draw against the parameter's domain (off for offsets).
 
     Returns
     -------
@@ -291,7 +296,8 @@ def draw(nominal: dict, uncertainties: dict, n: int, seed: int, distribution="no
             out[name] = nominal[name] + delta * z[:, i]
         else:
             out[name] = nominal[name] + delta * (2.0 * ndtr(z[:, i]) - 1.0)
-        parameter(name).check(out[name])
+        if check:
+            parameter(name).check(out[name])
     return out
 
 

@@ -1,0 +1,265 @@
+"""Optimum launch: the parameter value that maximises distance or time aloft, with its uncertainty.
+
+One parameter: a grid over the bounds in one batch, for the nominal model
+and for every +-delta variant of the uncertain parameters, then a
+golden-section refinement of each variant's maximum (all variants advance
+together, one batch per iteration).  The uncertainty of the optimum is the
+paper's corridor rule applied to the optimum's shifts: root-sum-square of the
+same-signed shifts.  The operating interval is where the nominal objective
+stays within a fraction of its maximum (the paper: "about [3, 15] deg").
+
+Several parameters: :func:`scipy.optimize.differential_evolution` with
+vectorised (batched) evaluations, for the nominal model.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from .batch import simulate_many
+from .parameters import PARAMETERS, nominal_values, paper_uncertainties, parameter
+from .uncertainty import _perturbed_values, _resolve_objects, check_uncertainties, rss_bounds
+
+OBJECTIVES = ("distance_m", "time_aloft_s")
+#: Golden-section iterations: the bracket shrinks by 0.618 each (40: by 4e-9).
+GOLDEN_ITERATIONS = 40
+_INVPHI = (math.sqrt(5.0) - 1.0) / 2.0
+#: Default search bounds per parameter (its units).
+DEFAULT_BOUNDS = {"angle": (0.0, 45.0), "aoa": (-10.0, 20.0), "speed": (5.0, 30.0), "spin": (5.0, 100.0)}
+
+
+@dataclasses.dataclass
+class OptimumResult:
+    """The optimum of one parameter.
+
+    Attributes
+    ----------
+    param, objective : str
+    best, best_lo, best_hi : float
+        The optimum (parameter units) and its lower and upper bounds.
+    value : float
+        The objective at the optimum (m or s).
+    interval : tuple
+        ``(low, high)`` where the nominal objective is at least
+        ``fraction`` of its maximum.
+    curve : pandas.DataFrame
+        The nominal objective over the grid.
+    shifts : pandas.DataFrame
+        The optimum of every +-delta variant.
+    """
+
+    param: str
+    objective: str
+    best: float
+    best_lo: float
+    best_hi: float
+    value: float
+    interval: tuple
+    fraction: float
+    curve: object
+    shifts: object
+
+    def to_dict(self) -> dict:
+        """JSON-ready: ``best``, ``best_lo``, ``best_hi``, ``distance_m`` (the objective), ``interval``..."""
+        return {
+            "param": self.param,
+            "unit": PARAMETERS[self.param].unit,
+            "objective": self.objective,
+            "best": self.best,
+            "best_lo": self.best_lo,
+            "best_hi": self.best_hi,
+            self.objective: self.value,
+            "interval": list(self.interval),
+            "fraction": self.fraction,
+        }
+
+
+def _crossing(x, y, level, start, step):
+    """Where ``y`` falls below ``level`` walking from index ``start`` by ``step`` (linear)."""
+    i = start
+    while 0 <= i + step < len(x) and y[i + step] >= level:
+        i += step
+    j = i + step
+    if not 0 <= j < len(x):
+        return float(x[i])
+    return float(x[i] + (level - y[i]) * (x[j] - x[i]) / (y[j] - y[i]))
+
+
+def optimize(
+    ring="xzylo-painted",
+    launch=None,
+    aero="k-omega-sst",
+    env=None,
+    method: str = "rk45",
+    *,
+    param: str = "angle",
+    bounds: tuple | None = None,
+    objective: str = "distance_m",
+    uncertainties: dict | None = None,
+    fraction: float = 0.9,
+    grid_points: int = 91,
+    **batch_kwargs,
+) -> OptimumResult:
+    """The value of ``param`` that maximises ``objective``, with its uncertainty.
+
+    Parameters
+    ----------
+    param : str
+        Parameter to optimise (default the launch angle, in degrees).
+    bounds : (float, float), optional
+        Search interval; default :data:`DEFAULT_BOUNDS` or nominal +- 50 %.
+    objective : {"distance_m", "time_aloft_s"}
+    uncertainties : dict, optional
+        Default the paper's; ``{}`` for no uncertainty.
+    fraction : float
+        Of the maximum, for the operating interval.
+    grid_points : int
+        Points of the first, coarse search.
+    """
+    import pandas as pd
+
+    parameter(param)
+    if objective not in OBJECTIVES:
+        raise ValueError(f"objective: {objective!r} is not allowed; choose one of {', '.join(OBJECTIVES)}")
+    if not 0.0 < fraction < 1.0:
+        raise ValueError(f"fraction: {fraction!r} must lie in (0, 1)")
+    if isinstance(grid_points, bool) or not isinstance(grid_points, int) or grid_points < 5:
+        raise ValueError(f"grid_points: {grid_points!r} must be a whole number >= 5")
+    body, launch, env = _resolve_objects(ring, launch, aero, env)
+    if launch is None:
+        raise ValueError("launch: a Launch is required")
+    nominal = nominal_values(body, launch, env)
+    if bounds is None:
+        centre = nominal[param]
+        bounds = DEFAULT_BOUNDS.get(param, (0.5 * centre, 1.5 * centre) if centre else (-1.0, 1.0))
+    low, high = (float(b) for b in bounds)
+    if not low < high:
+        raise ValueError(f"bounds: {bounds!r} must be (low, high) with low < high")
+    PARAMETERS[param].check(np.array([low, high]))
+    uncertainties = paper_uncertainties(aero) if uncertainties is None else dict(uncertainties)
+    if "thickness" in uncertainties and "thickness" not in nominal:
+        uncertainties.pop("thickness")
+    uncertainties.pop(param, None)  # the optimised parameter is chosen, not uncertain
+    for edge in (low, high):
+        check_uncertainties({**nominal, param: edge}, uncertainties)
+
+    def evaluate(points: np.ndarray) -> np.ndarray:
+        """Objective for ``points`` of shape (variants, m): variant v uses the v-th +-delta run."""
+        m = points.shape[1]
+        values, _, runs = _perturbed_values(nominal, uncertainties, base={param: np.zeros(m)}, points=m)
+        values[param] = points.ravel()  # run-major, as _perturbed_values lays out
+        batch = simulate_many(ring, launch, aero, env, method, values=values, **batch_kwargs)
+        result = batch.column(objective).reshape(runs, m)
+        return np.where(np.isnan(result), -np.inf, result)
+
+    variants = 1 + 2 * len(uncertainties)
+    grid = np.linspace(low, high, grid_points)
+    coarse = evaluate(np.repeat(grid[None, :], variants, axis=0))
+    best_index = np.argmax(coarse, axis=1)
+    # golden section inside the neighbouring grid cells, all variants at once
+    a = grid[np.maximum(best_index - 1, 0)]
+    b = grid[np.minimum(best_index + 1, grid_points - 1)]
+    c = b - _INVPHI * (b - a)
+    d = a + _INVPHI * (b - a)
+    both = evaluate(np.stack([c, d], axis=1))
+    fc, fd = both[:, 0], both[:, 1]
+    for _ in range(GOLDEN_ITERATIONS):
+        left = fc > fd  # the maximum lies in [a, d]
+        b = np.where(left, d, b)
+        a = np.where(left, a, c)
+        d_new = np.where(left, c, a + _INVPHI * (b - a))
+        c_new = np.where(left, b - _INVPHI * (b - a), d)
+        fresh = evaluate(np.stack([np.where(left, c_new, d_new)], axis=1))[:, 0]
+        fc_new = np.where(left, fresh, fd)
+        fd_new = np.where(left, fc, fresh)
+        c, d, fc, fd = c_new, d_new, fc_new, fd_new
+    optimum = 0.5 * (a + b)
+    values_at = evaluate(optimum[:, None])[:, 0]
+    shift = optimum[1:] - optimum[0]
+    above, below = rss_bounds(shift[0::2, None], shift[1::2, None])
+    curve = pd.DataFrame({PARAMETERS[param].column: grid, objective: coarse[0]})
+    level = fraction * values_at[0]
+    peak = int(best_index[0])
+    interval = (_crossing(grid, coarse[0], level, peak, -1), _crossing(grid, coarse[0], level, peak, +1))
+    names = list(uncertainties)
+    shifts = pd.DataFrame(
+        {
+            "variant": ["nominal"] + [f"{n}{s}" for n in names for s in ("+", "-")],
+            "best": optimum,
+            objective: values_at,
+        }
+    )
+    return OptimumResult(
+        param=param,
+        objective=objective,
+        best=float(optimum[0]),
+        best_lo=float(optimum[0] - below[0]),
+        best_hi=float(optimum[0] + above[0]),
+        value=float(values_at[0]),
+        interval=interval,
+        fraction=fraction,
+        curve=curve,
+        shifts=shifts,
+    )
+
+
+def optimize_many(
+    ring="xzylo-painted",
+    launch=None,
+    aero="k-omega-sst",
+    env=None,
+    method: str = "rk45",
+    *,
+    bounds: dict,
+    objective: str = "distance_m",
+    seed: int = 0,
+    maxiter: int = 60,
+    popsize: int = 12,
+    **batch_kwargs,
+) -> dict:
+    """Maximise ``objective`` over several parameters (differential evolution, batched).
+
+    Parameters
+    ----------
+    bounds : dict
+        Parameter -> (low, high).
+
+    Returns
+    -------
+    dict
+        ``best`` (parameter -> value), the objective value, evaluations.
+    """
+    from scipy.optimize import differential_evolution
+
+    if objective not in OBJECTIVES:
+        raise ValueError(f"objective: {objective!r} is not allowed; choose one of {', '.join(OBJECTIVES)}")
+    if not bounds:
+        raise ValueError("bounds: name at least one parameter")
+    names = list(bounds)
+    for name in names:
+        parameter(name)
+        PARAMETERS[name].check(np.asarray(bounds[name], dtype=float))
+
+    def negative(x: np.ndarray) -> np.ndarray:
+        x = np.atleast_2d(x.T).T if x.ndim == 1 else x  # (parameters, population)
+        batch = simulate_many(
+            ring, launch, aero, env, method, values=dict(zip(names, x, strict=True)), **batch_kwargs
+        )
+        result = batch.column(objective)
+        return -np.where(np.isnan(result), -np.inf, result)
+
+    found = differential_evolution(
+        negative, [tuple(bounds[n]) for n in names], seed=seed, maxiter=maxiter, popsize=popsize,
+        vectorized=True, updating="deferred", polish=False, tol=1e-8,
+    )  # fmt: skip
+    return {
+        "best": dict(zip(names, map(float, found.x), strict=True)),
+        objective: float(-found.fun),
+        "evaluations": int(found.nfev),
+    }
+
+
+__all__ = ["OptimumResult", "optimize", "optimize_many"]

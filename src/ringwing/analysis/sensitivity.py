@@ -1,0 +1,148 @@
+"""Global sensitivity: Sobol indices of distance, time aloft and drift (SALib).
+
+Section 'Sideways Drift' of the paper claims that the COM position is the
+most sensitive parameter for the drift; :func:`sobol_indices` measures it
+over the uncertainty ranges of every parameter at once (variance-based,
+Saltelli/Sobol sampling), where the corridor only looks at one at a time.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+from .batch import simulate_many
+from .parameters import nominal_values, paper_uncertainties
+from .uncertainty import NORMAL_SIGMAS, _resolve_objects, check_uncertainties
+
+DEFAULT_OUTPUTS = ("distance_m", "time_aloft_s", "drift_m")
+
+
+@dataclasses.dataclass
+class SensitivityResult:
+    """Sobol indices.
+
+    Attributes
+    ----------
+    indices : pandas.DataFrame
+        One row per output and parameter: ``S1``, ``S1_conf``, ``ST``,
+        ``ST_conf`` (confidence half-widths at 95 % from SALib's bootstrap).
+    n_flights : int
+    """
+
+    indices: object
+    n_flights: int
+    seed: int
+
+    def most_sensitive(self, output: str) -> str:
+        """The parameter with the largest total index for ``output``."""
+        rows = self.indices[self.indices["output"] == output]
+        if rows.empty:
+            raise ValueError(f"output: {output!r} was not analysed")
+        return str(rows.loc[rows["ST"].idxmax(), "parameter"])
+
+    def to_dict(self) -> dict:
+        """JSON-ready: the indices and the most sensitive parameter per output."""
+        outputs = list(dict.fromkeys(self.indices["output"]))
+        return {
+            "n_flights": self.n_flights,
+            "seed": self.seed,
+            "indices": self.indices.to_dict(orient="records"),
+            "most_sensitive": {o: self.most_sensitive(o) for o in outputs},
+        }
+
+
+def sobol_indices(
+    ring="xzylo-painted",
+    launch=None,
+    aero="k-omega-sst",
+    env=None,
+    method: str = "rk45",
+    *,
+    uncertainties: dict | None = None,
+    n_base: int = 256,
+    seed: int = 0,
+    outputs=DEFAULT_OUTPUTS,
+    distribution: str = "normal",
+    **batch_kwargs,
+) -> SensitivityResult:
+    """First-order and total Sobol indices of the outputs to every uncertain parameter.
+
+    Parameters
+    ----------
+    uncertainties : dict, optional
+        Parameter -> one-sigma (normal) or half-width (uniform); default the
+        paper's (:func:`~ringwing.analysis.parameters.paper_uncertainties`).
+    n_base : int
+        Base sample size, a power of two (Sobol sequence); the study flies
+        ``n_base * (k + 2)`` flights for ``k`` parameters.
+    seed : int
+        Scrambling seed of the Sobol sequence and of the bootstrap.
+    outputs : sequence of str
+        Summary columns (:meth:`~ringwing.analysis.batch.BatchResult.columns`).
+    distribution : {"normal", "uniform"}
+    """
+    import pandas as pd
+
+    try:
+        from SALib.analyze import sobol as sobol_analyze
+        from SALib.sample import sobol as sobol_sample
+    except ImportError:  # pragma: no cover - depends on the environment
+        raise RuntimeError('Sobol indices need SALib: pip install "ringwing[sensitivity]"') from None
+    if isinstance(n_base, bool) or not isinstance(n_base, int) or n_base < 2 or n_base & (n_base - 1):
+        raise ValueError(f"n_base: {n_base!r} is not allowed; it must be a power of two >= 2")
+    if distribution not in ("normal", "uniform"):
+        raise ValueError(f"distribution: {distribution!r}; allowed: 'normal', 'uniform'")
+    body, launch, env = _resolve_objects(ring, launch, aero, env)
+    if launch is None:
+        raise ValueError("launch: a Launch is required")
+    nominal = nominal_values(body, launch, env)
+    uncertainties = paper_uncertainties(aero) if uncertainties is None else dict(uncertainties)
+    if "thickness" in uncertainties and "thickness" not in nominal:
+        uncertainties.pop("thickness")
+    uncertainties = {k: v for k, v in uncertainties.items() if v > 0}
+    sigmas = NORMAL_SIGMAS if distribution == "normal" else 1.0
+    uncertainties = check_uncertainties(nominal, uncertainties, sigmas=sigmas)
+    if len(uncertainties) < 2:
+        raise ValueError("uncertainties: Sobol indices need at least two uncertain parameters")
+    names = list(uncertainties)
+    if distribution == "normal":
+        bounds = [[nominal[k], uncertainties[k]] for k in names]
+        dists = ["norm"] * len(names)
+    else:
+        bounds = [[nominal[k] - uncertainties[k], nominal[k] + uncertainties[k]] for k in names]
+        dists = ["unif"] * len(names)
+    problem = {"num_vars": len(names), "names": names, "bounds": bounds, "dists": dists}
+    samples = sobol_sample.sample(problem, n_base, calc_second_order=False, seed=seed)
+    batch = simulate_many(
+        ring,
+        launch,
+        aero,
+        env,
+        method,
+        values={k: samples[:, i] for i, k in enumerate(names)},
+        **batch_kwargs,
+    )
+    if not batch.landed.all():
+        raise ValueError(
+            f"uncertainties: {int((~batch.landed).sum())} of {batch.n} sampled flights did not land; "
+            "narrow the ranges"
+        )
+    rows = []
+    for output in outputs:
+        y = batch.column(output)
+        si = sobol_analyze.analyze(problem, y, calc_second_order=False, seed=seed, print_to_console=False)
+        for i, name in enumerate(names):
+            rows.append(
+                {
+                    "output": output,
+                    "parameter": name,
+                    "S1": float(si["S1"][i]),
+                    "S1_conf": float(si["S1_conf"][i]),
+                    "ST": float(si["ST"][i]),
+                    "ST_conf": float(si["ST_conf"][i]),
+                }
+            )
+    return SensitivityResult(pd.DataFrame(rows), batch.n, seed)
+
+
+__all__ = ["SensitivityResult", "sobol_indices"]
