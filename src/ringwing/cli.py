@@ -80,6 +80,9 @@ def build_parser() -> argparse.ArgumentParser:
     launches.add_argument("--json", action="store_true", help="print the table as JSON")
 
     sub.add_parser("models", help="list ring presets and aerodynamic models")
+    from . import cli_studies
+
+    cli_studies.build(sub, _add_flight_options)
     return parser
 
 
@@ -261,15 +264,22 @@ def main(argv=None) -> int:
 
             print(f"ringwing {__version__}")
             return 0
+        from . import cli_studies
+
         if args.command is None:
-            raise UsageError("choose a command: " + ", ".join(COMMANDS) + " (ringwing --help)")
+            names = [*COMMANDS, *cli_studies.COMMANDS]
+            raise UsageError("choose a command: " + ", ".join(names) + " (ringwing --help)")
+        args.argv = list(sys.argv[1:] if argv is None else argv)
+        if args.command in cli_studies.COMMANDS:
+            return cli_studies.COMMANDS[args.command](args, _launch_from)
         return COMMANDS[args.command](args)
-    except (UsageError, ValueError) as exc:
+    except (UsageError, ValueError, RuntimeError) as exc:
         message = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         print(f"ringwing: error: {message}", file=sys.stderr)
         return 2
     except OSError as exc:
-        print(f"ringwing: error: {exc.filename or ''}: {exc.strerror or exc}", file=sys.stderr)
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"ringwing: error: {where}{exc.strerror or exc}", file=sys.stderr)
         return 2
 
 
