@@ -78,7 +78,7 @@ def test_batch_validates_before_flying():
         simulate_many("xzylo-painted", L1, values={"angle": [10.0, 95.0]})
     with pytest.raises(ValueError, match="parameter: 'angel' is not known"):
         simulate_many("xzylo-painted", L1, values={"angel": [10.0]})
-    with pytest.raises(ValueError, match="com: 0.07"):
+    with pytest.raises(ValueError, match=r"com: 0\.07"):
         simulate_many("xzylo-painted", L1, values={"com": [0.07]})
     with pytest.raises(ValueError, match="2 values given"):
         simulate_many("xzylo-painted", L1, values={"angle": [1.0, 2.0, 3.0], "spin": [10.0, 20.0]})
@@ -105,7 +105,7 @@ def test_corridor_of_one_parameter_is_its_two_flights():
     result = corridor("xzylo-painted", L1, uncertainties={"speed": 0.21})
     fast = rw.simulate("xzylo-painted", L1.with_changes(speed=15.94 + 0.21)).summary()["distance_m"]
     slow = rw.simulate("xzylo-painted", L1.with_changes(speed=15.94 - 0.21)).summary()["distance_m"]
-    value, lo, hi = result.summary["distance_m"]
+    _, lo, hi = result.summary["distance_m"]
     assert hi == pytest.approx(max(fast, slow), abs=1e-9) and lo == pytest.approx(min(fast, slow), abs=1e-9)
     assert np.all(result.upper["x_m"] >= result.nominal["x_m"]) and np.all(
         result.lower["x_m"] <= result.nominal["x_m"]
@@ -158,7 +158,8 @@ def test_draws_are_seeded_distributed_and_correlated():
     assert u["speed"].min() >= 15.7 and u["speed"].max() <= 16.3
     assert np.std(u["speed"]) == pytest.approx(0.3 / math.sqrt(3), rel=0.03)  # uniform half-width 0.3
     three = {**nominal, "spin": 50.0}
-    bad = np.array([[1.0, 0.9, -0.9], [0.9, 1.0, 0.9], [-0.9, 0.9, 1.0]])  # valid entries, not positive definite
+    # valid entries, not positive definite
+    bad = np.array([[1.0, 0.9, -0.9], [0.9, 1.0, 0.9], [-0.9, 0.9, 1.0]])
     with pytest.raises(ValueError, match="positive definite"):
         draw(three, {"speed": 0.3, "angle": 0.4, "spin": 3.0}, 10, 1, correlation=bad)
     with pytest.raises(ValueError, match="symmetric"):
