@@ -351,7 +351,11 @@ def simulate_many(
         "aero": "none" if model is None else model.name,
         "method": method,
         "settings": {k: v for k, v in settings.items() if k != "method"},
-        "values": {k: np.asarray(v, float).tolist() for k, v in values.items()},
+        # the values themselves are in the result table and in the digest below
+        "values": {
+            k: {"n": int(np.size(v)), "min": float(np.min(v)), "max": float(np.max(v))}
+            for k, v in values.items()
+        },
         "trajectories": trajectories if isinstance(trajectories, bool) else list(trajectories),
     }
     key = _digest(

@@ -1,0 +1,380 @@
+"""Matplotlib figures of finished studies: corridor, Monte Carlo, sweeps, Sobol indices.
+
+Like :mod:`ringwing.plotting.figures`, these functions only draw: every number
+comes from the result objects of :mod:`ringwing.analysis` passed in (nothing
+is flown here).  Each returns the :class:`matplotlib.figure.Figure` and, when
+``path`` is given, saves it there as a PNG.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from ..results import COLUMNS
+from .figures import _label, _pyplot
+
+#: Axis labels of summary quantities (columns of sweep tables and batch summaries).
+OUTPUT_LABELS = {
+    "distance_m": "flight distance [m]",
+    "time_aloft_s": "time aloft [s]",
+    "drift_m": "sideways drift at touchdown [m]",
+    "max_drift_m": "largest sideways drift [m]",
+    "max_height_m": "largest height [m]",
+    "landing_x_m": "landing point, x downrange [m]",
+    "landing_y_m": "landing point, y to the left [m]",
+}
+
+#: Default panels of :func:`plot_corridor`: (x column, y column) of the flight table.
+CORRIDOR_PANELS = (("x_m", "z_m"), ("x_m", "y_m"), ("t_s", "aoa_deg"), ("t_s", "speed_m_s"))
+
+_DPI = 110
+
+
+def _output_label(name: str) -> str:
+    if name in OUTPUT_LABELS:
+        return OUTPUT_LABELS[name]
+    if name in COLUMNS:
+        return _label(name)
+    stem, _, unit = name.rpartition("_")
+    return f"{stem.replace('_', ' ')} [{unit}]" if stem else name
+
+
+def _parameter_label(name: str) -> str:
+    from ..analysis.parameters import PARAMETERS
+
+    p = PARAMETERS[name]
+    return f"{p.description} [{p.unit}]"
+
+
+def _save(fig, path):
+    if path is not None:
+        fig.savefig(Path(path), dpi=_DPI, format="png")
+    return fig
+
+
+def _measured_value(measured, name):
+    if isinstance(measured, dict):
+        return measured.get(name)
+    return getattr(measured, name, None)
+
+
+def _check_panels(panels):
+    panels = tuple(tuple(p) for p in panels)
+    if not panels:
+        raise ValueError("panels: name at least one (x column, y column) pair")
+    for pair in panels:
+        if len(pair) != 2:
+            raise ValueError(f"panels: {pair!r} is not an (x column, y column) pair")
+        for column in pair:
+            if column not in COLUMNS:
+                raise ValueError(f"panels: unknown column {column!r}; allowed: {', '.join(COLUMNS)}")
+    return panels
+
+
+def plot_corridor(result, path=None, *, panels=CORRIDOR_PANELS, measured=None):
+    """The nominal prediction inside its uncertainty corridor (fig:allResultPlots, fig:error_approx).
+
+    Mirrors the simulated curves of fig:allResultPlots with the uncertainty
+    of appendix 'Error Approximation for the Simulation' (fig:error_approx):
+    over time (``x`` column ``t_s``) the corridor is a shaded band between
+    the lower and upper bound; for a projection of the trajectory (e.g. x
+    against z) the bounding-box corners at equal times are drawn as two thin
+    curves, since they are not a function of the abscissa.
+
+    Parameters
+    ----------
+    result : CorridorResult
+        From :func:`ringwing.analysis.uncertainty.corridor`.
+    path : str or Path, optional
+        Where to save a PNG; the figure is returned either way.
+    panels : sequence of (x column, y column)
+        Columns of :data:`ringwing.results.COLUMNS`, one panel each.
+    measured : dict or MeasuredLaunch, optional
+        ``distance_m`` (and ``distance_sigma_m``) marks the measured landing
+        on an (x_m, z_m) panel; ``time_aloft_s`` marks the measured touchdown
+        on every panel over time.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    panels = _check_panels(panels)
+    plt = _pyplot()
+    nominal, upper, lower = result.nominal, result.upper, result.lower
+    cols = min(2, len(panels))
+    rows = -(-len(panels) // cols)
+    fig, axes = plt.subplots(
+        rows, cols, figsize=(6.0 * cols, 3.8 * rows), constrained_layout=True, squeeze=False
+    )
+    distance = _measured_value(measured, "distance_m") if measured is not None else None
+    touchdown = _measured_value(measured, "time_aloft_s") if measured is not None else None
+    for ax, (x, y) in zip(axes.flat, panels, strict=False):
+        if x == "t_s":
+            ax.fill_between(
+                nominal[x], lower[y], upper[y], color="C0", alpha=0.25, linewidth=0, label="corridor"
+            )
+        else:
+            ax.plot(upper[x], upper[y], color="C0", linewidth=0.8, linestyle="--", label="upper bound")
+            ax.plot(lower[x], lower[y], color="C0", linewidth=0.8, linestyle=":", label="lower bound")
+        ax.plot(nominal[x], nominal[y], color="C0", linewidth=1.8, label="nominal")
+        if distance is not None and (x, y) == ("x_m", "z_m"):
+            sigma = _measured_value(measured, "distance_sigma_m")
+            ax.errorbar(
+                [distance], [0.0], xerr=None if sigma is None else [sigma], fmt="rv",
+                markersize=8, capsize=3, label="measured landing",
+            )  # fmt: skip
+        if touchdown is not None and x == "t_s":
+            ax.axvline(touchdown, color="r", linestyle="-.", linewidth=1.0, label="measured touchdown")
+        ax.set_xlabel(_label(x), fontsize="small")
+        ax.set_ylabel(_label(y), fontsize="small")
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize="x-small")
+    for ax in list(axes.flat)[len(panels) :]:
+        ax.set_visible(False)
+    if "distance_m" in result.summary:
+        value, lo, hi = result.summary["distance_m"]
+        spread = ", ".join(f"{k} \u00b1{v:g}" for k, v in result.uncertainties.items())
+        fig.suptitle(f"corridor ({spread}): distance {value:.2f} m [{lo:.2f}, {hi:.2f}]", fontsize="medium")
+    return _save(fig, path)
+
+
+def plot_monte_carlo(result, path=None):
+    """Landing points with their dispersion ellipse, and percentile bands over time.
+
+    The Monte Carlo counterpart of the corridor of fig:allResultPlots and
+    fig:error_approx: the first panel shows where the sampled flights land
+    (x downrange, y to the left) with the :func:`landing_ellipse
+    <ringwing.analysis.uncertainty.landing_ellipse>` at its confidence; when
+    the result has bands (``monte_carlo(..., bands=True)``) two more panels
+    show the 5-95 % band and the median of the height z and the drift y
+    over time.
+
+    Parameters
+    ----------
+    result : MonteCarloResult
+        From :func:`ringwing.analysis.uncertainty.monte_carlo`.
+    path : str or Path, optional
+        Where to save a PNG.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from matplotlib.patches import Ellipse
+
+    plt = _pyplot()
+    bands = result.bands
+    n_axes = 1 if bands is None else 3
+    fig, axes = plt.subplots(1, n_axes, figsize=(5.2 * n_axes, 4.4), constrained_layout=True, squeeze=False)
+    ax = axes[0, 0]
+    samples = result.samples
+    x = np.asarray(samples["landing_x_m"], dtype=float)
+    y = np.asarray(samples["landing_y_m"], dtype=float)
+    landed = np.isfinite(x) & np.isfinite(y)
+    ax.scatter(x[landed], y[landed], s=10, color="C0", alpha=0.6, label=f"landing points ({landed.sum()})")
+    e = result.ellipse
+    ax.add_patch(
+        Ellipse(
+            (e["center_x_m"], e["center_y_m"]),
+            width=2.0 * e["semi_major_m"],
+            height=2.0 * e["semi_minor_m"],
+            angle=e["angle_deg"],
+            fill=False,
+            edgecolor="C3",
+            linewidth=1.5,
+            label=f"{100 * e['confidence']:g} % ellipse",
+        )
+    )
+    ax.plot(e["center_x_m"], e["center_y_m"], "C3+", markersize=10, label="mean")
+    ax.autoscale_view()
+    ax.set_xlabel(OUTPUT_LABELS["landing_x_m"], fontsize="small")
+    ax.set_ylabel(OUTPUT_LABELS["landing_y_m"], fontsize="small")
+    ax.set_title(f"{result.n} flights, seed {result.seed}", fontsize="medium")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize="x-small")
+    if bands is not None:
+        last = np.nanmax(np.asarray(samples["time_aloft_s"], dtype=float))
+        shown = bands[bands["t_s"] <= last + 0.05 * last] if np.isfinite(last) else bands
+        t = shown["t_s"]
+        titles = {"z_m": "height over time", "y_m": "sideways drift over time"}
+        for ax, column in zip(axes[0, 1:], ("z_m", "y_m"), strict=True):
+            ax.fill_between(
+                t, shown[f"{column}_p05"], shown[f"{column}_p95"], color="C0", alpha=0.25,
+                linewidth=0, label="5-95 %",
+            )  # fmt: skip
+            ax.plot(t, shown[f"{column}_p50"], color="C0", linewidth=1.5, label="median")
+            ax.set_title(titles[column], fontsize="medium")
+            ax.set_xlabel(_label("t_s"), fontsize="small")
+            ax.set_ylabel(_label(column), fontsize="small")
+            ax.grid(True, alpha=0.3)
+            ax.legend(loc="best", fontsize="x-small")
+    return _save(fig, path)
+
+
+def plot_launch_angle_study(result, path=None, optimum=None):
+    """Distance against launch angle with its band and the parabola (fig:LaunchAngle_ParameterAnalysis).
+
+    Parameters
+    ----------
+    result : SweepResult
+        From :func:`ringwing.analysis.sweep.launch_angle_study` (or any
+        one-parameter :func:`~ringwing.analysis.sweep.sweep`; the parabola
+        is drawn when the table has ``parabola_distance_m``).
+    path : str or Path, optional
+        Where to save a PNG.
+    optimum : OptimumResult, optional
+        From :func:`ringwing.analysis.optimize.optimize` over the same
+        parameter: the best value with its bounds ``best_lo``..``best_hi``
+        and the operating interval where the objective stays within
+        ``fraction`` of its maximum.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from ..analysis.parameters import PARAMETERS
+
+    if len(result.params) != 1:
+        raise ValueError("result: a one-parameter sweep is needed (this one varies two)")
+    param = result.params[0]
+    if optimum is not None and optimum.param != param:
+        raise ValueError(f"optimum: it optimises {optimum.param!r}, the sweep varies {param!r}")
+    plt = _pyplot()
+    table = result.table.sort_values(PARAMETERS[param].column)
+    x = table[PARAMETERS[param].column]
+    fig, ax = plt.subplots(figsize=(8, 5), constrained_layout=True)
+    if result.band != "none":
+        band = "corridor" if result.band == "corridor" else "16-84 %"
+        ax.fill_between(
+            x, table["distance_lo_m"], table["distance_hi_m"], color="C0", alpha=0.25,
+            linewidth=0, label=f"uncertainty ({band})",
+        )  # fmt: skip
+    ax.plot(x, table["distance_m"], "C0-", linewidth=1.8, label="simulation")
+    if "parabola_distance_m" in table:
+        ax.plot(x, table["parabola_distance_m"], "k--", linewidth=1.2, label="parabola (no aerodynamics)")
+    if optimum is not None:
+        low, high = optimum.interval
+        ax.axvspan(
+            low, high, color="C2", alpha=0.12,
+            label=f"operating interval ({100 * optimum.fraction:g} % of max): {low:.1f}-{high:.1f}",
+        )  # fmt: skip
+        if optimum.objective == "distance_m":
+            ax.errorbar(
+                [optimum.best], [optimum.value],
+                xerr=[[optimum.best - optimum.best_lo], [optimum.best_hi - optimum.best]],
+                fmt="C3o", capsize=4, markersize=6,
+                label=f"optimum {optimum.best:.2f} [{optimum.best_lo:.2f}, {optimum.best_hi:.2f}]",
+            )  # fmt: skip
+        else:
+            ax.axvline(optimum.best, color="C3", label=f"optimum ({optimum.objective}) {optimum.best:.2f}")
+    ax.set_xlabel(_parameter_label(param))
+    ax.set_ylabel(OUTPUT_LABELS["distance_m"])
+    ax.set_ylim(bottom=0.0)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize="small")
+    return _save(fig, path)
+
+
+def plot_initial_aoa_study(batch, path=None, *, aoa_window_s: float = 1.0):
+    """Trajectories and angle of attack for several initial angles of attack (fig:HumanInducedLaunch).
+
+    Parameters
+    ----------
+    batch : BatchResult
+        From :func:`ringwing.analysis.sweep.initial_aoa_study` (sampled
+        trajectories of flights that differ in the initial AoA).
+    path : str or Path, optional
+        Where to save a PNG.
+    aoa_window_s : float
+        The angle of attack is drawn over the first ``aoa_window_s`` seconds.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    plt = _pyplot()
+    trajectories = batch.trajectories(["x_m", "z_m", "aoa_deg"])
+    trajectories = trajectories[trajectories["aloft"].astype(bool)]
+    initial = batch.table().get("aoa_deg")
+    fig, (ax_xz, ax_aoa) = plt.subplots(1, 2, figsize=(12, 4.6), constrained_layout=True)
+    cmap = plt.get_cmap("viridis")
+    for i, (flight, rows) in enumerate(trajectories.groupby("flight", sort=True)):
+        colour = cmap(i / max(1, batch.n - 1))
+        label = f"initial AoA {initial.iloc[flight]:g}\u00b0" if initial is not None else f"flight {flight}"
+        ax_xz.plot(rows["x_m"], rows["z_m"], color=colour, label=label)
+        early = rows[rows["t_s"] <= aoa_window_s]
+        ax_aoa.plot(early["t_s"], early["aoa_deg"], color=colour, label=label)
+    ax_xz.set_xlabel(_label("x_m"))
+    ax_xz.set_ylabel(_label("z_m"))
+    ax_xz.set_title("side view (xz)", fontsize="medium")
+    ax_aoa.set_xlabel(_label("t_s"))
+    ax_aoa.set_ylabel(_label("aoa_deg"))
+    ax_aoa.set_title(f"angle of attack, first {aoa_window_s:g} s", fontsize="medium")
+    for ax in (ax_xz, ax_aoa):
+        ax.grid(True, alpha=0.3)
+    ax_xz.legend(loc="best", fontsize="small")
+    return _save(fig, path)
+
+
+def plot_sensitivity(result, path=None):
+    """Total and first-order Sobol indices per parameter, one panel per output.
+
+    The variance-based check of section 'Sideways Drift' (the COM position
+    as the most sensitive parameter for the drift); the paper has no figure
+    of its own for it, so the bars stand beside the corridor of
+    fig:error_approx, which varies one parameter at a time.  Error bars are
+    SALib's 95 % bootstrap half-widths.
+
+    Parameters
+    ----------
+    result : SensitivityResult
+        From :func:`ringwing.analysis.sensitivity.sobol_indices`.
+    path : str or Path, optional
+        Where to save a PNG.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    plt = _pyplot()
+    indices = result.indices
+    outputs = list(dict.fromkeys(indices["output"]))
+    parameters = list(dict.fromkeys(indices["parameter"]))
+    fig, axes = plt.subplots(
+        1, len(outputs), figsize=(max(4.0, 1.1 * len(parameters) + 2.0) * len(outputs), 4.2),
+        constrained_layout=True, squeeze=False, sharey=True,
+    )  # fmt: skip
+    width = 0.38
+    position = np.arange(len(parameters))
+    for ax, output in zip(axes[0], outputs, strict=True):
+        rows = indices[indices["output"] == output].set_index("parameter").reindex(parameters)
+        ax.bar(
+            position - width / 2, rows["ST"], width, yerr=rows["ST_conf"], capsize=3,
+            color="C0", label="total (ST)",
+        )  # fmt: skip
+        ax.bar(
+            position + width / 2, rows["S1"], width, yerr=rows["S1_conf"], capsize=3,
+            color="C1", label="first order (S1)",
+        )  # fmt: skip
+        ax.axhline(0.0, color="k", linewidth=0.8)
+        ax.set_xticks(position, parameters)
+        ax.set_xlabel("uncertain parameter", fontsize="small")
+        ax.set_title(_output_label(output).split(" [")[0], fontsize="medium")
+        ax.grid(True, axis="y", alpha=0.3)
+    axes[0, 0].set_ylabel("Sobol index [-]")
+    axes[0, 0].legend(loc="best", fontsize="small")
+    fig.suptitle(f"Sobol indices ({result.n_flights} flights)", fontsize="medium")
+    return _save(fig, path)
+
+
+__all__ = [
+    "CORRIDOR_PANELS",
+    "OUTPUT_LABELS",
+    "plot_corridor",
+    "plot_initial_aoa_study",
+    "plot_launch_angle_study",
+    "plot_monte_carlo",
+    "plot_sensitivity",
+]
