@@ -84,6 +84,7 @@ def main() -> None:
     nominal = flight()  # compiles or loads the cached machine code
     first = time.perf_counter() - first
     per_flight = median_time(flight, repeats=15, inner=20)
+    per_summary = median_time(lambda: flight().summary(), repeats=15, inner=20) - per_flight
     reference = rw.simulate(ring, launch, aero="k-omega-sst", rtol=1e-10, max_step=0.01)
     s, r = nominal.summary(), reference.summary()
     landing_error = math.hypot(s["landing_x_m"] - r["landing_x_m"], s["landing_y_m"] - r["landing_y_m"])
@@ -104,6 +105,7 @@ def main() -> None:
         f"(target <= {TARGET_FLIGHT_S * 1e3:.0f} ms: {'met' if per_flight <= TARGET_FLIGHT_S else 'MISSED'})"
     )
     print(f"  steps per flight                     {s['steps']:8d}")
+    print(f"  Flight.summary() on top of a flight  {per_summary * 1e3:8.3f} ms")
     landing_met = "met" if landing_error <= TARGET_LANDING_M else "MISSED"
     print(
         f"  landing error vs rtol 1e-10          {landing_error * 1e3:8.3f} mm   "
