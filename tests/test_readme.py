@@ -15,7 +15,7 @@ def test_readme_python_examples_run(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     namespace: dict = {}
     for block in blocks:
-        exec(compile(block, str(README), "exec"), namespace)  # noqa: S102 - our own documentation
+        exec(compile(block, str(README), "exec"), namespace)
     assert (tmp_path / "launch1.csv").is_file() and (tmp_path / "panels.png").is_file()
     assert namespace["flight"].landed
     import matplotlib.pyplot as plt

@@ -20,8 +20,8 @@ import math
 import numpy as np
 
 from .batch import simulate_many
-from .parameters import PARAMETERS, nominal_values, paper_uncertainties, parameter
-from .uncertainty import _perturbed_values, _resolve_objects, check_uncertainties, rss_bounds
+from .parameters import PARAMETERS, parameter
+from .uncertainty import _perturbed_values, check_uncertainties, rss_bounds, study_inputs
 
 OBJECTIVES = ("distance_m", "time_aloft_s")
 #: Golden-section iterations: the bracket shrinks by 0.618 each (40: by 4e-9).
@@ -128,10 +128,7 @@ def optimize(
         raise ValueError(f"fraction: {fraction!r} must lie in (0, 1)")
     if isinstance(grid_points, bool) or not isinstance(grid_points, int) or grid_points < 5:
         raise ValueError(f"grid_points: {grid_points!r} must be a whole number >= 5")
-    body, launch, env = _resolve_objects(ring, launch, aero, env)
-    if launch is None:
-        raise ValueError("launch: a Launch is required")
-    nominal = nominal_values(body, launch, env)
+    nominal, uncertainties = study_inputs(ring, launch, aero, env, uncertainties)
     if bounds is None:
         centre = nominal[param]
         bounds = DEFAULT_BOUNDS.get(param, (0.5 * centre, 1.5 * centre) if centre else (-1.0, 1.0))
@@ -139,9 +136,6 @@ def optimize(
     if not low < high:
         raise ValueError(f"bounds: {bounds!r} must be (low, high) with low < high")
     PARAMETERS[param].check(np.array([low, high]))
-    uncertainties = paper_uncertainties(aero) if uncertainties is None else dict(uncertainties)
-    if "thickness" in uncertainties and "thickness" not in nominal:
-        uncertainties.pop("thickness")
     uncertainties.pop(param, None)  # the optimised parameter is chosen, not uncertain
     for edge in (low, high):
         check_uncertainties({**nominal, param: edge}, uncertainties)

@@ -11,8 +11,7 @@ from __future__ import annotations
 import dataclasses
 
 from .batch import simulate_many
-from .parameters import nominal_values, paper_uncertainties
-from .uncertainty import NORMAL_SIGMAS, _resolve_objects, check_uncertainties
+from .uncertainty import NORMAL_SIGMAS, check_uncertainties, study_inputs
 
 DEFAULT_OUTPUTS = ("distance_m", "time_aloft_s", "drift_m")
 
@@ -92,13 +91,7 @@ def sobol_indices(
         raise ValueError(f"n_base: {n_base!r} is not allowed; it must be a power of two >= 2")
     if distribution not in ("normal", "uniform"):
         raise ValueError(f"distribution: {distribution!r}; allowed: 'normal', 'uniform'")
-    body, launch, env = _resolve_objects(ring, launch, aero, env)
-    if launch is None:
-        raise ValueError("launch: a Launch is required")
-    nominal = nominal_values(body, launch, env)
-    uncertainties = paper_uncertainties(aero) if uncertainties is None else dict(uncertainties)
-    if "thickness" in uncertainties and "thickness" not in nominal:
-        uncertainties.pop("thickness")
+    nominal, uncertainties = study_inputs(ring, launch, aero, env, uncertainties)
     uncertainties = {k: v for k, v in uncertainties.items() if v > 0}
     sigmas = NORMAL_SIGMAS if distribution == "normal" else 1.0
     uncertainties = check_uncertainties(nominal, uncertainties, sigmas=sigmas)

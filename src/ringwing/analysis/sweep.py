@@ -19,14 +19,14 @@ import numpy as np
 from ..bodies import Ring
 from ..launch import Launch
 from .batch import BatchResult, simulate_many
-from .parameters import PARAMETERS, nominal_values, paper_uncertainties, parameter
+from .parameters import PARAMETERS, paper_uncertainties, parameter
 from .uncertainty import (
     NORMAL_SIGMAS,
     _perturbed_values,
-    _resolve_objects,
     check_uncertainties,
     draw,
     rss_bounds,
+    study_inputs,
 )
 
 #: Outputs of a sweep table (each with ``_lo`` and ``_hi`` when banded).
@@ -130,15 +130,9 @@ def sweep(
 
     if band not in BANDS:
         raise ValueError(f"band: {band!r} is not allowed; choose one of {', '.join(BANDS)}")
-    body, launch, env = _resolve_objects(ring, launch, aero, env)
-    if launch is None:
-        raise ValueError("launch: a Launch is required")
+    nominal, uncertainties = study_inputs(ring, launch, aero, env, uncertainties)
     base = _grid(param, values, param2, values2)
     points = next(iter(base.values())).size
-    nominal = nominal_values(body, launch, env)
-    uncertainties = paper_uncertainties(aero) if uncertainties is None else dict(uncertainties)
-    if "thickness" in uncertainties and "thickness" not in nominal:
-        uncertainties.pop("thickness")
     if band == "none":
         uncertainties = {}
     # every point +- delta must be valid: check before any work

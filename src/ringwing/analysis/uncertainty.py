@@ -41,11 +41,23 @@ OUTPUTS = (
 NORMAL_SIGMAS = 6.0
 
 
-def _resolve_objects(ring, launch, aero, env):
+def study_inputs(ring, launch, aero, env, uncertainties):
+    """Nominal parameter values and the uncertainties of a study.
+
+    ``uncertainties=None`` means the paper's for ``aero``
+    (:func:`~ringwing.analysis.parameters.paper_uncertainties`); a body
+    without a wall (a generic :class:`~ringwing.Body`) drops ``thickness``.
+    """
     from ..flight import resolve_ring
 
+    if launch is None:
+        raise ValueError("launch: a Launch is required")
     ring_obj, body = resolve_ring(ring)
-    return ring_obj or body, launch, env or Environment()
+    nominal = nominal_values(ring_obj or body, launch, env or Environment())
+    uncertainties = paper_uncertainties(aero) if uncertainties is None else dict(uncertainties)
+    if "thickness" in uncertainties and "thickness" not in nominal:
+        uncertainties.pop("thickness")
+    return nominal, uncertainties
 
 
 def check_uncertainties(nominal: dict, uncertainties: dict, *, sigmas: float = 1.0) -> dict:
@@ -186,13 +198,7 @@ def corridor(
     """
     import pandas as pd
 
-    body, launch, env = _resolve_objects(ring, launch, aero, env)
-    if launch is None:
-        raise ValueError("launch: a Launch is required")
-    nominal = nominal_values(body, launch, env)
-    uncertainties = paper_uncertainties(aero) if uncertainties is None else dict(uncertainties)
-    if "thickness" in uncertainties and "thickness" not in nominal:
-        uncertainties.pop("thickness")  # a generic body has no wall thickness
+    nominal, uncertainties = study_inputs(ring, launch, aero, env, uncertainties)
     uncertainties = check_uncertainties(nominal, uncertainties)
     values, names, _ = _perturbed_values(nominal, uncertainties)
     first = simulate_many(ring, launch, aero, env, method, values=values, **batch_kwargs)
@@ -445,13 +451,7 @@ def monte_carlo(
         raise ValueError(f"n: {n!r} is not allowed; Monte Carlo needs a whole number >= 2")
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise ValueError(f"seed: {seed!r} is not allowed; it must be a whole number >= 0")
-    body, launch, env = _resolve_objects(ring, launch, aero, env)
-    if launch is None:
-        raise ValueError("launch: a Launch is required")
-    nominal = nominal_values(body, launch, env)
-    uncertainties = paper_uncertainties(aero) if uncertainties is None else dict(uncertainties)
-    if "thickness" in uncertainties and "thickness" not in nominal:
-        uncertainties.pop("thickness")
+    nominal, uncertainties = study_inputs(ring, launch, aero, env, uncertainties)
     dists = {k: distribution for k in uncertainties} if isinstance(distribution, str) else dict(distribution)
     for name, delta in list(uncertainties.items()):
         sigmas = NORMAL_SIGMAS if dists.get(name, "normal") == "normal" else 1.0
