@@ -16,9 +16,9 @@ from matplotlib.patches import Ellipse
 
 import ringwing as rw
 from ringwing import plotting
-from ringwing.analysis.optimize import optimize
+from ringwing.analysis.optimum import optimize
 from ringwing.analysis.sensitivity import sobol_indices
-from ringwing.analysis.sweep import initial_aoa_study, launch_angle_study
+from ringwing.analysis.sweeps import initial_aoa_study, launch_angle_study
 from ringwing.analysis.uncertainty import corridor, monte_carlo
 
 from .conftest import LAUNCH1
@@ -273,7 +273,7 @@ def test_plotting_modules_never_simulate(
     monkeypatch.setattr(flight, "simulate", refuse)
     monkeypatch.setattr(rw, "simulate", refuse)
     monkeypatch.setattr(batch, "simulate_many", refuse)
-    for name in ("sweep", "uncertainty", "optimize", "sensitivity"):
+    for name in ("sweeps", "uncertainty", "optimum", "sensitivity"):
         monkeypatch.setattr(f"ringwing.analysis.{name}.simulate_many", refuse)
     plotting.plot_corridor(corridor_result)
     plotting.plot_monte_carlo(mc_result)

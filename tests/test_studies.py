@@ -17,9 +17,9 @@ import ringwing as rw
 from ringwing.analysis import batch as batch_module
 from ringwing.analysis.batch import simulate_many
 from ringwing.analysis.io import load_table, save_table
-from ringwing.analysis.optimize import optimize
+from ringwing.analysis.optimum import optimize
 from ringwing.analysis.sensitivity import sobol_indices
-from ringwing.analysis.sweep import initial_aoa_study, launch_angle_study, sweep
+from ringwing.analysis.sweeps import initial_aoa_study, launch_angle_study, sweep
 from ringwing.analysis.uncertainty import (
     compare,
     corridor,

@@ -214,7 +214,7 @@ def cmd_montecarlo(args, launch_from) -> int:
 
 def cmd_sweep(args, launch_from) -> int:
     from .analysis.parameters import parameter
-    from .analysis.sweep import sweep
+    from .analysis.sweeps import sweep
 
     parameter(args.param)
     values = _range(args.start, args.stop, args.step)
@@ -248,7 +248,7 @@ def cmd_sweep(args, launch_from) -> int:
 
 
 def cmd_optimize(args, launch_from) -> int:
-    from .analysis.optimize import optimize
+    from .analysis.optimum import optimize
 
     bounds = None
     if args.start is not None or args.stop is not None:

@@ -219,13 +219,13 @@ def plot_launch_angle_study(result, path=None, optimum=None):
     Parameters
     ----------
     result : SweepResult
-        From :func:`ringwing.analysis.sweep.launch_angle_study` (or any
-        one-parameter :func:`~ringwing.analysis.sweep.sweep`; the parabola
+        From :func:`ringwing.analysis.sweeps.launch_angle_study` (or any
+        one-parameter :func:`~ringwing.analysis.sweeps.sweep`; the parabola
         is drawn when the table has ``parabola_distance_m``).
     path : str or Path, optional
         Where to save a PNG.
     optimum : OptimumResult, optional
-        From :func:`ringwing.analysis.optimize.optimize` over the same
+        From :func:`ringwing.analysis.optimum.optimize` over the same
         parameter: the best value with its bounds ``best_lo``..``best_hi``
         and the operating interval where the objective stays within
         ``fraction`` of its maximum.
@@ -283,7 +283,7 @@ def plot_initial_aoa_study(batch, path=None, *, aoa_window_s: float = 1.0):
     Parameters
     ----------
     batch : BatchResult
-        From :func:`ringwing.analysis.sweep.initial_aoa_study` (sampled
+        From :func:`ringwing.analysis.sweeps.initial_aoa_study` (sampled
         trajectories of flights that differ in the initial AoA).
     path : str or Path, optional
         Where to save a PNG.
