@@ -135,7 +135,8 @@ def plot_corridor(result, path=None, *, panels=CORRIDOR_PANELS, measured=None):
         ax.set_visible(False)
     if "distance_m" in result.summary:
         value, lo, hi = result.summary["distance_m"]
-        spread = ", ".join(f"{k} \u00b1{v:g}" for k, v in result.uncertainties.items())
+        names = list(result.uncertainties)
+        spread = ", ".join(names) if len(names) <= 4 else f"{len(names)} uncertain parameters"
         fig.suptitle(f"corridor ({spread}): distance {value:.2f} m [{lo:.2f}, {hi:.2f}]", fontsize="medium")
     return _save(fig, path)
 
