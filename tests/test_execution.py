@@ -243,7 +243,7 @@ def test_missing_dask_or_rich_says_what_to_install(monkeypatch):
     with pytest.raises(RuntimeError, match=r'pip install "ringwing\[dask\]"'):
         run_tasks(fly, make_tasks(2), scheduler="tcp://127.0.0.1:8786", progress=False)
     monkeypatch.setitem(sys.modules, "rich", None)
-    with pytest.raises(RuntimeError, match=r'pip install "ringwing\[dask\]"'):
+    with pytest.raises(RuntimeError, match=r'pip install "rich>=13"'):
         run_tasks(fly, make_tasks(2), progress=True)
     assert run_tasks(fly, make_tasks(1), progress=None)  # no rich, no terminal: runs quietly
 

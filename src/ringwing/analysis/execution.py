@@ -32,7 +32,7 @@ import numpy as np
 __all__ = ["TaskError", "run_tasks"]
 
 _DASK_HINT = 'install dask to run on a cluster: pip install "ringwing[dask]"'
-_RICH_HINT = 'install rich to show progress: pip install "ringwing[dask]"'
+_RICH_HINT = 'install rich to show progress: pip install "rich>=13" (a dependency of ringwing)'
 
 #: Checkpoint layout: ``<dir>/manifest.json`` and ``<dir>/task-000042.npz``.
 _MANIFEST = "manifest.json"
