@@ -411,3 +411,39 @@ def test_study_commands_reject_bad_input(args, fragment, capsys):
     assert main(args) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and fragment in err[0]
+
+
+def test_study_survives_a_killed_worker(cluster):
+    """A worker SIGKILLed while the study runs: its chunks are flown again elsewhere and the table
+    has every point exactly once, equal to the local run."""
+    import os
+    import signal
+    import threading
+    import time
+
+    import distributed
+
+    values = {"angle": np.linspace(5.0, 15.0, 12000)}
+    local = simulate_many("xzylo-painted", L1, values=values, chunk_size=300)
+    killed = []
+    with distributed.Client(cluster, set_as_default=False) as client:
+        client.wait_for_workers(2)
+        pids = client.run(os.getpid)
+
+        def kill_a_busy_worker():
+            deadline = time.monotonic() + 30
+            while not killed and time.monotonic() < deadline:
+                busy = [w for w, tasks in client.processing().items() if tasks]
+                if busy:
+                    os.kill(pids[busy[0]], signal.SIGKILL)
+                    killed.append(busy[0])
+                time.sleep(0.005)
+
+        killer = threading.Thread(target=kill_a_busy_worker, daemon=True)
+        killer.start()
+        remote = simulate_many("xzylo-painted", L1, values=values, chunk_size=300, client=client)
+        killer.join()
+    assert killed, "no worker was killed: the test did not exercise the failure"
+    assert remote.n == local.n == 12000
+    assert np.array_equal(remote.summaries, local.summaries)
+    np.testing.assert_array_equal(remote.table()["angle_deg"], values["angle"])
