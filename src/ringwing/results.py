@@ -48,21 +48,6 @@ COLUMNS = {
     "tip_z_m": ("height of the tip", "m"),
 }
 
-KINEMATIC_COLUMNS = (
-    "t_s",
-    "x_m",
-    "y_m",
-    "z_m",
-    "vx_m_s",
-    "vy_m_s",
-    "vz_m_s",
-    "speed_m_s",
-    "velocity_angle_deg",
-)
-
-#: The phase rule's constants live with its compiled implementation.
-PHASE_RULE = "ringwing.core.summary.PHASE_SETTLE_RATE"
-
 
 def kinematics_table(t, states):
     """Positions, velocities, speed and velocity angle as a DataFrame."""
@@ -203,8 +188,8 @@ def summarize(flight) -> dict:
     drift_m, max_drift_m
         Lateral COM offset from the launch line (the heading through the
         launch point) at touchdown, and the signed offset of largest
-        magnitude during the flight (sought on a 1 ms grid); negative is to
-        the thrower's right.
+        magnitude during the flight (exact on the Hermite interpolant of the
+        steps); negative is to the thrower's right.
     landing_x_m, landing_y_m
         The COM at touchdown.
     torque_flips
