@@ -447,3 +447,79 @@ def test_study_survives_a_killed_worker(cluster):
     assert remote.n == local.n == 12000
     assert np.array_equal(remote.summaries, local.summaries)
     np.testing.assert_array_equal(remote.table()["angle_deg"], values["angle"])
+
+
+def test_multi_batch_studies_checkpoint_and_resume(tmp_path, monkeypatch):
+    """A study made of several batches (corridor: landings, then trajectories) keeps one checkpoint
+    sub-folder per batch; a rerun loads every one of them."""
+    first = corridor("xzylo-painted", L1, uncertainties={"speed": 0.21}, checkpoint=tmp_path / "ck")
+    assert sorted(p.name for p in (tmp_path / "ck").iterdir()) == ["landings", "trajectories"]
+
+    def refuse(task):
+        raise AssertionError("a finished chunk was flown again")
+
+    monkeypatch.setattr(batch_module, "fly_task", refuse)
+    again = corridor("xzylo-painted", L1, uncertainties={"speed": 0.21}, checkpoint=tmp_path / "ck")
+    assert again.summary == first.summary
+
+
+def test_checkpoint_of_other_chunks_is_refused(tmp_path):
+    values = {"angle": np.linspace(5.0, 15.0, 10)}
+    simulate_many("xzylo-painted", L1, values=values, chunk_size=6, checkpoint=tmp_path / "ck")
+    with pytest.raises(ValueError, match="study"):  # 2 tasks either way, but other chunks
+        simulate_many("xzylo-painted", L1, values=values, chunk_size=9, checkpoint=tmp_path / "ck")
+
+
+def test_flights_that_do_not_land_have_no_touchdown_in_a_batch():
+    result = simulate_many("xzylo-painted", L1, values={"angle": [11.77]}, t_max=1.0)
+    assert not result.landed[0]
+    for column in ("time_aloft_s", "distance_m", "landing_x_m"):
+        assert np.isnan(result.column(column)[0])
+    with pytest.raises(ValueError, match="did not land"):
+        corridor("xzylo-painted", L1, uncertainties={"speed": 0.2}, t_max=1.0)
+    with pytest.raises(ValueError, match="only 0 of 4 flights landed"):
+        monte_carlo("xzylo-painted", L1, n=4, uncertainties={"speed": 0.2}, t_max=1.0)
+
+
+def test_bad_study_settings_are_refused_before_flying():
+    with pytest.raises(ValueError, match="output_dt"):
+        corridor("xzylo-painted", L1, uncertainties={"speed": 0.2}, output_dt=0.0)
+    with pytest.raises(ValueError, match="output_dt"):
+        monte_carlo("xzylo-painted", L1, n=4, uncertainties={"speed": 0.2}, bands=True, output_dt=-1.0)
+    with pytest.raises(ValueError, match=r"n: 10000000000000"):
+        monte_carlo("xzylo-painted", L1, n=10**13)
+    with pytest.raises(ValueError, match=r"uncertainty of speed: -1"):
+        sobol_indices("xzylo-painted", L1, uncertainties={"speed": -1.0, "angle": 0.3}, n_base=16)
+    with pytest.raises(ValueError, match="power of two >= 16"):
+        sobol_indices("xzylo-painted", L1, n_base=2)
+
+
+def test_optimum_at_a_bound_is_flagged():
+    launch = rw.Launch(speed=16.0, angle_deg=10.0, spin_hz=50.0, height=1.4)
+    edge = optimize("xzylo-painted", launch, bounds=(0.0, 1.0), uncertainties={}, grid_points=5)
+    assert edge.at_bound and edge.to_dict()["at_bound"]
+    inside = optimize("xzylo-painted", launch, bounds=(0.0, 20.0), uncertainties={})
+    assert not inside.at_bound
+
+
+@pytest.mark.parametrize(
+    ("args", "fragment"),
+    [
+        (
+            ["sweep", "--param", "angle", "--from", "5", "--to", "6", "--step", "1", "--param2", "spin"],
+            "--from2",
+        ),
+        (
+            ["sweep", "--param", "angle", "--from", "5", "--to", "6", "--step", "1", "--step2", "1"],
+            "without --param2",
+        ),
+        (["sweep", "--param", "angle", "--from", "5", "--to", "6", "--step", "0"], "--step"),
+        (["montecarlo", "-n", "40", "--save", "out.txt"], "--save"),
+        (["montecarlo", "-n", "10000000000000"], "n: 10000000000000"),
+        (["corridor", "--output-dt", "0"], "output_dt"),
+    ],
+)
+def test_more_bad_study_input(args, fragment, capsys):
+    assert main(args) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and fragment in err[0]

@@ -107,8 +107,16 @@ def _range(start, stop, step, flag=""):
 
 
 def _common(args, launch_from):
+    from .analysis.io import FORMATS
     from .analysis.parameters import paper_uncertainties
 
+    if args.save and not args.save.lower().endswith(FORMATS):
+        raise ValueError(f"--save: {args.save!r} must end in .parquet or .csv")
+    if args.save and args.save.lower().endswith(".parquet"):
+        try:
+            import pyarrow  # noqa: F401
+        except ImportError:
+            raise ValueError('--save: Parquet needs pyarrow: pip install "ringwing[parquet]"') from None
     aero = args.aero
     if args.aero_table:
         from pathlib import Path
@@ -219,9 +227,15 @@ def cmd_sweep(args, launch_from) -> int:
     parameter(args.param)
     values = _range(args.start, args.stop, args.step)
     values2 = None
+    second = {"--from2": args.start2, "--to2": args.stop2, "--step2": args.step2}
     if args.param2 is not None:
         parameter(args.param2)
+        missing = [flag for flag, value in second.items() if value is None]
+        if missing:
+            raise ValueError(f"--param2: needs {', '.join(missing)} as well")
         values2 = _range(args.start2, args.stop2, args.step2, "2")
+    elif any(value is not None for value in second.values()):
+        raise ValueError("--from2/--to2/--step2: given without --param2")
     flight, uncertainties, batch = _common(args, launch_from)
     result = sweep(
         **flight, param=args.param, values=values, param2=args.param2, values2=values2, band=args.band,
@@ -268,6 +282,8 @@ def cmd_optimize(args, launch_from) -> int:
         f"operating interval ({result.fraction:.0%} of the maximum): "
         f"{result.interval[0]:.2f} to {result.interval[1]:.2f}"
     )
+    if result.at_bound:
+        text += "\nwarning: the maximum lies at a search bound; widen --from/--to"
     study = _definition(
         "optimize", args, flight, uncertainties, param=args.param, bounds=bounds, objective=objective,
         fraction=args.fraction,

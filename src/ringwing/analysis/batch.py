@@ -33,6 +33,33 @@ from .parameters import PARAMETERS, batch_inputs
 
 #: Flights per task (a chunk flown in one compiled call; one dask task each).
 DEFAULT_CHUNK = 2000
+#: Most flights one call flies (their summaries alone take 176 bytes each).
+MAX_FLIGHTS = 5_000_000
+#: Most samples of a common time grid.
+MAX_GRID_POINTS = 1_000_000
+#: Summary columns that describe the touchdown: missing (NaN) for a flight that did not land.
+TOUCHDOWN_COLUMNS = (
+    "time_aloft_s",
+    "landing_x_m",
+    "landing_y_m",
+    "landing_speed_m_s",
+    "landing_spin_hz",
+    "landing_aoa_deg",
+)
+
+
+def part_of(batch_kwargs: dict, name: str) -> dict:
+    """``batch_kwargs`` for one of several ``simulate_many`` calls of a study.
+
+    Each call gets its own checkpoint sub-folder ``<checkpoint>/<name>``, so
+    that a study made of several batches resumes every one of them.
+    """
+    from pathlib import Path
+
+    if batch_kwargs.get("checkpoint") is None:
+        return dict(batch_kwargs)
+    return {**batch_kwargs, "checkpoint": Path(batch_kwargs["checkpoint"]) / name}
+
 
 #: Summary columns of a batch table: name -> index in the compiled summary.
 SUMMARY_COLUMNS = {
@@ -151,10 +178,16 @@ class BatchResult:
     def column(self, name: str) -> np.ndarray:
         """One summary column (see :data:`SUMMARY_COLUMNS`) as an array."""
         if name in SUMMARY_COLUMNS:
-            return self.summaries[:, SUMMARY_COLUMNS[name]].copy()
-        if name in CONVERTED_COLUMNS:
+            values = self.summaries[:, SUMMARY_COLUMNS[name]].copy()
+        elif name in CONVERTED_COLUMNS:
             index, factor = CONVERTED_COLUMNS[name]
-            return self.summaries[:, index] * factor
+            values = self.summaries[:, index] * factor
+        else:
+            values = None
+        if values is not None:
+            if name in TOUCHDOWN_COLUMNS:
+                values[~self.landed] = np.nan  # a flight stopped in the air has no touchdown
+            return values
         raise ValueError(f"column: {name!r} is not a summary column; allowed: {', '.join(self.columns())}")
 
     @staticmethod
@@ -299,9 +332,18 @@ def simulate_many(
     model = resolve_aero(aero, ring_obj)
     kernel = _gravity_only_kernel() if model is None else model.kernel()
     values = dict(values or {})
+    sizes = [np.size(v) for v in values.values()]
+    if sizes and max(sizes) > MAX_FLIGHTS:
+        raise ValueError(f"values: {max(sizes)} flights in one call; at most {MAX_FLIGHTS}")
+    if not (isinstance(output_dt, int | float) and math.isfinite(output_dt) and output_dt > 0):
+        raise ValueError(f"output_dt: {output_dt!r} must be a finite number > 0 s")
     y0s, params, headings = batch_inputs(ring_obj or body, launch, env, values, aero_on=model is not None)
     n = y0s.shape[0]
     if trajectories is not False:
+        if t_grid is None and t_max / output_dt > MAX_GRID_POINTS:
+            raise ValueError(
+                f"output_dt: {output_dt!r} s over t_max {t_max!r} s makes more than {MAX_GRID_POINTS} samples"
+            )
         grid_t = (
             np.arange(0.0, t_max + 0.5 * output_dt, output_dt)
             if t_grid is None
@@ -314,6 +356,8 @@ def simulate_many(
             if unknown:
                 raise ValueError(f"trajectories: cannot sample {unknown}; allowed: {', '.join(GRID_COLUMNS)}")
             codes = np.array(sorted({GRID_COLUMNS[c][0] for c in trajectories}), dtype=np.int64)
+        if grid_t.size > MAX_GRID_POINTS or not np.all(np.isfinite(grid_t)):
+            raise ValueError(f"t_grid: {grid_t.size} samples; at most {MAX_GRID_POINTS} finite times")
     else:
         grid_t = np.empty(0)
         codes = np.empty(0, dtype=np.int64)
@@ -357,6 +401,7 @@ def simulate_many(
             for k, v in values.items()
         },
         "trajectories": trajectories if isinstance(trajectories, bool) else list(trajectories),
+        "chunk_size": chunk_size,  # the task layout: a checkpoint is only valid for the same chunks
     }
     key = _digest(
         y0s, params, headings, grid_t, codes, *kernel, text=json.dumps(study, sort_keys=True, default=str)

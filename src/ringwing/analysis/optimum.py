@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from .batch import simulate_many
+from .batch import part_of, simulate_many
 from .parameters import PARAMETERS, parameter
 from .uncertainty import _perturbed_values, check_uncertainties, rss_bounds, study_inputs
 
@@ -45,6 +45,9 @@ class OptimumResult:
     interval : tuple
         ``(low, high)`` where the nominal objective is at least
         ``fraction`` of its maximum.
+    at_bound : bool
+        True when the nominal maximum lies in the first or last grid cell:
+        the optimum may lie outside the bounds.
     curve : pandas.DataFrame
         The nominal objective over the grid.
     shifts : pandas.DataFrame
@@ -61,6 +64,7 @@ class OptimumResult:
     fraction: float
     curve: object
     shifts: object
+    at_bound: bool = False
 
     def to_dict(self) -> dict:
         """JSON-ready: ``best``, ``best_lo``, ``best_hi``, ``distance_m`` (the objective), ``interval``..."""
@@ -74,6 +78,7 @@ class OptimumResult:
             self.objective: self.value,
             "interval": list(self.interval),
             "fraction": self.fraction,
+            "at_bound": self.at_bound,
         }
 
 
@@ -140,12 +145,16 @@ def optimize(
     for edge in (low, high):
         check_uncertainties({**nominal, param: edge}, uncertainties)
 
+    calls: list[int] = []
+
     def evaluate(points: np.ndarray) -> np.ndarray:
         """Objective for ``points`` of shape (variants, m): variant v uses the v-th +-delta run."""
         m = points.shape[1]
         values, _, runs = _perturbed_values(nominal, uncertainties, base={param: np.zeros(m)}, points=m)
         values[param] = points.ravel()  # run-major, as _perturbed_values lays out
-        batch = simulate_many(ring, launch, aero, env, method, values=values, **batch_kwargs)
+        calls.append(m)  # one checkpoint sub-folder per evaluation, in the order they happen
+        part = part_of(batch_kwargs, f"evaluation-{len(calls):03d}")
+        batch = simulate_many(ring, launch, aero, env, method, values=values, **part)
         result = batch.column(objective).reshape(runs, m)
         return np.where(np.isnan(result), -np.inf, result)
 
@@ -197,6 +206,7 @@ def optimize(
         fraction=fraction,
         curve=curve,
         shifts=shifts,
+        at_bound=peak in (0, grid_points - 1),
     )
 
 
@@ -237,10 +247,14 @@ def optimize_many(
         parameter(name)
         PARAMETERS[name].check(np.asarray(bounds[name], dtype=float))
 
+    generations: list[int] = []
+
     def negative(x: np.ndarray) -> np.ndarray:
         x = np.atleast_2d(x.T).T if x.ndim == 1 else x  # (parameters, population)
+        generations.append(x.shape[1])
+        part = part_of(batch_kwargs, f"generation-{len(generations):03d}")
         batch = simulate_many(
-            ring, launch, aero, env, method, values=dict(zip(names, x, strict=True)), **batch_kwargs
+            ring, launch, aero, env, method, values=dict(zip(names, x, strict=True)), **part
         )
         result = batch.column(objective)
         return -np.where(np.isnan(result), -np.inf, result)

@@ -14,6 +14,8 @@ from .batch import simulate_many
 from .uncertainty import NORMAL_SIGMAS, check_uncertainties, study_inputs
 
 DEFAULT_OUTPUTS = ("distance_m", "time_aloft_s", "drift_m")
+#: Smallest base sample: below it the indices are noise (their confidence half-widths exceed 1).
+MIN_N_BASE = 16
 
 
 @dataclasses.dataclass
@@ -87,14 +89,19 @@ def sobol_indices(
         from SALib.sample import sobol as sobol_sample
     except ImportError:  # pragma: no cover - depends on the environment
         raise RuntimeError('Sobol indices need SALib: pip install "ringwing[sensitivity]"') from None
-    if isinstance(n_base, bool) or not isinstance(n_base, int) or n_base < 2 or n_base & (n_base - 1):
-        raise ValueError(f"n_base: {n_base!r} is not allowed; it must be a power of two >= 2")
+    if (
+        isinstance(n_base, bool)
+        or not isinstance(n_base, int)
+        or n_base < MIN_N_BASE
+        or n_base & (n_base - 1)
+    ):
+        raise ValueError(f"n_base: {n_base!r} is not allowed; it must be a power of two >= {MIN_N_BASE}")
     if distribution not in ("normal", "uniform"):
         raise ValueError(f"distribution: {distribution!r}; allowed: 'normal', 'uniform'")
     nominal, uncertainties = study_inputs(ring, launch, aero, env, uncertainties)
-    uncertainties = {k: v for k, v in uncertainties.items() if v > 0}
     sigmas = NORMAL_SIGMAS if distribution == "normal" else 1.0
     uncertainties = check_uncertainties(nominal, uncertainties, sigmas=sigmas)
+    uncertainties = {k: v for k, v in uncertainties.items() if v > 0}  # a zero delta has no variance
     if len(uncertainties) < 2:
         raise ValueError("uncertainties: Sobol indices need at least two uncertain parameters")
     names = list(uncertainties)

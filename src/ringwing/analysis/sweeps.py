@@ -18,7 +18,7 @@ import numpy as np
 
 from ..bodies import Ring
 from ..launch import Launch
-from .batch import BatchResult, simulate_many
+from .batch import MAX_FLIGHTS, BatchResult, part_of, simulate_many
 from .parameters import PARAMETERS, paper_uncertainties, parameter
 from .uncertainty import (
     NORMAL_SIGMAS,
@@ -141,8 +141,11 @@ def sweep(
         sigmas = NORMAL_SIGMAS if band == "montecarlo" else 1.0
         check_uncertainties(local, uncertainties, sigmas=sigmas)
     if band == "montecarlo":
-        if isinstance(n, bool) or not isinstance(n, int) or n < 2:
-            raise ValueError(f"n: {n!r} is not allowed; need a whole number >= 2 draws per point")
+        if isinstance(n, bool) or not isinstance(n, int) or n < 2 or (n + 1) * points > MAX_FLIGHTS:
+            raise ValueError(
+                f"n: {n!r} is not allowed; need a whole number >= 2 draws per point and at most "
+                f"{MAX_FLIGHTS} flights in all ({points} points)"
+            )
         offsets = (
             draw(dict.fromkeys(uncertainties, 0.0), uncertainties, n, seed, check=False)
             if uncertainties
@@ -206,10 +209,14 @@ def launch_angle_study(
     uncertainties = {**paper_uncertainties(aero), **LAUNCH_ANGLE_UNCERTAINTY}
     result = sweep(
         Ring.preset("xzylo-painted"), launch, aero, param="angle", values=angles, band=band,
-        uncertainties=uncertainties, **batch_kwargs,
+        uncertainties=uncertainties, **part_of(batch_kwargs, "sweep"),
     )  # fmt: skip
     parabola = simulate_many(
-        Ring.preset("xzylo-painted"), launch, "none", values={"angle": angles}, **batch_kwargs
+        Ring.preset("xzylo-painted"),
+        launch,
+        "none",
+        values={"angle": angles},
+        **part_of(batch_kwargs, "parabola"),
     )
     result.table["parabola_distance_m"] = parabola.column("distance_m")
     return result
@@ -229,13 +236,25 @@ def initial_aoa_study(aero: str = "k-omega-sst", aoa_deg=INITIAL_AOA_DEG, **batc
     """
     launch = Launch(speed=16.0, angle_deg=5.0, spin_hz=50.0, height=1.40)
     probe = simulate_many(
-        Ring.preset("xzylo-painted"), launch, aero, values={"aoa": list(aoa_deg)}, **batch_kwargs
+        Ring.preset("xzylo-painted"),
+        launch,
+        aero,
+        values={"aoa": list(aoa_deg)},
+        **part_of(batch_kwargs, "probe"),
     )
     t_end = float(np.max(probe.column("time_aloft_s")))
     t_grid = np.append(np.arange(0.0, t_end, 0.005), t_end)
     values = {"aoa": list(aoa_deg)}
     ring = Ring.preset("xzylo-painted")
-    return simulate_many(ring, launch, aero, values=values, trajectories=True, t_grid=t_grid, **batch_kwargs)
+    return simulate_many(
+        ring,
+        launch,
+        aero,
+        values=values,
+        trajectories=True,
+        t_grid=t_grid,
+        **part_of(batch_kwargs, "trajectories"),
+    )
 
 
 __all__ = ["SweepResult", "initial_aoa_study", "launch_angle_study", "sweep"]

@@ -24,7 +24,7 @@ import numpy as np
 
 from ..core import summary as cs
 from ..launch import Environment
-from .batch import BatchResult, simulate_many
+from .batch import MAX_FLIGHTS, MAX_GRID_POINTS, BatchResult, part_of, simulate_many
 from .parameters import PARAMETERS, SCALE_PARAMETERS, nominal_values, paper_uncertainties, parameter
 
 #: Summary quantities that get a corridor / statistics.
@@ -58,6 +58,13 @@ def study_inputs(ring, launch, aero, env, uncertainties):
     if "thickness" in uncertainties and "thickness" not in nominal:
         uncertainties.pop("thickness")
     return nominal, uncertainties
+
+
+def _check_output_dt(output_dt) -> None:
+    if isinstance(output_dt, bool) or not isinstance(output_dt, int | float) or not math.isfinite(output_dt):
+        raise ValueError(f"output_dt: {output_dt!r} must be a finite number > 0 s")
+    if output_dt <= 0:
+        raise ValueError(f"output_dt: {output_dt!r} must be > 0 s")
 
 
 def check_uncertainties(nominal: dict, uncertainties: dict, *, sigmas: float = 1.0) -> dict:
@@ -200,13 +207,25 @@ def corridor(
 
     nominal, uncertainties = study_inputs(ring, launch, aero, env, uncertainties)
     uncertainties = check_uncertainties(nominal, uncertainties)
+    _check_output_dt(output_dt)
     values, names, _ = _perturbed_values(nominal, uncertainties)
-    first = simulate_many(ring, launch, aero, env, method, values=values, **batch_kwargs)
+    first = simulate_many(ring, launch, aero, env, method, values=values, **part_of(batch_kwargs, "landings"))
+    if not first.landed.all():
+        run = int(np.argmin(first.landed))
+        label = (
+            "the nominal flight" if run == 0 else f"{names[(run - 1) // 2]} {'+' if run % 2 else '-'}delta"
+        )
+        raise ValueError(
+            f"uncertainties: the flight with {label} did not land; the corridor compares landings"
+        )
     t_end = float(first.summaries[0, cs.S_END_T])
+    if t_end / output_dt > MAX_GRID_POINTS:
+        raise ValueError(f"output_dt: {output_dt!r} s makes more than {MAX_GRID_POINTS} samples")
     t_grid = np.append(np.arange(0.0, t_end, output_dt), t_end)
     batch = simulate_many(
-        ring, launch, aero, env, method, values=values, trajectories=True, t_grid=t_grid, **batch_kwargs
-    )
+        ring, launch, aero, env, method, values=values, trajectories=True, t_grid=t_grid,
+        **part_of(batch_kwargs, "trajectories"),
+    )  # fmt: skip
     tables = batch.flight_tables()
     columns = [c for c in tables[0].columns if c != "t_s"]
     stacked = np.stack([t[columns].to_numpy() for t in tables])  # (runs, time, column)
@@ -447,8 +466,9 @@ def monte_carlo(
     """
     import pandas as pd
 
-    if isinstance(n, bool) or not isinstance(n, int) or n < 2:
-        raise ValueError(f"n: {n!r} is not allowed; Monte Carlo needs a whole number >= 2")
+    if isinstance(n, bool) or not isinstance(n, int) or not 2 <= n <= MAX_FLIGHTS:
+        raise ValueError(f"n: {n!r} is not allowed; Monte Carlo needs a whole number from 2 to {MAX_FLIGHTS}")
+    _check_output_dt(output_dt)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise ValueError(f"seed: {seed!r} is not allowed; it must be a whole number >= 0")
     nominal, uncertainties = study_inputs(ring, launch, aero, env, uncertainties)
@@ -459,7 +479,13 @@ def monte_carlo(
     values = draw(nominal, uncertainties, n, seed, distribution, correlation)
     if bands:
         probe = simulate_many(
-            ring, launch, aero, env, method, values={}, **{**batch_kwargs, "progress": False}
+            ring,
+            launch,
+            aero,
+            env,
+            method,
+            values={},
+            **{**part_of(batch_kwargs, "probe"), "progress": False},
         )
         t_end = 1.5 * float(probe.summaries[0, cs.S_END_T])
         t_grid = np.append(np.arange(0.0, t_end, output_dt), t_end)
@@ -472,11 +498,13 @@ def monte_carlo(
             values=values,
             trajectories=list(BAND_COLUMNS),
             t_grid=t_grid,
-            **batch_kwargs,
+            **part_of(batch_kwargs, "flights"),
         )
     else:
         batch = simulate_many(ring, launch, aero, env, method, values=values, **batch_kwargs)
     landed = batch.landed
+    if landed.sum() < 2:
+        raise ValueError(f"n: only {int(landed.sum())} of {n} flights landed; statistics need at least 2")
     stats = {output: statistics(batch.column(output)[landed], confidence) for output in OUTPUTS}
     ellipse = landing_ellipse(
         batch.column("landing_x_m")[landed], batch.column("landing_y_m")[landed], confidence

@@ -57,9 +57,11 @@ PHASE_GRID_STEP = 0.005
 
 @njit(cache=True)
 def uniform_grid(t_end, step):
-    """``0, step, 2 step, ...`` below ``t_end``, then ``t_end``."""
+    """``0, step, 2 step, ...`` below ``t_end`` (by more than 1 % of a step), then ``t_end``."""
     n = math.ceil(t_end / step) if t_end > 0.0 else 0
-    if n > 0 and (n - 1) * step >= t_end:
+    # drop a last grid point closer than 1 % of a step to t_end: the one-sided rate
+    # of the phase rule would divide by that gap
+    while n > 0 and (n - 1) * step >= t_end - 0.01 * step:
         n -= 1
     out = np.empty(n + 1)
     for i in range(n):
