@@ -393,6 +393,13 @@ def test_study_command_saves_and_same_seed_same_numbers(tmp_path, capsys):
     assert json.loads(capsys.readouterr().out) == first
     table, study = load_table(path)
     assert len(table) == 40 and study["seed"] == 9 and study["argv"][:1] == ["montecarlo"]
+    assert study["ring"]["outer_diameter"] == pytest.approx(0.097)  # the ring's dimensions, not a name
+    from ringwing.analysis.io import rerun_command
+
+    again = rerun_command(path)
+    assert "--save" not in again
+    assert main(again) == 0
+    assert json.loads(capsys.readouterr().out) == first  # the rerun gives the same numbers
 
 
 @pytest.mark.parametrize(

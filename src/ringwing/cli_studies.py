@@ -148,11 +148,13 @@ def _common(args, launch_from):
 
 def _definition(kind, args, flight, uncertainties, **extra):
     from .analysis.io import study_definition
+    from .flight import resolve_ring
 
+    ring_obj, body = resolve_ring(flight["ring"])
     return study_definition(
         kind,
         argv=list(getattr(args, "argv", [])),
-        ring=flight["ring"],
+        ring=ring_obj or body,  # its dimensions, not only a preset name
         launch=flight["launch"],
         aero=flight["aero"] if isinstance(flight["aero"], str) else flight["aero"].name,
         method=flight["method"],

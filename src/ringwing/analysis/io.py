@@ -107,11 +107,24 @@ def load_table(path):
 
 
 def rerun_command(path) -> list[str]:
-    """The ``ringwing`` arguments that produced a saved study (for ``ringwing.cli.main``)."""
+    """The ``ringwing`` arguments that produced a saved study (for ``ringwing.cli.main``).
+
+    ``--save FILE`` is left out, so that running them again does not
+    overwrite the original file.
+    """
     _, study = load_table(path)
     if "argv" not in study:
         raise ValueError(f"{path}: the study was not made on the command line; rerun it from study['kind']")
-    return list(study["argv"])
+    argv, out = list(study["argv"]), []
+    skip = False
+    for arg in argv:
+        if skip:
+            skip = False
+        elif arg == "--save":
+            skip = True
+        elif not arg.startswith("--save="):
+            out.append(arg)
+    return out
 
 
 __all__ = ["load_table", "rerun_command", "save_table", "study_definition"]
