@@ -111,8 +111,30 @@ def test_flight_that_does_not_land_exits_1(tmp_path):
         reference_length=full.reference_length,
     )
     path = short.save(tmp_path / "short.txt")
-    result = run([*SIM, "--aero-table", str(path), "--json"])
+    table_args = [a for a in SIM if a not in ("--aero", "k-omega-sst")]
+    result = run([*table_args, "--aero-table", str(path), "--json"])
     assert result.returncode == 2 and "clamp" in result.stderr  # not covering 0-90 deg
-    result = run([*SIM, "--aero-table", str(path), "--extrapolate", "clamp", "--json"])
+    result = run([*table_args, "--aero-table", str(path), "--extrapolate", "clamp", "--json"])
     summary = json.loads(result.stdout)
     assert result.returncode == 0 and summary["termination"] == "landed"
+
+
+def test_readme_shows_the_launches_table_as_produced(capsys):
+    """The README's 'measured and simulated' table is the output of `ringwing launches`, verbatim."""
+    import re
+    from pathlib import Path
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    block = re.search(
+        r"```\n(measured launches of the paper flown with k-omega-sst.*?)```", readme, flags=re.S
+    )
+    assert block, "README lost its launches table"
+    assert main(["launches"]) == 0
+    assert capsys.readouterr().out.strip() == block.group(1).strip()
+
+
+def test_aero_and_aero_table_are_exclusive_and_limits_apply(capsys):
+    assert main([*SIM, "--aero-table", "x.csv"]) == 2
+    assert "give one of them" in capsys.readouterr().err
+    assert main(["simulate", "--t-max", "1", "--json"]) == 1  # stopped in the air: exit 1
+    assert json.loads(capsys.readouterr().out)["termination"] == "max_time"

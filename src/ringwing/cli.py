@@ -31,8 +31,8 @@ def _add_flight_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--ring", default="xzylo-painted", help="ring preset (xzylo, xzylo-painted)")
     parser.add_argument(
         "--aero",
-        default="k-omega-sst",
-        help="k-omega-sst, transition-sst, ribner-pivko, weissinger, tarr, or none (the parabola)",
+        default=None,
+        help="k-omega-sst (default), transition-sst, ribner-pivko, weissinger, tarr, or none (the parabola)",
     )
     parser.add_argument(
         "--aero-table", metavar="FILE", help="fly a user's CSV aerodynamic table instead of --aero"
@@ -57,6 +57,8 @@ def _add_flight_options(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--dt", type=float, default=None, help="time step of the fixed-step methods, s")
     parser.add_argument("--rtol", type=float, default=None, help="relative tolerance of rk45")
+    parser.add_argument("--max-step", type=float, default=None, help="largest rk45 step, s")
+    parser.add_argument("--t-max", type=float, default=None, help="give up after this time aloft, s")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -84,6 +86,27 @@ def build_parser() -> argparse.ArgumentParser:
 
     cli_studies.build(sub, _add_flight_options)
     return parser
+
+
+def aero_from(args):
+    """The aerodynamic model of ``--aero`` or ``--aero-table`` (one of them; default k-omega-sst)."""
+    if not args.aero_table:
+        return args.aero or "k-omega-sst"
+    if args.aero is not None:
+        raise UsageError("--aero and --aero-table: give one of them")
+    from .aero import load_table
+
+    if not Path(args.aero_table).is_file():
+        raise UsageError(f"--aero-table: {args.aero_table!r} is not a file")
+    return load_table(Path(args.aero_table), extrapolate=args.extrapolate)
+
+
+def integration(args) -> dict:
+    """Integration settings of the flight flags (``None`` keeps simulate's defaults)."""
+    settings = {"dt": args.dt, "rtol": args.rtol, "max_step": args.max_step}
+    if args.t_max is not None:
+        settings["t_max"] = args.t_max
+    return settings
 
 
 def _launch_from(args):
@@ -135,15 +158,8 @@ def _format_summary(summary: dict) -> str:
 def cmd_simulate(args) -> int:
     from .flight import simulate
 
-    aero = args.aero
-    if args.aero_table:
-        from .aero import load_table
-
-        if not Path(args.aero_table).is_file():
-            raise UsageError(f"--aero-table: {args.aero_table!r} is not a file")
-        aero = load_table(Path(args.aero_table), extrapolate=args.extrapolate)
     flight = simulate(
-        args.ring, _launch_from(args), aero=aero, method=args.method, dt=args.dt, rtol=args.rtol
+        args.ring, _launch_from(args), aero=aero_from(args), method=args.method, **integration(args)
     )
     summary = flight.summary()
     if args.csv:

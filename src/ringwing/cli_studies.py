@@ -117,16 +117,10 @@ def _common(args, launch_from):
             import pyarrow  # noqa: F401
         except ImportError:
             raise ValueError('--save: Parquet needs pyarrow: pip install "ringwing[parquet]"') from None
-    aero = args.aero
-    if args.aero_table:
-        from pathlib import Path
+    from .cli import aero_from, integration
 
-        from .aero import load_table
-
-        if not Path(args.aero_table).is_file():
-            raise ValueError(f"--aero-table: {args.aero_table!r} is not a file")
-        aero = load_table(Path(args.aero_table), extrapolate=args.extrapolate)
-    uncertainties = paper_uncertainties(args.aero)
+    aero = aero_from(args)
+    uncertainties = paper_uncertainties(aero if isinstance(aero, str) else "k-omega-sst")
     for name, value in args.uncertainty:
         uncertainties[name] = value
     if args.only:
@@ -140,8 +134,7 @@ def _common(args, launch_from):
         "checkpoint": args.checkpoint,
         "chunk_size": args.chunk_size,
         "progress": args.progress,
-        "dt": args.dt,
-        "rtol": args.rtol,
+        **integration(args),
     }
     return flight, uncertainties, batch
 
