@@ -45,3 +45,22 @@ def launch1():
 @pytest.fixture
 def painted():
     return rw.Ring.preset("xzylo-painted")
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    """A dask LocalCluster of two worker processes on loopback, without a dashboard.
+
+    The scheduler still serves its health/metrics HTTP routes, on port 8787 by
+    default, and warns (an error here) if that port is taken: ask for any free port.
+    """
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(
+        n_workers=2,
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
+        dashboard_address=None,
+        scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
+    ) as cluster:
+        yield cluster

@@ -42,23 +42,6 @@ def expected():
     return [fly(task) for task in make_tasks()]
 
 
-@pytest.fixture(scope="module")
-def cluster():
-    distributed = pytest.importorskip("distributed")
-    # Loopback only, no dashboard.  The scheduler still serves its health/metrics HTTP
-    # routes, on port 8787 by default, and warns (an error here) if that port is taken:
-    # ask for any free port instead.
-    with distributed.LocalCluster(
-        n_workers=2,
-        threads_per_worker=1,
-        processes=True,
-        host="127.0.0.1",
-        dashboard_address=None,
-        scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
-    ) as cluster:
-        yield cluster
-
-
 @pytest.fixture
 def client(cluster):
     import distributed

@@ -316,20 +316,6 @@ def test_checkpoint_resumes_without_flying_again(tmp_path, monkeypatch):
         simulate_many("xzylo-painted", L1, values={"angle": [1.0]}, checkpoint=tmp_path / "ck")
 
 
-@pytest.fixture(scope="module")
-def cluster():
-    distributed = pytest.importorskip("distributed")
-    with distributed.LocalCluster(
-        n_workers=2,
-        threads_per_worker=1,
-        processes=True,
-        host="127.0.0.1",
-        dashboard_address=None,
-        scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
-    ) as cluster:
-        yield cluster
-
-
 def test_monte_carlo_on_a_cluster_equals_the_local_run(cluster):
     """Same seed, same numbers: the draws are made before chunking, the integrator is deterministic."""
     import distributed
