@@ -22,6 +22,8 @@ import os
 import statistics
 import time
 
+from _frispy import frispy_throw  # benchmarks/_frispy.py, beside this script
+
 N_FLIGHTS = 10_000
 N_CHECKED = 200
 TARGET_RATE = 5000.0
@@ -29,24 +31,14 @@ TARGET_LANDING_M = 0.01
 
 
 def frispy_rate(throws: int = 30) -> float | None:
-    try:
-        from frispy.disc import Disc
-    except ImportError:
+    """FrisPy throws per second in a Python loop (None without frispy)."""
+    throw = frispy_throw()
+    if throw is None:
         return None
-
-    def ground(t, y):
-        return y[2]
-
-    ground.terminal = True
-    ground.direction = -1
-    Disc(vx=20.0, theta=math.radians(-10.0), dgamma=75.0).compute_trajectory(
-        flight_time=10.0, events=[ground]
-    )
+    throw()  # warm-up
     start = time.perf_counter()
     for _ in range(throws):
-        Disc(vx=20.0, theta=math.radians(-10.0), dgamma=75.0).compute_trajectory(
-            flight_time=10.0, events=[ground]
-        )
+        throw()
     return throws / (time.perf_counter() - start)
 
 

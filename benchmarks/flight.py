@@ -24,6 +24,8 @@ import subprocess
 import sys
 import time
 
+from _frispy import frispy_throw  # benchmarks/_frispy.py, beside this script
+
 TARGET_FLIGHT_S = 1e-3
 TARGET_LANDING_M = 0.01
 TARGET_IMPORT_S = 0.5
@@ -52,22 +54,11 @@ def process_time(args: list[str], repeats: int = 7) -> float:
 
 
 def frispy_throw_time(repeats: int) -> float | None:
-    try:
-        from frispy.disc import Disc
-    except ImportError:
+    """Median time of FrisPy's throw, s (None without frispy)."""
+    throw = frispy_throw()
+    if throw is None:
         return None
-
-    def ground(t, y):
-        return y[2]
-
-    ground.terminal = True
-    ground.direction = -1
-
-    def throw():
-        disc = Disc(vx=20.0, theta=math.radians(-10.0), dgamma=75.0)
-        disc.compute_trajectory(flight_time=10.0, events=[ground])
-
-    throw()
+    throw()  # warm-up
     return median_time(throw, repeats)
 
 
