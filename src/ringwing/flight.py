@@ -20,7 +20,7 @@ from . import _validation as check
 from .bodies import Body, Ring
 from .core import layout as lay
 from .core import parabola as closed_form
-from .core.aerokernel import AOA_MAX, CD_VISCOUS, REFERENCE_AREA, SHEAR, SPIN_MAX, AeroKernel, make_kernel
+from .core.aerokernel import AOA_MAX, AeroKernel, kernel_options, make_kernel
 from .launch import Environment, Launch
 
 #: Default relative tolerance of the adaptive method; the benchmark
@@ -74,19 +74,7 @@ def resolve_aero(aero, ring: Ring | None):
         return None
     if isinstance(aero, AeroKernel):
         # checked again: a hand-made kernel gets the same validation as a model's
-        k = aero
-        checked = make_kernel(
-            k.breaks,
-            k.cl_coef,
-            k.cd_coef,
-            k.cop_coef,
-            reference_area=float(k.scalars[REFERENCE_AREA]),
-            cd_viscous_coef=float(k.scalars[CD_VISCOUS]),
-            shear_coef=float(k.scalars[SHEAR]),
-            aoa_max=float(k.scalars[AOA_MAX]),
-            spin_poly=k.spin_poly,
-            spin_max=float(k.scalars[SPIN_MAX]),
-        )
+        checked = make_kernel(aero.breaks, aero.cl_coef, aero.cd_coef, aero.cop_coef, **kernel_options(aero))
         return KernelModel(checked)
     if isinstance(aero, KernelModel):
         return aero

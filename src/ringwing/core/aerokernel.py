@@ -172,6 +172,19 @@ def make_kernel(
     return AeroKernel(breaks, coefs[0], coefs[1], coefs[2], spin_poly, scalars)
 
 
+def kernel_options(kernel: AeroKernel) -> dict:
+    """The keyword arguments of :func:`make_kernel` that rebuild ``kernel``'s scalars and spin corrections."""
+    scalars = kernel.scalars
+    return {
+        "reference_area": float(scalars[REFERENCE_AREA]),
+        "cd_viscous_coef": float(scalars[CD_VISCOUS]),
+        "shear_coef": float(scalars[SHEAR]),
+        "aoa_max": float(scalars[AOA_MAX]),
+        "spin_poly": kernel.spin_poly,
+        "spin_max": float(scalars[SPIN_MAX]),
+    }
+
+
 def _reflected_pieces(breaks, coef, sign, offset):
     """Pieces of ``offset + sign * f(pi - alpha)`` over ``[pi - breaks[-1], pi - breaks[0]]``."""
     widths = np.diff(breaks)
@@ -227,10 +240,5 @@ def mirror_beyond_90(kernel: AeroKernel, reference_length: float) -> AeroKernel:
         np.hstack(
             [kernel.cop_coef, _reflected_pieces(kernel.breaks, kernel.cop_coef, -1.0, reference_length)]
         ),
-        reference_area=float(kernel.scalars[REFERENCE_AREA]),
-        cd_viscous_coef=float(kernel.scalars[CD_VISCOUS]),
-        shear_coef=float(kernel.scalars[SHEAR]),
-        aoa_max=math.pi,
-        spin_poly=kernel.spin_poly,
-        spin_max=float(kernel.scalars[SPIN_MAX]),
+        **{**kernel_options(kernel), "aoa_max": math.pi},
     )
