@@ -86,7 +86,7 @@ def test_geometry_sweep_on_the_command_line_reports_distance_and_time_per_geomet
     assert [round(p["value"], 3) for p in points] == [round(0.03 + 0.005 * i, 3) for i in range(13)]
     assert all(p["distance_m"] > 20 and p["time_aloft_s"] > 2 for p in points)
     assert len({round(p["distance_m"], 3) for p in points}) == 13  # each geometry flies its own table
-    assert any("body does NOT follow" in note for note in payload["notes"])
+    assert any("body follows the geometry" in note for note in payload["notes"])  # --body scaled
     # the solver model's nominal member is the ring's own geometry solved
     nominal = simulate_many("xzylo-painted", L1, solve_ring(0.097, 0.0545, **XZYLO).table())
     member = simulate_many("xzylo-painted", L1, "solver", values={"chord": [0.0545, 0.06]})
@@ -95,6 +95,6 @@ def test_geometry_sweep_on_the_command_line_reports_distance_and_time_per_geomet
     assert study["aero"] == "solver" and study["aero_source"]["family_base"]["diameter"] == 0.097
     assert list(table["chord"].round(3)) == [round(p["value"], 3) for p in points]
     assert main(["sweep", "--param", "diameter", "--from", "0.08", "--to", "0.12", "--step", "0.02",
-                 "--aero", "solver", "--band", "none"]) == 0  # fmt: skip
+                 "--aero", "solver", "--band", "none", "--body", "fixed"]) == 0  # fmt: skip
     text = capsys.readouterr().out
-    assert "sweep of diameter" in text and "note: the body does NOT follow" in text
+    assert "sweep of diameter" in text and "note: body does NOT follow" in text

@@ -155,7 +155,7 @@ def test_one_parameter_vector_for_single_flights_and_batches(launch1, painted):
 
     env = rw.Environment(density=1.1)
     single = flight_parameters(painted.body(), launch1, env, aero_on=True, scales={"cop": 0.9})
-    _, rows, _ = batch_inputs(painted, launch1, env, {"cop": [0.9, 0.9]})
+    _, rows, _, _ = batch_inputs(painted, launch1, env, {"cop": [0.9, 0.9]})
     assert rows.shape == (2, single.size)
     np.testing.assert_array_equal(rows[0], single)
 

@@ -21,6 +21,19 @@ MM = 1e-3
 GRAM = 1e-3
 
 
+def shell_spin_inertia(mass, outer_radius, inner_radius):
+    """Spin inertia of a uniform hollow cylinder, ``m (r_i^2 + r_a^2) / 2`` (section 'Basic Mechanics').
+
+    Scalars or numpy arrays (one value per flight of a batch), SI units.
+    """
+    return 0.5 * mass * (inner_radius**2 + outer_radius**2)
+
+
+def shell_wetted_area(outer_radius, inner_radius, chord):
+    """Inner plus outer surface of a hollow cylinder, ``2 pi (r_a + r_i) l``, m^2 (scalars or arrays)."""
+    return 2 * math.pi * (outer_radius + inner_radius) * chord
+
+
 @dataclass(frozen=True)
 class Body:
     """What the flight core needs to know about a spinning axisymmetric body.
@@ -172,12 +185,12 @@ class Ring:
     @property
     def wetted_area(self) -> float:
         """Inner plus outer surface, 2 pi (r_a + r_i) l_mean, m^2."""
-        return 2 * math.pi * (self.outer_radius + self.inner_radius) * self.chord_mean
+        return shell_wetted_area(self.outer_radius, self.inner_radius, self.chord_mean)
 
     @property
     def spin_inertia(self) -> float:
         """I = m (r_i^2 + r_a^2) / 2, kg m^2."""
-        return 0.5 * self.mass * (self.inner_radius**2 + self.outer_radius**2)
+        return shell_spin_inertia(self.mass, self.outer_radius, self.inner_radius)
 
     def body(self) -> Body:
         """The :class:`Body` the flight core flies."""

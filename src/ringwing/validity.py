@@ -304,8 +304,9 @@ def check_flights(
         The aerodynamic model (None: the reference parabola, only the step is checked).
     settings : dict
         :func:`ringwing._inputs.integration_settings`.
-    body_length : float
-        Axial length of the body, m (the centre of pressure must lie on it).
+    body_length : float or ndarray
+        Axial length of the body, m (the centre of pressure must lie on it); one
+        per flight when the body follows a geometry the family varies.
     spin_radius : float or ndarray, optional
         Radius of the spinning surface, m (default ``params[:, SPIN_RADIUS]``).
     labels : callable, optional
@@ -459,18 +460,19 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
     forward = kernel.breaks[:-1] <= math.pi / 2 + 1e-9
     cop_max = float(np.max(kernel.cop_coef[3][forward]))
     scaled_cop = cop_max * params[:, lay.COP_SCALE]
+    length = np.broadcast_to(np.asarray(body_length, dtype=float), scaled_cop.shape)
     report.warn(
-        scaled_cop > body_length,
+        scaled_cop > length,
         lambda i: (
             f"scales['cop']: {show(params[i, lay.COP_SCALE])} puts the centre of pressure up to "
-            f"{scaled_cop[i] * 1e3:.3g} mm behind the leading edge, off the body ({body_length * 1e3:.3g} mm "
+            f"{scaled_cop[i] * 1e3:.3g} mm behind the leading edge, off the body ({length[i] * 1e3:.3g} mm "
             "long; docs/validity.md)"
         ),
         level,
     )
 
 
-def check_batch(y0s, params, model, settings: dict, *, body_length: float, values: dict) -> None:
+def check_batch(y0s, params, model, settings: dict, *, body_length, values: dict) -> None:
     """:func:`check_flights` for the flights of :func:`ringwing.analysis.simulate_many`.
 
     A message names the flight by its index and its varied ``values``; the

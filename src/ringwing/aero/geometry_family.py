@@ -19,12 +19,13 @@ Issue 11, part B.  Three pieces:
   :func:`solve_ring` arguments and table options) and the table rebuilt from
   that record, checked against the digest.
 
-What follows the geometry and what does not (:data:`SWEEP_NOTES`): a member
-changes the *aerodynamics* only (coefficients, reference area ``d l``, COP in
-metres, the wall-shear length).  The *body* of the flown ring (mass, spin
-inertia, centre of mass, wetted area used for the spin decay, tip radius and
-length) stays the ``--ring``'s: the batch engine takes the body per flight
-from the flight parameters, which a family cannot set.
+What follows the geometry (:func:`study_notes`): a member changes the
+*aerodynamics* (coefficients, reference area ``d l``, COP in metres, the
+wall-shear length), and :meth:`SolverFamily.body_geometry` gives the batch
+engine each flight's ring geometry, so that the *body* follows it too
+(mass, spin inertia, centre of mass, wetted area, spin radius and length;
+:data:`ringwing.analysis.parameters.BODY_RULES`: ``"scaled"`` by default,
+``"fixed"`` keeps the ``--ring``'s body).
 """
 
 from __future__ import annotations
@@ -53,21 +54,46 @@ _METADATA_INPUTS = {
     "skin_friction": ("friction", str),
 }
 _SEPARATION_KEYS = ("onset_deg", "width_deg", "cn90", "cop90")
+#: Family parameter -> (Ring field of the body it moves, factor): see SolverFamily.body_geometry.
+_BODY_FIELDS = {
+    "diameter": ("outer_diameter", 1.0),
+    "chord": ("chord_mean", 1.0),
+    "te_amplitude": ("trailing_edge_amplitude", 0.5),
+}
 
-#: Modelling assumptions of a geometry study flown with ``--aero solver``, one line each
-#: (printed by the study commands, ``notes`` in their JSON).
+#: Modelling assumptions of a study flown with ``--aero solver``, one line each (printed by the
+#: study commands, ``notes`` in their JSON), before the line on the body (:func:`study_notes`).
 SWEEP_NOTES = (
     "aerodynamics per geometry: ringwing.aero.solve_ring (thin, non-spinning ring, potential flow with a "
     "rigid axial wake, flat-plate laminar skin friction at 17.35 m/s, separated branch and COP above 10 deg "
     "from the X-Zylo v2 tables' assumptions; docs/solver.md)",
     "each geometry's table is flown on its own reference area d*l and chord l (COP in metres = fraction x l, "
     "wall-shear length l)",
-    "the geometry not swept stays that of --ring (its outer diameter, mean chord, trailing-edge waves and "
+    "the geometry not varied stays that of --ring (its outer diameter, mean chord, trailing-edge waves and "
     "their height; no camber)",
-    "the body does NOT follow the geometry: mass, spin inertia, centre of mass, wetted area (spin decay), "
-    "tip radius and body length stay those of --ring",
     "the uncertainty band uses the k-omega-SST CFD margins for cl, cd and cop (the solver has none)",
+    "the validity checks (Reynolds number, COP on the body) use the nominal geometry's table",
 )
+#: The line on the body, by rule (:data:`ringwing.analysis.parameters.BODY_RULES`).
+BODY_NOTES = {
+    "scaled": (
+        "body follows the geometry (--body scaled): same material and wall, so the mass scales with "
+        "the shell volume (d - t) l at the ring's wall thickness t, the centre of mass stays at the "
+        "same fraction of the mean chord, and spin inertia, wetted area, spin radius and length are "
+        "the new ring's (a mass or com you vary, an uncertainty included, is the ring's at its own "
+        "geometry and is scaled likewise; for absolute values use --body fixed); columns "
+        "body_mass_kg, body_com_m"
+    ),
+    "fixed": (
+        "body does NOT follow the geometry (--body fixed): mass, spin inertia, centre of mass, wetted area "
+        "(spin decay), spin radius and length stay those of --ring"
+    ),
+}
+
+
+def study_notes(body: str | None = None) -> tuple:
+    """The modelling assumptions of a study flown with the ``"solver"`` model and the body rule ``body``."""
+    return (*SWEEP_NOTES, BODY_NOTES["scaled" if body is None else body])
 
 
 def ring_inputs(ring) -> dict:
@@ -149,6 +175,21 @@ class SolverFamily:
         for name, v in values.items():
             inputs[name] = float(np.atleast_1d(v)[k] if np.size(v) > 1 else np.atleast_1d(v)[0])
         return inputs
+
+    def body_geometry(self, values: dict) -> dict:
+        """The :class:`~ringwing.Ring` fields each flight's geometry gives its body (the family protocol).
+
+        ``diameter`` is the outer diameter, ``chord`` the mean chord and
+        ``te_amplitude`` (crest to trough) twice the ring's
+        ``trailing_edge_amplitude``; the camber leaves the body as it is.
+        """
+        import numpy as np
+
+        out = {}
+        for name, (field, factor) in _BODY_FIELDS.items():
+            if name in values:
+                out[field] = factor * np.asarray(values[name], dtype=float)
+        return out
 
     def stacked_kernels(self, values: dict):
         """One member kernel per geometry: ``solved_table(...).kernel()`` of each, stacked."""
@@ -279,6 +320,7 @@ def clear_cache() -> None:
 
 
 __all__ = [
+    "BODY_NOTES",
     "GEOMETRY_PARAMETERS",
     "SWEEP_NOTES",
     "SolverFamily",
@@ -287,5 +329,6 @@ __all__ = [
     "ring_inputs",
     "solved_table",
     "solver_model",
+    "study_notes",
     "table_source",
 ]

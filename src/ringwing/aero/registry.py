@@ -116,7 +116,8 @@ def get_model(name=DEFAULT_MODEL, ring=None) -> AeroModel:
         }[key]
         return cls.from_ring(ring)
     raise ValueError(
-        f"name: {name!r} is not a known aerodynamic model; allowed: {', '.join(available_models())}"
+        f"name: {name!r} is not a known aerodynamic model; allowed: {', '.join(available_models())}, "
+        f"and {', '.join(SOLVED)} (the ring's geometry solved by the vortex lattice)"
     )
 
 

@@ -38,7 +38,7 @@ from ..core.members import StackedKernel, check_members, check_stacked, single
 from ..flight import resolve_aero, resolve_ring
 from ..launch import Environment, Launch
 from ..validity import check_batch
-from .parameters import PARAMETERS, batch_inputs, member_routing, value_arrays
+from .parameters import BODY_COLUMNS, BODY_RULES, PARAMETERS, batch_inputs, member_routing, value_arrays
 
 #: Flights per task (a chunk flown in one compiled call; one dask task each).
 DEFAULT_CHUNK = 2000
@@ -240,6 +240,9 @@ class BatchResult:
     aero_parameters: dict = dataclasses.field(default_factory=dict)
     time_offset: np.ndarray | None = None
     refused: dict = dataclasses.field(default_factory=dict)
+    #: the body each flight flew when it follows a geometry the aerodynamic family varies
+    #: (:data:`.parameters.BODY_COLUMNS` -> array of length n; NaN for a refused flight), else empty
+    body: dict = dataclasses.field(default_factory=dict)
 
     @property
     def n(self) -> int:
@@ -304,7 +307,10 @@ class BatchResult:
         return [*SUMMARY_COLUMNS, *CONVERTED_COLUMNS]
 
     def table(self):
-        """One row per flight: the varied parameters, then the summary (pandas DataFrame).
+        """One row per flight: the varied parameters, the body flown, then the summary (pandas DataFrame).
+
+        The body's columns (:data:`.parameters.BODY_COLUMNS`) are there when
+        it follows a geometry the aerodynamic family varies (:attr:`body`).
 
         Touchdown quantities of a flight that did not land are NaN (missing),
         and ``termination`` says why; ``first_flip_*`` and the phase times
@@ -314,6 +320,7 @@ class BatchResult:
 
         known = {**PARAMETERS, **self.aero_parameters}
         columns = {known[name].column: np.asarray(v) for name, v in self.values.items()}
+        columns.update({name: np.asarray(v) for name, v in self.body.items()})
         for name in self.columns():
             columns[name] = self.column(name)
         status = self.summaries[:, cs.S_STATUS].astype(int)
@@ -539,6 +546,7 @@ def simulate_many(
     scheduler: str | None = None,
     checkpoint=None,
     progress: bool | None = None,
+    body: str | None = None,
 ) -> BatchResult:
     """Fly many launches in one call.
 
@@ -590,6 +598,12 @@ def simulate_many(
         the same arguments resumes (:func:`.execution.run_tasks`).
     progress : bool, optional
         Show a progress bar (default: when standard error is a terminal).
+    body : {"scaled", "fixed"}, optional
+        How the body of a flight follows the ring geometry of its member when
+        the family varies the geometry (``aero="solver"``;
+        :data:`~ringwing.analysis.parameters.BODY_RULES`): ``"scaled"``
+        (default) the same material and wall, ``"fixed"`` the ring's own
+        body.  An error for a model whose family has no geometry.
 
     Returns
     -------
@@ -610,8 +624,9 @@ def simulate_many(
         raise ValueError(f"chunk_size: {chunk_size!r} must be a whole number >= 1")
     if invalid not in INVALID_CHOICES:
         raise ValueError(f"invalid: {invalid!r} is not allowed; choose one of {', '.join(INVALID_CHOICES)}")
-    ring_obj, body = resolve_ring(ring)
+    ring_obj, nominal_body = resolve_ring(ring)
     model = resolve_aero(aero, ring_obj)
+    rule = _body_rule(body, model)
     values = study_values(values)
     sizes = [np.size(v) for v in values.values()]
     if sizes and max(sizes) > MAX_FLIGHTS:
@@ -619,21 +634,20 @@ def simulate_many(
     if not (isinstance(output_dt, int | float) and math.isfinite(output_dt) and output_dt > 0):
         raise ValueError(f"output_dt: {output_dt!r} must be a finite number > 0 s")
     if invalid == "nan":
-        refused = _refusals(ring_obj or body, body.length, launch, env, model, settings, values)
+        refused = _refusals(ring_obj or nominal_body, launch, env, model, settings, values, rule)
         if refused:
             return _without_refused(
                 refused, values, t_grid, time_offset,
                 dict(ring=ring, launch=launch, aero=aero, env=env, method=method, trajectories=trajectories,
                      output_dt=output_dt, dt=dt, rtol=rtol, max_step=max_step, t_max=t_max,
                      max_steps=max_steps, chunk_size=chunk_size, client=client, scheduler=scheduler,
-                     checkpoint=checkpoint, progress=progress),
+                     checkpoint=checkpoint, progress=progress, body=body),
             )  # fmt: skip
-    flight_values, aero_values, family_parameters, n = value_arrays(values, model)
-    y0s, params, headings = batch_inputs(
-        ring_obj or body, launch, env, flight_values, aero_on=model is not None, n=n
+    aero_values, family_parameters, n, geometry, (y0s, params, headings, flown) = _flight_inputs(
+        ring_obj or nominal_body, launch, env, model, values, rule
     )
     # refusals and ValidityWarnings before any flight (docs/validity.md)
-    check_batch(y0s, params, model, settings, body_length=body.length, values=values)
+    check_batch(y0s, params, model, settings, body_length=flown["length"], values=values)
     grid_t, codes = _sampling(trajectories, output_dt, t_grid, t_max, n)
     offsets = _time_offsets(time_offset, n)
     # the rows the compiled sampler takes: one common row, or each flight's own times since release
@@ -680,7 +694,7 @@ def simulate_many(
     study = {
         "kind": "simulate_many",
         "ringwing_version": __version__,
-        "ring": dataclasses.asdict(ring_obj or body),
+        "ring": dataclasses.asdict(ring_obj or nominal_body),
         "launch": dataclasses.asdict(launch),
         "env": dataclasses.asdict(env),
         "aero": "none" if model is None else model.name,
@@ -688,6 +702,8 @@ def simulate_many(
         "aero_source": _aero_source(model),
         "method": method,
         "settings": {k: v for k, v in settings.items() if k != "method"},
+        # only for a family of geometries, so that other studies keep their checkpoint keys
+        **({"body": rule} if _has_geometry(model) else {}),
         # the values themselves are in the result table and in the digest below
         "values": {
             k: {"n": int(np.size(v)), "min": float(np.min(v)), "max": float(np.max(v))}
@@ -743,7 +759,51 @@ def simulate_many(
     )
     shown = {name: np.broadcast_to(np.asarray(v, float), (n,)).copy() for name, v in values.items()}
     shown_family = {name: family_parameters[name] for name in aero_values}
-    return BatchResult(shown, summaries, grid_t, grid, codes, study, shown_family, offsets)
+    return BatchResult(
+        shown, summaries, grid_t, grid, codes, study, shown_family, offsets, body=_body_table(flown, geometry)
+    )
+
+
+def _has_geometry(model) -> bool:
+    """True when the model's family varies the ring's geometry (the family protocol's ``body_geometry``)."""
+    return callable(getattr(getattr(model, "family", None), "body_geometry", None))
+
+
+def _body_rule(body, model) -> str:
+    """The rule of :data:`BODY_RULES` a batch flies by (``body`` for a model without geometry: an error)."""
+    if body is None:
+        return BODY_RULES[0]
+    if body not in BODY_RULES:
+        raise ValueError(f"body: {body!r} is not allowed; choose one of {', '.join(BODY_RULES)}")
+    if not _has_geometry(model):
+        name = "none" if model is None else getattr(model, "name", model)
+        raise ValueError(
+            f"body: {body!r} applies only to an aero model whose family varies the ring's geometry "
+            f"(aero='solver'); the model {name!r} has none"
+        )
+    return body
+
+
+def _flight_inputs(ring, launch, env, model, values, rule, n=None):
+    """Split ``values`` and make the batch's arrays, the body following the family's geometry.
+
+    Returns ``(aero_values, family_parameters, n, geometry, batch_inputs(...))``;
+    ``geometry`` is None unless the family varies the ring's geometry.
+    """
+    flight, aero_values, family_parameters, n = value_arrays(values, model, n=n)
+    geometry = model.family.body_geometry(aero_values) if aero_values and _has_geometry(model) else None
+    arrays = batch_inputs(
+        ring, launch, env, flight, aero_on=model is not None, n=n, geometry=geometry, body=rule
+    )
+    return aero_values, family_parameters, n, geometry, arrays
+
+
+def _body_table(flown: dict, geometry) -> dict:
+    """The result table's body columns (:data:`BODY_COLUMNS`) when the body follows a geometry."""
+    if geometry is None:
+        return {}
+    keys = ("mass", "com", "spin_inertia", "length")
+    return {column: np.array(flown[key], dtype=float) for column, key in zip(BODY_COLUMNS, keys, strict=True)}
 
 
 def _sampling(trajectories, output_dt, t_grid, t_max, n):
@@ -803,7 +863,7 @@ def _time_offsets(time_offset, n) -> np.ndarray:
     return np.broadcast_to(offsets.reshape(-1), (n,)).copy()
 
 
-def _refusals(ring, body_length, launch, env, model, settings, values) -> dict:
+def _refusals(ring, launch, env, model, settings, values, rule) -> dict:
     """Flight index -> the refusal of that flight, for ``invalid="nan"`` (empty if every flight is valid).
 
     First each value outside its parameter's domain (taking the parameter's nominal value in its
@@ -843,11 +903,10 @@ def _refusals(ring, body_length, launch, env, model, settings, values) -> dict:
     def first_refusal(rows):
         subset = {k: (v[rows] if np.size(v) == n and np.ndim(v) else v) for k, v in clean.items()}
         try:
-            flight, _, _, count = value_arrays(subset, model, n=len(rows))
-            y0s, params, _ = batch_inputs(ring, launch, env, flight, aero_on=model is not None, n=count)
+            *_, (y0s, params, _, flown) = _flight_inputs(ring, launch, env, model, subset, rule, len(rows))
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", ValidityWarning)  # the flown flights warn once, later
-                check_batch(y0s, params, model, settings, body_length=body_length, values=subset)
+                check_batch(y0s, params, model, settings, body_length=flown["length"], values=subset)
         except ValueError as exc:
             return str(exc)
         return None
@@ -876,7 +935,7 @@ def _without_refused(refused: dict, values: dict, t_grid, time_offset, kwargs: d
     summaries[:, cs.S_STATUS] = REFUSED
     grid = np.full((n, grid_t.shape[-1], codes.size), np.nan)
     study = {"kind": "simulate_many", "ringwing_version": __version__}
-    family = {}
+    family, body = {}, {}
     if keep.size:
         subset = {k: np.asarray(v)[keep] if np.size(v) == n and np.ndim(v) else v for k, v in values.items()}
         rows = None if t_grid is None else (grid_t[keep] if grid_t.ndim == 2 else grid_t)
@@ -886,6 +945,9 @@ def _without_refused(refused: dict, values: dict, t_grid, time_offset, kwargs: d
         summaries[keep] = flown.summaries
         grid[keep] = flown.grid
         study, family = dict(flown.study), flown.aero_parameters
+        for column, kept in flown.body.items():
+            body[column] = np.full(n, np.nan)
+            body[column][keep] = kept
     study["refused"] = len(refused)
     shown = {name: np.broadcast_to(np.asarray(v, float), (n,)).copy() for name, v in values.items()}
-    return BatchResult(shown, summaries, grid_t, grid, codes, study, family, offsets, dict(refused))
+    return BatchResult(shown, summaries, grid_t, grid, codes, study, family, offsets, dict(refused), body)

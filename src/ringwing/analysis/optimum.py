@@ -65,12 +65,14 @@ class OptimumResult:
     curve: object
     shifts: object
     at_bound: bool = False
+    #: unit of ``param`` (a family parameter's, e.g. the solver geometry's "m", comes from its family)
+    unit: str = ""
 
     def to_dict(self) -> dict:
         """JSON-ready: ``best``, ``best_lo``, ``best_hi``, ``distance_m`` (the objective), ``interval``..."""
         return {
             "param": self.param,
-            "unit": PARAMETERS[self.param].unit,
+            "unit": self.unit or PARAMETERS[self.param].unit,
             "objective": self.objective,
             "best": self.best,
             "best_lo": self.best_lo,
@@ -113,9 +115,13 @@ def optimize(
     Parameters
     ----------
     param : str
-        Parameter to optimise (default the launch angle, in degrees).
+        Parameter to optimise (default the launch angle, in degrees): a
+        flight parameter or a parameter of the aerodynamic model's family
+        (with ``aero="solver"`` the ring geometry, ``"chord"``, ``"diameter"``...).
     bounds : (float, float), optional
-        Search interval; default :data:`DEFAULT_BOUNDS` or nominal +- 50 %.
+        Search interval; default :data:`DEFAULT_BOUNDS` or nominal +- 50 %
+        (for a family parameter within its range, all of it when its nominal
+        value is 0).
     objective : {"distance_m", "time_aloft_s"}
     uncertainties : dict, optional
         Default the paper's; ``{}`` for no uncertainty.
@@ -126,7 +132,6 @@ def optimize(
     """
     import pandas as pd
 
-    parameter(param)
     if objective not in OBJECTIVES:
         raise ValueError(f"objective: {objective!r} is not allowed; choose one of {', '.join(OBJECTIVES)}")
     if not 0.0 < fraction < 1.0:
@@ -134,13 +139,13 @@ def optimize(
     if isinstance(grid_points, bool) or not isinstance(grid_points, int) or grid_points < 5:
         raise ValueError(f"grid_points: {grid_points!r} must be a whole number >= 5")
     nominal, uncertainties, known = study_inputs(ring, launch, aero, env, uncertainties)
+    chosen = _known_parameter(param, known)
     if bounds is None:
-        centre = nominal[param]
-        bounds = DEFAULT_BOUNDS.get(param, (0.5 * centre, 1.5 * centre) if centre else (-1.0, 1.0))
+        bounds = _default_bounds(chosen, nominal[param])
     low, high = (float(b) for b in bounds)
     if not low < high:
         raise ValueError(f"bounds: {bounds!r} must be (low, high) with low < high")
-    PARAMETERS[param].check(np.array([low, high]))
+    chosen.check(np.array([low, high]))
     uncertainties.pop(param, None)  # the optimised parameter is chosen, not uncertain
     for edge in (low, high):
         check_uncertainties({**nominal, param: edge}, uncertainties, known=known)
@@ -183,7 +188,7 @@ def optimize(
     values_at = evaluate(optimum[:, None])[:, 0]
     shift = optimum[1:] - optimum[0]
     above, below = rss_bounds(shift[0::2, None], shift[1::2, None])
-    curve = pd.DataFrame({PARAMETERS[param].column: grid, objective: coarse[0]})
+    curve = pd.DataFrame({chosen.column: grid, objective: coarse[0]})
     level = fraction * values_at[0]
     peak = int(best_index[0])
     interval = (_crossing(grid, coarse[0], level, peak, -1), _crossing(grid, coarse[0], level, peak, +1))
@@ -207,7 +212,32 @@ def optimize(
         curve=curve,
         shifts=shifts,
         at_bound=peak in (0, grid_points - 1),
+        unit=chosen.unit,
     )
+
+
+def _known_parameter(name: str, known: dict):
+    """The :class:`~.parameters.Parameter` ``name`` among ``known`` (flight and family), or a ValueError."""
+    if name in known:
+        return known[name]
+    family = [k for k in known if k not in PARAMETERS]
+    if not family:
+        parameter(name)  # raises, with the flight parameters' own message
+    raise ValueError(
+        f"param: {name!r} is not known; allowed: {', '.join(PARAMETERS)}, and the aero model's family "
+        f"parameters {', '.join(family)}"
+    )
+
+
+def _default_bounds(chosen, centre: float) -> tuple:
+    """:data:`DEFAULT_BOUNDS`, else nominal +- 50 % (a family parameter's: inside its range)."""
+    if chosen.name in DEFAULT_BOUNDS:
+        return DEFAULT_BOUNDS[chosen.name]
+    if chosen.kind == "aero":
+        if centre == 0.0:
+            return (chosen.low, chosen.high)
+        return (max(chosen.low, 0.5 * centre), min(chosen.high, 1.5 * centre))
+    return (0.5 * centre, 1.5 * centre) if centre else (-1.0, 1.0)
 
 
 def optimize_many(
@@ -229,7 +259,8 @@ def optimize_many(
     Parameters
     ----------
     bounds : dict
-        Parameter -> (low, high).
+        Parameter -> (low, high): flight parameters or parameters of the
+        aerodynamic model's family (the solver's ring geometry).
 
     Returns
     -------
@@ -243,9 +274,9 @@ def optimize_many(
     if not bounds:
         raise ValueError("bounds: name at least one parameter")
     names = list(bounds)
+    _, _, known = study_inputs(ring, launch, aero, env, {})
     for name in names:
-        parameter(name)
-        PARAMETERS[name].check(np.asarray(bounds[name], dtype=float))
+        _known_parameter(name, known).check(np.asarray(bounds[name], dtype=float))
 
     generations: list[int] = []
 

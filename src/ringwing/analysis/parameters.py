@@ -33,6 +33,15 @@ A model's ``family`` attribute is ``None`` (no family) or an object with
   each task of a study (:func:`ringwing.analysis.batch.simulate_many`), and
   for a checkpoint also beforehand, to identify the study.
 
+and optionally
+
+* ``body_geometry(values)``: for a family of ring *geometries* (the
+  solver's, :mod:`ringwing.aero.geometry_family`), ``values`` maps the
+  family parameters a study varies to arrays of length 1 or ``n`` (one per
+  flight); returns some of :data:`GEOMETRY_FIELDS` (fields of
+  :class:`~ringwing.Ring`, m) per flight, so that the body of each flight
+  follows its geometry (:data:`BODY_RULES`, :func:`batch_inputs`).
+
 For a dask cluster the family must pickle.
 """
 
@@ -45,7 +54,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .._inputs import SCALE_NAMES, parameter_vectors
-from ..bodies import Body, Ring
+from ..bodies import Body, Ring, shell_spin_inertia, shell_wetted_area
 from ..launch import Environment, Launch, initial_states
 
 
@@ -333,8 +342,78 @@ def member_routing(aero: dict, family: dict[str, Parameter], n: int) -> tuple[di
     return members, index.reshape(-1).astype(np.int64)
 
 
+#: How the body of a flight follows a ring geometry that its aerodynamic family varies
+#: (``simulate_many(body=...)``, ``--body`` on the command line; docs/solver.md):
+#: ``"scaled"`` the same material and wall (mass in proportion to the shell's volume at the
+#: ring's wall thickness, centre of mass at the same fraction of the mean chord, spin inertia,
+#: wetted area, spin radius and length of the new geometry; a varied ``mass`` or ``com`` is the
+#: ring's at its own geometry, scaled likewise); ``"fixed"`` the body of the ring as given,
+#: whatever the geometry of the aerodynamics.
+BODY_RULES = ("scaled", "fixed")
+#: Ring fields a family's ``body_geometry`` may give per flight (see the module docstring).
+GEOMETRY_FIELDS = ("outer_diameter", "chord_mean", "trailing_edge_amplitude")
+#: Result-table columns of the body of each flight when it follows the geometry.
+BODY_COLUMNS = ("body_mass_kg", "body_com_m", "body_spin_inertia_kg_m2", "body_length_m")
+
+
+def _first_bad(mask, values) -> float:
+    return float(np.asarray(values)[np.argmax(mask)])
+
+
+def _ring_body(ring: Ring, v: dict, geometry: dict, rule: str, n: int) -> dict:
+    """Per-flight body columns of a :class:`Ring` whose geometry may differ flight by flight.
+
+    ``v`` holds every flight parameter per flight, ``geometry`` some of
+    :data:`GEOMETRY_FIELDS` per flight.  Rules: :data:`BODY_RULES`; with
+    ``"scaled"`` the ``mass`` and ``com`` of ``v`` are the ring's at its own
+    geometry (a study's uncertainty of them included) and are scaled to the
+    flight's geometry.
+    """
+    unknown = sorted(set(geometry) - set(GEOMETRY_FIELDS))
+    if unknown:
+        raise ValueError(f"geometry: unknown {', '.join(unknown)}; allowed: {', '.join(GEOMETRY_FIELDS)}")
+    if rule == "fixed":
+        geometry = {}
+    shape = (n,)
+    diameter = np.broadcast_to(geometry.get("outer_diameter", ring.outer_diameter), shape)
+    chord = np.broadcast_to(geometry.get("chord_mean", ring.chord_mean), shape)
+    amplitude = np.broadcast_to(geometry.get("trailing_edge_amplitude", ring.trailing_edge_amplitude), shape)
+    # the same material and wall: the shell's volume pi t (d - t) l at the ring's own wall
+    # thickness t (a varied thickness is a measurement of the same ring, whose mass is measured),
+    # and the same distribution of mass along the chord
+    wall = ring.thickness
+    volume_ratio = (diameter - wall) * chord / ((ring.outer_diameter - wall) * ring.chord_mean)
+    mass = v["mass"] * volume_ratio
+    com = v["com"] * chord / ring.chord_mean
+    outer = 0.5 * diameter
+    too_thick = v["thickness"] >= outer
+    if too_thick.any():
+        i = int(np.argmax(too_thick))
+        raise ValueError(
+            f"thickness: {float(v['thickness'][i])!r} m is not below the outer radius {float(outer[i])!r} m"
+        )
+    inner = outer - v["thickness"]
+    return {
+        "mass": np.asarray(mass, dtype=float),
+        "com": np.asarray(com, dtype=float),
+        "spin_inertia": shell_spin_inertia(mass, outer, inner),
+        "wetted_area": shell_wetted_area(outer, inner, chord),
+        "spin_radius": np.asarray(outer, dtype=float),
+        # chord_max, moved by the change of the mean chord and of the trailing edge's half height
+        "length": ring.chord_max + (chord - ring.chord_mean) + (amplitude - ring.trailing_edge_amplitude),
+    }
+
+
 def batch_inputs(
-    ring: Ring | Body, launch: Launch, env: Environment, values: dict, *, aero_on: bool = True, n=None
+    ring: Ring | Body,
+    launch: Launch,
+    env: Environment,
+    values: dict,
+    *,
+    aero_on: bool = True,
+    n=None,
+    geometry: dict | None = None,
+    body: str = "scaled",
 ):
     """Arrays for :func:`ringwing.core.batch.fly_batch` from nominal objects and varied values.
 
@@ -353,6 +432,14 @@ def batch_inputs(
     n : int, optional
         Number of flights, when other values (an aero family's) set it;
         default the length of the longest array.
+    geometry : dict, optional
+        Some of :data:`GEOMETRY_FIELDS` (fields of :class:`Ring`, m) -> array
+        of length ``n`` or 1: the geometry each flight's aerodynamics was
+        solved for (a family's ``body_geometry``).  Only for a :class:`Ring`.
+    body : {"scaled", "fixed"}
+        How the body follows ``geometry`` (:data:`BODY_RULES`).  With
+        ``"scaled"``, a ``mass`` or ``com`` among ``values`` is the ring's at
+        its own geometry and is scaled like the nominal one.
 
     Returns
     -------
@@ -360,41 +447,54 @@ def batch_inputs(
     params : ndarray, shape (n, N_PARAMS)
     headings : ndarray, shape (n,)
         Launch headings, rad.
+    bodies : dict
+        Per flight (arrays of length ``n``): ``mass`` (kg), ``com`` (m),
+        ``spin_inertia`` (kg m^2), ``wetted_area`` (m^2), ``spin_radius`` and
+        ``length`` (m) of the body flown.
     """
+    if body not in BODY_RULES:
+        raise ValueError(f"body: {body!r} is not allowed; choose one of {', '.join(BODY_RULES)}")
     arrays, _, _, n = value_arrays(values, n=n)
     if "thickness" in arrays and not isinstance(ring, Ring):
         raise ValueError("thickness: only a Ring has a wall thickness to vary")
+    if geometry and not isinstance(ring, Ring):
+        raise ValueError("geometry: only a Ring has a geometry for its body to follow")
     nominal = nominal_values(ring, launch, env)
     v = {
         name: np.broadcast_to(arrays.get(name, nominal.get(name, 0.0)), (n,)).astype(float)
         for name in nominal
     }
-
-    body = ring.body() if isinstance(ring, Ring) else ring
     if isinstance(ring, Ring):
-        outer = ring.outer_radius
-        too_thick = v["thickness"] >= outer
-        if too_thick.any():
-            bad = float(v["thickness"][np.argmax(too_thick)])
-            raise ValueError(f"thickness: {bad!r} m is not below the outer radius {outer!r} m")
-        inner = outer - v["thickness"]
-        inertia = 0.5 * v["mass"] * (inner**2 + outer**2)
-        wetted = 2 * math.pi * (outer + inner) * ring.chord_mean
+        flown = _ring_body(ring, v, dict(geometry or {}), body, n)
     else:
+        generic = ring
         # the same body with another mass: the same radius of gyration
-        inertia = body.spin_inertia * v["mass"] / body.mass
-        wetted = np.full(n, body.wetted_area)
-    outside = (v["com"] <= 0.0) | (v["com"] >= body.length)
+        flown = {
+            "mass": v["mass"],
+            "com": v["com"],
+            "spin_inertia": generic.spin_inertia * v["mass"] / generic.mass,
+            "wetted_area": np.full(n, generic.wetted_area),
+            "spin_radius": np.full(n, generic.spin_radius),
+            "length": np.full(n, generic.length),
+        }
+    for name in ("mass", "spin_inertia", "wetted_area"):
+        bad = ~(flown[name] > 0.0)
+        if bad.any():
+            raise ValueError(f"{name}: {_first_bad(bad, flown[name])!r} of the body flown is not > 0")
+    outside = (flown["com"] <= 0.0) | (flown["com"] >= flown["length"])
     if outside.any():
-        bad = float(v["com"][np.argmax(outside)])
-        raise ValueError(f"com: {bad!r} m is outside the body; it must lie in (0, {body.length!r}) m")
+        i = int(np.argmax(outside))
+        raise ValueError(
+            f"com: {float(flown['com'][i])!r} m is outside the body; it must lie in "
+            f"(0, {float(flown['length'][i])!r}) m"
+        )
 
     params = parameter_vectors(
-        mass=v["mass"],
-        spin_inertia=inertia,
-        com=v["com"],
-        spin_radius=body.spin_radius,
-        wetted_area=wetted,
+        mass=flown["mass"],
+        spin_inertia=flown["spin_inertia"],
+        com=flown["com"],
+        spin_radius=flown["spin_radius"],
+        wetted_area=flown["wetted_area"],
         density=v["density"],
         nu=env.dynamic_viscosity / v["density"],
         gravity=v["gravity"],
@@ -411,7 +511,7 @@ def batch_inputs(
         np.radians(v["aoa"]),
         headings,
         launch.spin_sign,
-        v["com"],
-        inertia,
+        flown["com"],
+        flown["spin_inertia"],
     )
-    return np.ascontiguousarray(y0s), params, np.ascontiguousarray(headings)
+    return np.ascontiguousarray(y0s), params, np.ascontiguousarray(headings), flown

@@ -173,6 +173,9 @@ def sweep(
         values_all, _, runs = _perturbed_values(nominal, uncertainties, base=base, points=points)
     batch = simulate_many(ring, launch, aero, env, method, values=values_all, **batch_kwargs)
     table = pd.DataFrame({known[k].column: v for k, v in base.items()})
+    # the body each point flew, when it follows the swept geometry (BatchResult.body)
+    for column, flown in batch.body.items():
+        table[column] = np.asarray(flown).reshape(runs, points)[0]
     for output in SWEEP_OUTPUTS:
         column = batch.column(output).reshape(runs, points)
         table[output] = column[0]

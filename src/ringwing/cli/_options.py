@@ -107,8 +107,11 @@ def add_flight_options(parser: argparse.ArgumentParser) -> None:
 
 def _model_names() -> str:
     from ..aero import available_models
+    from ..aero.registry import SOLVED
 
-    return ", ".join(available_models())
+    solved = ", ".join(SOLVED)
+    solved += " (the --ring's geometry solved by the vortex lattice, docs/solver.md)"
+    return f"{', '.join(available_models())}, {solved}"
 
 
 def check_flight_flags(args) -> None:

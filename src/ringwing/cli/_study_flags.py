@@ -34,9 +34,16 @@ def _uncertainty(text: str):
 
 
 def _parameter_names() -> str:
+    from ..aero.geometry_family import GEOMETRY_PARAMETERS
     from ..analysis.parameters import PARAMETERS
 
-    return ", ".join(f"{name} ({'a factor' if p.unit == 'x' else p.unit})" for name, p in PARAMETERS.items())
+    flight = ", ".join(
+        f"{name} ({'a factor' if p.unit == 'x' else p.unit})" for name, p in PARAMETERS.items()
+    )
+    geometry = ", ".join(
+        f"{name} ({unit or 'a fraction'})" for name, (_, _, unit, _) in GEOMETRY_PARAMETERS.items()
+    )
+    return f"{flight}; with --aero solver also the ring geometry: {geometry}"
 
 
 def _uncertainty_help() -> str:
@@ -65,6 +72,13 @@ def add_study_options(parser: argparse.ArgumentParser) -> None:
     group.add_argument(
         "--only", action="append", default=[], metavar="NAME",
         help="keep only these uncertainties (repeatable; names as for --uncertainty)",
+    )  # fmt: skip
+    group.add_argument(
+        "--body", choices=("scaled", "fixed"), default=None,
+        help="with --aero solver, when the study varies the geometry (diameter, chord, te_amplitude): "
+        "scaled (default) makes the body follow it, same material and wall (mass in proportion to the "
+        "shell volume, centre of mass at the same fraction of the chord, inertia, wetted area and length "
+        "of the new ring); fixed keeps the body of --ring (docs/solver.md)",
     )  # fmt: skip
     out = parser.add_argument_group("running and output")
     out.add_argument(

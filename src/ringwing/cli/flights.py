@@ -245,10 +245,13 @@ def cmd_launches(args) -> int:
 
 def cmd_models(args) -> int:
     from ..aero import available_models
+    from ..aero.registry import SOLVED
     from ..bodies import Ring
 
     print("ring presets:        " + ", ".join(Ring.preset_names()))
     print("aerodynamic models:  " + ", ".join(available_models()) + ", none")
+    solved = ", ".join(SOLVED)
+    print(f"solved for the ring: {solved} (its geometry solved by the vortex lattice; docs/solver.md)")
     return 0
 
 

@@ -92,6 +92,10 @@ def _common(args):
             )
         uncertainties = {n: uncertainties[n] for n in args.only}
     flight = {"ring": args.ring, "launch": launch_from(args), "aero": aero, "method": args.method}
+    if args.body is not None and not _is_solver(aero):
+        raise UsageError(
+            f"--body: {args.body} applies only with --aero solver (a body that follows the ring's geometry)"
+        )
     batch = {
         "scheduler": args.scheduler,
         "checkpoint": args.checkpoint,
@@ -99,6 +103,8 @@ def _common(args):
         "progress": study_bar(args.progress),
         **integration(args),
     }
+    if args.body is not None:
+        batch["body"] = args.body
     return flight, uncertainties, batch
 
 
@@ -115,12 +121,16 @@ def _run(study, batch: dict, **kwargs):
             raise refusal from None
 
 
-def _model_notes(aero) -> tuple:
-    """The modelling assumptions a study flown with ``aero`` prints (``--aero solver``: the geometry's)."""
-    if isinstance(aero, str) and aero.strip().lower() == "solver":
-        from ..aero.geometry_family import SWEEP_NOTES
+def _is_solver(aero) -> bool:
+    return isinstance(aero, str) and aero.strip().lower() == "solver"
 
-        return SWEEP_NOTES
+
+def _model_notes(aero, batch: dict) -> tuple:
+    """The modelling assumptions a study flown with ``aero`` prints (``--aero solver``: the geometry's)."""
+    if _is_solver(aero):
+        from ..aero.geometry_family import study_notes
+
+        return study_notes(batch.get("body"))
     return ()
 
 
@@ -145,11 +155,15 @@ def _definition(kind, args, flight, uncertainties, **extra):
     )
 
 
-def _emit(args, payload: dict, text: str, table=None, study=None, code: int = 0) -> int:
+def _emit(args, payload: dict, text: str, table=None, study=None, code: int = 0, notes=()) -> int:
+    """Save the table, print the text (with a ``note:`` line per modelling assumption) or the JSON."""
     if args.save is not None and table is not None:
         from ..analysis.io import save_table
 
         save_table(table, args.save, study)
+    if notes:
+        payload = {**payload, "notes": list(notes)}
+        text = "\n".join([text, *(f"note: {note}" for note in notes)])
     print(json.dumps(payload, allow_nan=False, default=float) if args.json else text)
     return code
 
@@ -174,7 +188,8 @@ def cmd_corridor(args) -> int:
             table[f"{column}_lo"] = result.lower[column]
             table[f"{column}_hi"] = result.upper[column]
     study = _definition("corridor", args, flight, uncertainties, output_dt=args.output_dt)
-    return _emit(args, result.to_dict(), "\n".join(lines), table, study, code)
+    notes = _model_notes(flight["aero"], batch)
+    return _emit(args, result.to_dict(), "\n".join(lines), table, study, code, notes)
 
 
 def cmd_montecarlo(args) -> int:
@@ -199,7 +214,8 @@ def cmd_montecarlo(args) -> int:
     study = _definition(
         "montecarlo", args, flight, uncertainties, n=args.n, seed=args.seed, distribution=args.distribution
     )
-    return _emit(args, result.to_dict(), "\n".join(lines), result.samples, study, code)
+    notes = _model_notes(flight["aero"], batch)
+    return _emit(args, result.to_dict(), "\n".join(lines), result.samples, study, code, notes)
 
 
 def _family_parameters(args) -> dict:
@@ -211,23 +227,30 @@ def _family_parameters(args) -> dict:
     return aero_parameters(model)
 
 
-def _sweep_flags(args):
-    """The sweep's values; refuses flags its band would ignore."""
+def _check_params(args, flags) -> None:
+    """Refuse a ``--param`` that is neither a flight parameter nor one of --aero's family (the geometry)."""
     from ..analysis.parameters import PARAMETERS
 
-    for flag, name in (("--param", args.param), ("--param2", args.param2)):
+    for flag, name in flags:
         if name is not None and name not in PARAMETERS:
             family = _family_parameters(args)
             if name not in family:
-                extra = f"; with --aero {args.aero}: {', '.join(family)}" if family else ""
+                aero = aero_from(args)
+                shown = aero if isinstance(aero, str) else getattr(aero, "name", "the table")
+                extra = f"; with --aero {shown}: {', '.join(family)}" if family else ""
                 hint = (
                     ""
-                    if family
+                    if _is_solver(aero)
                     else " (--aero solver adds the geometry: diameter, chord, te_amplitude, camber)"
                 )
                 raise UsageError(
                     f"{flag}: {name!r} is not a parameter; allowed: {', '.join(PARAMETERS)}{extra}{hint}"
                 )
+
+
+def _sweep_flags(args):
+    """The sweep's values; refuses flags its band would ignore."""
+    _check_params(args, (("--param", args.param), ("--param2", args.param2)))
     if args.band != "montecarlo":
         for flag, value in (("-n", args.n), ("--seed", args.seed)):
             if value is not None:
@@ -269,33 +292,31 @@ def cmd_sweep(args) -> int:
         f"sweep of {args.param}" + (f" and {args.param2}" if args.param2 else "") + f", band: {args.band}"
     ]
     first = table.columns[0]
-    lines.append(f"{first:>12s}{'distance':>10s}{'lower':>9s}{'upper':>9s}{'time':>8s}{'drift':>8s}")
+    # the body flown, when it follows a swept geometry (--aero solver, --body scaled)
+    body = "body_mass_kg" in table and args.body != "fixed"
+    header = f"{first:>12s}" + (f"{'mass g':>8s}{'com mm':>8s}" if body else "")
+    lines.append(f"{header}{'distance':>10s}{'lower':>9s}{'upper':>9s}{'time':>8s}{'drift':>8s}")
     for _, row in table.iterrows():
         distance = f"{_fmt(row['distance_m'], 2):>10s}{_fmt(row['distance_lo_m'], 2):>9s}"
         distance += f"{_fmt(row['distance_hi_m'], 2):>9s}"
-        lines.append(
-            f"{row[first]:12.3f}{distance}{_fmt(row['time_aloft_s'], 2):>8s}{_fmt(row['drift_m'], 2):>8s}"
-        )
-    notes = _model_notes(flight["aero"])
-    lines += [f"note: {note}" for note in notes]
+        shown = f"{row[first]:12.4f}" if result.family else f"{row[first]:12.3f}"
+        if body:
+            shown += f"{_fmt(row['body_mass_kg'] * 1e3, 2):>8s}{_fmt(row['body_com_m'] * 1e3, 2):>8s}"
+        lines.append(f"{shown}{distance}{_fmt(row['time_aloft_s'], 2):>8s}{_fmt(row['drift_m'], 2):>8s}")
     payload = {"param": args.param, "param2": args.param2, "band": args.band, "points": result.points()}
-    if notes:
-        payload["notes"] = list(notes)
     study = _definition(
         "sweep", args, flight, uncertainties, param=args.param, values=values, param2=args.param2,
         values2=values2, band=args.band, n=n, seed=seed,
     )  # fmt: skip
-    return _emit(args, payload, "\n".join(lines), table, study, code)
+    return _emit(args, payload, "\n".join(lines), table, study, code, _model_notes(flight["aero"], batch))
 
 
 def cmd_optimize(args) -> int:
     import numpy as np
 
     from ..analysis.optimum import optimize
-    from ..analysis.parameters import PARAMETERS
 
-    if args.param not in PARAMETERS:
-        raise UsageError(f"--param: {args.param!r} is not a parameter; allowed: {', '.join(PARAMETERS)}")
+    _check_params(args, (("--param", args.param),))
     bounds = None
     if args.start is not None or args.stop is not None:
         if args.start is None or args.stop is None:
@@ -314,11 +335,13 @@ def cmd_optimize(args) -> int:
     if not math.isfinite(result.value):
         raise NoLanding("the flight at the optimum did not land; the study has no result")
     unit = "m" if objective == "distance_m" else "s"
+    digits = 5 if result.unit == "m" else 3  # a geometry in metres: to 0.01 mm
     text = (
-        f"best {args.param}: {result.best:.3f} (from {result.best_lo:.3f} to {result.best_hi:.3f}) "
+        f"best {args.param}: {result.best:.{digits}f} (from {result.best_lo:.{digits}f} to "
+        f"{result.best_hi:.{digits}f}) "
         f"giving {objective} = {result.value:.3f} {unit}\n"
         f"operating interval ({result.fraction:.0%} of the maximum): "
-        f"{result.interval[0]:.2f} to {result.interval[1]:.2f}"
+        f"{result.interval[0]:.{digits - 1}f} to {result.interval[1]:.{digits - 1}f} {result.unit}"
     )
     if result.at_bound:
         text += "\nwarning: the maximum lies at a search bound; widen --from/--to"
@@ -326,7 +349,7 @@ def cmd_optimize(args) -> int:
         "optimize", args, flight, uncertainties, param=args.param, bounds=bounds, objective=objective,
         fraction=args.fraction,
     )  # fmt: skip
-    return _emit(args, result.to_dict(), text, result.curve, study, code)
+    return _emit(args, result.to_dict(), text, result.curve, study, code, _model_notes(flight["aero"], batch))
 
 
 def cmd_sensitivity(args) -> int:
@@ -349,7 +372,8 @@ def cmd_sensitivity(args) -> int:
         "sensitivity", args, flight, uncertainties, n_base=args.n_base, seed=args.seed,
         distribution=args.distribution,
     )  # fmt: skip
-    return _emit(args, result.to_dict(), "\n".join(lines), result.indices, study)
+    notes = _model_notes(flight["aero"], batch)
+    return _emit(args, result.to_dict(), "\n".join(lines), result.indices, study, notes=notes)
 
 
 COMMANDS = {
