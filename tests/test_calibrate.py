@@ -99,8 +99,10 @@ def test_the_shipped_model_is_this_calibration_with_its_provenance(result):
     assert record["fitted_on"]["launches"] == list(cal.TRAIN)
     assert record["base_table_digest"] == get_model("k-omega-sst@2").data_digest()
     assert record["fitted_on"]["launches_file_sha256"] == cal.launches_digest()
-    for name, (value, sigma) in result["fitted"].items():  # rerunning gives the shipped numbers
-        assert record["scales"][name] == pytest.approx(value, rel=1e-9)
+    # rerunning gives the shipped numbers: to 1e-7 of the scale (about 1e-6 of its one-sigma
+    # uncertainty); another machine's scipy and BLAS move the least-squares optimum by about 1e-9
+    for name, (value, sigma) in result["fitted"].items():
+        assert record["scales"][name] == pytest.approx(value, rel=1e-7)
         assert record["sigma"][name] == pytest.approx(sigma, rel=1e-6)
     assert len(record["date"]) == 10 and record["ringwing_version"]
 

@@ -558,3 +558,18 @@ def test_a_warning_is_one_line_in_the_flags_words(monkeypatch, capsys):
     assert capsys.readouterr().err.splitlines() == [
         "ringwing: warning: --speed: 340.0 m/s is beyond the incompressible model"
     ]
+
+
+def test_a_reader_that_leaves_early_gets_no_error_message():
+    """``ringwing launches | head -1``: a closed pipe ends the command quietly (exit 141, no message)."""
+    import os
+
+    read_end, write_end = os.pipe()
+    os.close(read_end)  # the reader is gone before the command writes anything
+    try:
+        command = [sys.executable, "-m", "ringwing", "models"]
+        done = subprocess.run(command, stdout=write_end, stderr=subprocess.PIPE, timeout=120)
+    finally:
+        os.close(write_end)
+    assert done.stderr == b"", done.stderr
+    assert done.returncode == 141

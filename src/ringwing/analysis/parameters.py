@@ -381,10 +381,11 @@ def _ring_body(ring: Ring, v: dict, geometry: dict, rule: str, n: int) -> dict:
     # the same material and wall: the shell's volume pi t (d - t) l at the ring's own wall
     # thickness t (a varied thickness is a measurement of the same ring, whose mass is measured),
     # and the same distribution of mass along the chord
-    wall = ring.thickness
-    volume_ratio = (diameter - wall) * chord / ((ring.outer_diameter - wall) * ring.chord_mean)
-    mass = v["mass"] * volume_ratio
-    com = v["com"] * chord / ring.chord_mean
+    mass, com = v["mass"], v["com"]
+    if geometry:  # (without one, the ring's own numbers to the last bit)
+        wall = ring.thickness
+        mass = mass * ((diameter - wall) * chord / ((ring.outer_diameter - wall) * ring.chord_mean))
+        com = com * (chord / ring.chord_mean)
     outer = 0.5 * diameter
     too_thick = v["thickness"] >= outer
     if too_thick.any():

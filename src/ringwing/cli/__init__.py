@@ -19,6 +19,7 @@ traceback; 130 interrupted.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import warnings
 
@@ -100,6 +101,12 @@ def main(argv=None) -> int:
         except NoLanding as exc:
             print(f"ringwing: {exc}", file=sys.stderr)
             return 1
+        except BrokenPipeError:
+            # the reader left (``ringwing simulate | head``): stop quietly, as the shell's tools do,
+            # with standard output pointed at nothing so that its flush at exit cannot fail again
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
+            return 141  # 128 + SIGPIPE
         except (UsageError, ValueError, RuntimeError) as exc:
             message = cli_words(str(exc)) if str(exc) else type(exc).__name__
             print(f"ringwing: error: {message}", file=sys.stderr)

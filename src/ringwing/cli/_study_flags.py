@@ -58,7 +58,8 @@ def _uncertainty_help() -> str:
         f"parameter (relative for the factors cl, cd, cop and shear: 0.01 = 1 %%); repeatable. NAME is "
         f"one of {_parameter_names()}, or {TABLE_TERM}=F: F (0 to 1) of the half range of every shape "
         f"parameter of the shipped tables' family ({', '.join(SHAPE_PARAMETERS)}; each may also be "
-        f"named on its own). Default: the paper's, {defaults}"
+        "named on its own). A family parameter (a shape parameter, or with --aero solver the geometry) "
+        f"is always drawn uniformly: DELTA is its half width. Default: the paper's, {defaults}"
     ).replace("%%", "%")
 
 
