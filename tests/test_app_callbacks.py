@@ -275,3 +275,26 @@ def test_specs_are_plain_json_and_memoized(spec):
     again, _ = read_form(default_form())
     assert compute.canonical(again) == compute.canonical(spec)
     assert math.isclose(spec["launch"]["speed"], 15.94)
+
+
+def test_the_solver_flies_the_ring_on_the_page():
+    """The model 'solver' (docs/solver.md) is the vortex-lattice table of the ring in the form: launch 1
+    with the painted X-Zylo flies as `ringwing simulate --aero solver` does (to 1 micrometre), a ring
+    with other trailing-edge waves gets its own table, and a second model can be the solver."""
+    from ringwing.app.inputs import model_names, model_options
+
+    assert "solver" in model_names() and any(o["value"] == "solver" for o in model_options())
+    stored, messages = applied(aero="solver")
+    assert messages == {}
+    launch = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4)
+    alone = rw.simulate("xzylo-painted", launch, aero="solver").summary()
+    shown = compute.explore(stored)
+    assert shown.summary["distance_m"] == pytest.approx(alone["distance_m"], abs=1e-6)
+    painted = rw.Ring.preset("xzylo-painted")
+    wavy, _ = models.model_for({"name": "solver"}, painted)
+    straight, _ = models.model_for({"name": "solver"}, painted.with_changes(trailing_edge_waves=0))
+    assert straight is not wavy and straight.data_digest() != wavy.data_digest()
+    header, _ = cb.draw_flight(stored, "k-omega-sst")["summary"]
+    assert header[-1] == "k-omega-sst@2"
+    stored, messages = applied(aero="solverx")
+    assert "is not a model" in messages["aero"] and "solver" in messages["aero"]

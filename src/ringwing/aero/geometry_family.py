@@ -97,12 +97,17 @@ def study_notes(body: str | None = None) -> tuple:
 
 
 def ring_inputs(ring) -> dict:
-    """The :func:`solve_ring` geometry of a :class:`~ringwing.Ring` (diameter = its outer diameter)."""
+    """The :func:`solve_ring` geometry of a :class:`~ringwing.Ring` (diameter = its outer diameter).
+
+    A ring without trailing-edge waves is solved with a straight trailing edge at its mean chord,
+    whatever its ``chord_min`` and ``chord_max`` say (a wave height needs waves).
+    """
+    waves = int(getattr(ring, "trailing_edge_waves", 0) or 0)
     return {
         "diameter": float(ring.outer_diameter),
         "chord": float(ring.chord_mean),
-        "te_waves": int(getattr(ring, "trailing_edge_waves", 0) or 0),
-        "te_amplitude": 2.0 * float(getattr(ring, "trailing_edge_amplitude", 0.0) or 0.0),
+        "te_waves": waves,
+        "te_amplitude": 2.0 * float(getattr(ring, "trailing_edge_amplitude", 0.0) or 0.0) if waves else 0.0,
         "camber": 0.0,
         "camber_position": 0.5,
     }

@@ -146,17 +146,31 @@ def _uncertainties(form: dict, aero: str | None, messages: dict) -> dict:
     return deltas
 
 
-def _aero(form: dict, table: dict | None, messages: dict) -> dict | None:
+def model_names() -> tuple[str, ...]:
+    """The models the page offers: the library's, and the solver's table of the ring on the page."""
     from ..aero import available_models
+    from ..aero.registry import SOLVED
 
+    return (*available_models(), *SOLVED)
+
+
+def model_options() -> list[dict]:
+    """Drop-down options of :func:`model_names` (the solver's labelled with what it is)."""
+    from ..aero.registry import SOLVED
+
+    labels = {name: f"{name} (vortex lattice of this ring, docs/solver.md)" for name in SOLVED}
+    return [{"label": labels.get(name, name), "value": name} for name in model_names()]
+
+
+def _aero(form: dict, table: dict | None, messages: dict) -> dict | None:
     name = form.get("aero") or CHOICES["aero"]
     if name == UPLOADED_TABLE:
         if not table:
             messages["aero"] = "upload a table first (CSV, the format of docs/aero.md)"
             return None
         return {"table": table["text"], "filename": table["filename"], "clamp": bool(table.get("clamp"))}
-    if name not in available_models():
-        messages["aero"] = f"{name!r} is not a model; choose one of {', '.join(available_models())}"
+    if name not in model_names():
+        messages["aero"] = f"{name!r} is not a model; choose one of {', '.join(model_names())}"
         return None
     return {"name": name}
 

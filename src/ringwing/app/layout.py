@@ -19,7 +19,7 @@ from .fields import (
     UNCERTAINTY_FIELDS,
 )
 from .figures import CONFIG, empty
-from .inputs import CHOICES, NO_COMPARISON, PAPER_TERMS, UPLOADED_TABLE
+from .inputs import CHOICES, NO_COMPARISON, PAPER_TERMS, UPLOADED_TABLE, model_options
 from .models import CLAMP_LABEL
 from .observations import CAMERAS, LENGTH_UNITS
 
@@ -134,9 +134,7 @@ def _launch_section():
 
 
 def _aero_section():
-    from ..aero import available_models
-
-    models = [*_options(available_models()), {"label": "uploaded table (below)", "value": UPLOADED_TABLE}]
+    models = [*model_options(), {"label": "uploaded table (below)", "value": UPLOADED_TABLE}]
     return html.Fieldset(
         [
             html.Legend("Aerodynamics"),
@@ -168,10 +166,8 @@ def _inputs():
 
 
 def _plot_controls():
-    from ..aero import available_models
-
     axes = views.axis_options()
-    others = [{"label": "no second model", "value": NO_COMPARISON}, *_options(available_models())]
+    others = [{"label": "no second model", "value": NO_COMPARISON}, *model_options()]
     x, y = views.DEFAULT_AXES
     return html.Div(
         [

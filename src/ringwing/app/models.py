@@ -89,7 +89,11 @@ def model_for(aero: dict, ring) -> tuple[object, tuple[str, ...]]:
     notices : tuple of str
         Warnings of the fit (a table flown on a ring of another aspect ratio).
     """
-    key = (table_key(aero), ring.outer_diameter, ring.chord_mean)
+    # the whole geometry: the solver's table depends on the trailing edge's waves too
+    key = (
+        table_key(aero), ring.outer_diameter, ring.chord_mean, ring.trailing_edge_waves,
+        ring.trailing_edge_amplitude,
+    )  # fmt: skip
     with _lock:
         if key in _cache:
             _cache.move_to_end(key)
