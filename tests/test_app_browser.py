@@ -121,11 +121,14 @@ def test_drop_downs_choose_the_variables_of_the_main_plot(page):
 
 def test_a_launch_value_changes_the_summary_and_bad_input_keeps_the_last_plot(page):
     before = _distance(page)
+    landing_x = page.evaluate(NOMINAL)[0][-1]
     page.fill("#speed", "17")
     page.press("#speed", "Enter")
     page.wait_for_function(
         f"document.querySelector('#summary tbody tr td:nth-child(2)').textContent !== {before!r}"
     )
+    # the summary's text can be in the page before Plotly has redrawn the figure: wait for both
+    page.wait_for_function(f"({NOMINAL})()[0].slice(-1)[0] !== {landing_x!r}")
     faster = _distance(page)
     assert float(faster) > float(before)
     curve = page.evaluate(NOMINAL)
