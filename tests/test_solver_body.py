@@ -122,7 +122,7 @@ def test_refused_flights_keep_their_row_with_a_missing_body():
 
 
 def test_body_rules_are_checked():
-    with pytest.raises(ValueError, match="body: 'heavy' is not allowed; choose one of scaled, fixed"):
+    with pytest.raises(ValueError, match="body: 'heavy' is not allowed; choose one of 'scaled', 'fixed'"):
         simulate_many(PAINTED, L1, "solver", values={"chord": [0.05]}, body="heavy")
     with pytest.raises(ValueError, match="body: 'fixed' applies only to an aero model whose family varies"):
         simulate_many(PAINTED, L1, "k-omega-sst", values={"angle": [5.0]}, body="fixed")

@@ -31,6 +31,7 @@ import math
 import numpy as np
 
 from .. import __version__
+from .. import _validation as check
 from .._inputs import DEFAULT_MAX_STEPS, DEFAULT_T_MAX, integration_settings, study_values
 from ..core import layout as lay
 from ..core import summary as cs
@@ -773,8 +774,7 @@ def _body_rule(body, model) -> str:
     """The rule of :data:`BODY_RULES` a batch flies by (``body`` for a model without geometry: an error)."""
     if body is None:
         return BODY_RULES[0]
-    if body not in BODY_RULES:
-        raise ValueError(f"body: {body!r} is not allowed; choose one of {', '.join(BODY_RULES)}")
+    check.choice("body", body, BODY_RULES)
     if not _has_geometry(model):
         name = "none" if model is None else getattr(model, "name", model)
         raise ValueError(
@@ -802,8 +802,7 @@ def _body_table(flown: dict, geometry) -> dict:
     """The result table's body columns (:data:`BODY_COLUMNS`) when the body follows a geometry."""
     if geometry is None:
         return {}
-    keys = ("mass", "com", "spin_inertia", "length")
-    return {column: np.array(flown[key], dtype=float) for column, key in zip(BODY_COLUMNS, keys, strict=True)}
+    return {column: np.array(flown[key], dtype=float) for column, key in BODY_COLUMNS.items()}
 
 
 def _sampling(trajectories, output_dt, t_grid, t_max, n):

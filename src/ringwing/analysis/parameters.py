@@ -53,6 +53,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .. import _validation as check
 from .._inputs import SCALE_NAMES, parameter_vectors
 from ..bodies import Body, Ring, shell_spin_inertia, shell_wetted_area
 from ..launch import Environment, Launch, initial_states
@@ -352,12 +353,14 @@ def member_routing(aero: dict, family: dict[str, Parameter], n: int) -> tuple[di
 BODY_RULES = ("scaled", "fixed")
 #: Ring fields a family's ``body_geometry`` may give per flight (see the module docstring).
 GEOMETRY_FIELDS = ("outer_diameter", "chord_mean", "trailing_edge_amplitude")
-#: Result-table columns of the body of each flight when it follows the geometry.
-BODY_COLUMNS = ("body_mass_kg", "body_com_m", "body_spin_inertia_kg_m2", "body_length_m")
-
-
-def _first_bad(mask, values) -> float:
-    return float(np.asarray(values)[np.argmax(mask)])
+#: Result-table columns of the body of each flight when it follows the geometry -> the key of
+#: the body :func:`batch_inputs` returns.
+BODY_COLUMNS = {
+    "body_mass_kg": "mass",
+    "body_com_m": "com",
+    "body_spin_inertia_kg_m2": "spin_inertia",
+    "body_length_m": "length",
+}
 
 
 def _ring_body(ring: Ring, v: dict, geometry: dict, rule: str, n: int) -> dict:
@@ -453,8 +456,7 @@ def batch_inputs(
         ``spin_inertia`` (kg m^2), ``wetted_area`` (m^2), ``spin_radius`` and
         ``length`` (m) of the body flown.
     """
-    if body not in BODY_RULES:
-        raise ValueError(f"body: {body!r} is not allowed; choose one of {', '.join(BODY_RULES)}")
+    check.choice("body", body, BODY_RULES)
     arrays, _, _, n = value_arrays(values, n=n)
     if "thickness" in arrays and not isinstance(ring, Ring):
         raise ValueError("thickness: only a Ring has a wall thickness to vary")
@@ -468,20 +470,20 @@ def batch_inputs(
     if isinstance(ring, Ring):
         flown = _ring_body(ring, v, dict(geometry or {}), body, n)
     else:
-        generic = ring
         # the same body with another mass: the same radius of gyration
         flown = {
             "mass": v["mass"],
             "com": v["com"],
-            "spin_inertia": generic.spin_inertia * v["mass"] / generic.mass,
-            "wetted_area": np.full(n, generic.wetted_area),
-            "spin_radius": np.full(n, generic.spin_radius),
-            "length": np.full(n, generic.length),
+            "spin_inertia": ring.spin_inertia * v["mass"] / ring.mass,
+            "wetted_area": np.full(n, ring.wetted_area),
+            "spin_radius": np.full(n, ring.spin_radius),
+            "length": np.full(n, ring.length),
         }
     for name in ("mass", "spin_inertia", "wetted_area"):
         bad = ~(flown[name] > 0.0)
         if bad.any():
-            raise ValueError(f"{name}: {_first_bad(bad, flown[name])!r} of the body flown is not > 0")
+            first = float(flown[name][np.argmax(bad)])
+            raise ValueError(f"{name}: {first!r} of the body flown is not > 0")
     outside = (flown["com"] <= 0.0) | (flown["com"] >= flown["length"])
     if outside.any():
         i = int(np.argmax(outside))

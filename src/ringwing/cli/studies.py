@@ -122,7 +122,9 @@ def _run(study, batch: dict, **kwargs):
 
 
 def _is_solver(aero) -> bool:
-    return isinstance(aero, str) and aero.strip().lower() == "solver"
+    from ..aero.registry import SOLVED
+
+    return isinstance(aero, str) and aero.strip().lower() in SOLVED
 
 
 def _model_notes(aero, batch: dict) -> tuple:
