@@ -1,11 +1,11 @@
 """Print the table of docs/aero.md: the paper's statements about its simulation, for tables v1 and v2.
 
 Run ``python docs/paper_checks.py``; it flies launch 1 and L1-L4 with each
-shipped table (ringwing.aero.paper_checks).  These are the paper's words
+shipped table (ringwing.experiment.paper_checks).  These are the paper's words
 about its CFD-based simulation, not the measured flights.
 """
 
-from ringwing.aero.paper_checks import ANGLE_SERIES, trajectory_checks
+from ringwing.experiment.paper_checks import ANGLE_SERIES, trajectory_checks
 
 MODELS = ("k-omega-sst@1", "k-omega-sst@2", "transition-sst@1", "transition-sst@2")
 ROWS = (

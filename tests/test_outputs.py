@@ -8,7 +8,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from ringwing.analysis.io import atomic_path, load_table, rerun_command, save_table, sidecar_path
+from ringwing._io import atomic_path
+from ringwing.analysis.io import load_table, rerun_command, save_table, sidecar_path
 from ringwing.cli import main
 from tests._places import make_places
 

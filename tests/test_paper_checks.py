@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 
-from ringwing.aero.paper_checks import runaway_onset, trajectory_checks
+from ringwing.experiment.paper_checks import runaway_onset, trajectory_checks
 
 K2 = trajectory_checks("k-omega-sst")
 T2 = trajectory_checks("transition-sst")

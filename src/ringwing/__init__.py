@@ -14,11 +14,10 @@ so ``import ringwing`` stays fast.
 
 from importlib import import_module
 
+from ._version import __version__
 from .bodies import Body, Ring
 from .flight import Flight, simulate
 from .launch import Environment, Launch
-
-__version__ = "0.2.0"
 
 _LAZY_MODULES = ("aero", "analysis", "experiment", "plotting", "results", "core")
 

@@ -32,7 +32,7 @@ from ._validation import show
 from .bodies import Body, Ring
 from .core import layout as lay
 from .core import parabola as closed_form
-from .core.aerokernel import AOA_MAX, AeroKernel, kernel_options, make_kernel
+from .core.aerokernel import AOA_MAX, AeroKernel, gravity_only_kernel, kernel_options, make_kernel
 from .launch import Environment, Launch
 from .validity import check_flights
 
@@ -54,12 +54,6 @@ __all__ = [
     "resolve_ring",
     "simulate",
 ]
-
-
-def _gravity_only_kernel() -> AeroKernel:
-    """A valid kernel for flights without aerodynamics (its values are unused)."""
-    zero = np.zeros((1, 1))
-    return make_kernel([0.0, math.pi], zero, zero, zero, reference_area=1.0)
 
 
 def resolve_ring(ring) -> tuple[Ring | None, Body]:
@@ -267,7 +261,7 @@ def simulate(
 
     ring_obj, body = resolve_ring(ring)
     model = resolve_aero(aero, ring_obj)
-    kernel = _gravity_only_kernel() if model is None else model.kernel()
+    kernel = gravity_only_kernel() if model is None else model.kernel()
     params = flight_parameters(body, launch, env, aero_on=model is not None, scales=scales)
     y0 = launch.initial_state(body.com_from_nose, body.spin_inertia)
     # refusals and ValidityWarnings before any work: docs/validity.md

@@ -478,10 +478,10 @@ def check_batch(y0s, params, model, settings: dict, *, body_length, values: dict
     A message names the flight by its index and its varied ``values``; the
     kernel is the model's own (for a family of tables, the nominal member).
     """
-    from .flight import _gravity_only_kernel
+    from .core.aerokernel import gravity_only_kernel
 
     n = np.shape(y0s)[0]
-    kernel = _gravity_only_kernel() if model is None else model.kernel()
+    kernel = gravity_only_kernel() if model is None else model.kernel()
     shown = {name: np.broadcast_to(np.asarray(v, dtype=float), (n,)) for name, v in values.items()}
 
     def labels(i: int) -> str:

@@ -37,6 +37,7 @@ from __future__ import annotations
 import copy
 import math
 from abc import ABC, abstractmethod
+from typing import NamedTuple
 
 import numpy as np
 
@@ -49,6 +50,20 @@ from ringwing.core.aerokernel import (
     SPIN_COP,
     AeroKernel,
 )
+
+
+class FamilyParameter(NamedTuple):
+    """One parameter of an aerodynamic model's family of member tables.
+
+    The family protocol is described in :mod:`ringwing.analysis.parameters`.
+    """
+
+    nominal: float
+    low: float  #: allowed values are >= low
+    high: float  #: and <= high
+    unit: str
+    description: str
+
 
 #: Kinematic viscosity of air at 20 degC (m^2/s), section 'Theoretical
 #: Approximations' (printed there with the wrong unit kg/m^2).

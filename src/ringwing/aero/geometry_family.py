@@ -32,6 +32,8 @@ from __future__ import annotations
 
 import functools
 
+from .base import FamilyParameter
+
 #: Family parameters: name -> (low, high, unit, description); nominal from the ring.
 GEOMETRY_PARAMETERS = {
     "diameter": (0.02, 0.5, "m", "ring diameter d of the solved table (its reference area d*l)"),
@@ -158,8 +160,6 @@ class SolverFamily:
 
     @property
     def parameters(self) -> dict:
-        from ..analysis.parameters import FamilyParameter
-
         out = {}
         for name, (low, high, unit, text) in GEOMETRY_PARAMETERS.items():
             out[name] = FamilyParameter(self.base[name], low, high, unit, text)

@@ -30,9 +30,9 @@ import math
 
 import numpy as np
 
-from .. import __version__
 from .. import _validation as check
 from .._inputs import DEFAULT_MAX_STEPS, DEFAULT_T_MAX, integration_settings, study_values
+from .._version import __version__
 from ..core import layout as lay
 from ..core import summary as cs
 from ..core.members import StackedKernel, check_members, check_stacked, single
@@ -610,7 +610,7 @@ def simulate_many(
     -------
     BatchResult
     """
-    from ..flight import _gravity_only_kernel
+    from ..core.aerokernel import gravity_only_kernel
     from .execution import check_scheduler_address, run_tasks
 
     if launch is None:
@@ -663,7 +663,7 @@ def simulate_many(
         n_members = next(iter(member_values.values())).size
     else:
         # no family parameter varies: every flight flies the model's own kernel, the stack of one
-        shared = single(_gravity_only_kernel() if model is None else model.kernel())
+        shared = single(gravity_only_kernel() if model is None else model.kernel())
         family, member_index, n_members = None, np.zeros(n, dtype=np.int64), 1
     # memory (and time) before any flight: a batch that cannot fit is refused now, not after hours
     m = grid_t.shape[-1]

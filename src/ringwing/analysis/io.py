@@ -15,23 +15,21 @@ run again from its output (:func:`rerun_command`).  CSV files of ringwing
 ``# ringwing_study: {json}``; :func:`load_table` still reads them.
 
 Every file is written through a temporary file in the same folder that is
-renamed over the target when complete (:func:`atomic_path`): a crash or an
+renamed over the target when complete (:func:`ringwing._io.atomic_path`): a crash or an
 interrupt leaves the previous file, never half a new one.
 """
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import json
-import os
 import platform
-import secrets
 from pathlib import Path
 
 import numpy as np
 
-from .. import __version__
+from .._io import atomic_path
+from .._version import __version__
 
 METADATA_KEY = "ringwing_study"
 FORMATS = (".parquet", ".csv")
@@ -45,38 +43,6 @@ def sidecar_path(path) -> Path:
     """The file holding the study definition of the CSV study file ``path``."""
     path = Path(path)
     return path.with_name(path.name + SIDECAR_SUFFIX)
-
-
-@contextlib.contextmanager
-def atomic_path(path):
-    """A temporary path beside ``path``; renamed onto ``path`` when the block ends without error.
-
-    The temporary name keeps the suffix of ``path`` (writers that infer a
-    format or a compression from it see the same one) and lies in the same
-    folder, so that the final :func:`os.replace` is a rename on one file
-    system: readers see either the old file or the complete new one.
-
-    Parameters
-    ----------
-    path : str or path-like
-        The file to write.
-
-    Yields
-    ------
-    pathlib.Path
-        Where the block writes the file (it does not exist yet).  If the
-        block raises, or is interrupted, the temporary file is removed and
-        ``path`` is left as it was.
-    """
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.{secrets.token_hex(4)}.tmp{path.suffix}")
-    try:
-        yield tmp
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            tmp.unlink()
-        raise
 
 
 def _plain(value):
@@ -285,7 +251,6 @@ def rerun_command(path) -> list[str]:
 
 
 __all__ = [
-    "atomic_path",
     "flown_aero",
     "flown_table",
     "load_table",

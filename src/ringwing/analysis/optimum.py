@@ -21,7 +21,7 @@ import numpy as np
 
 from .batch import part_of, simulate_many
 from .parameters import PARAMETERS, parameter
-from .uncertainty import _perturbed_values, check_uncertainties, rss_bounds, study_inputs
+from .uncertainty import check_uncertainties, perturbed_values, rss_bounds, study_inputs
 
 OBJECTIVES = ("distance_m", "time_aloft_s")
 #: Golden-section iterations: the bracket shrinks by 0.618 each (40: by 4e-9).
@@ -155,8 +155,8 @@ def optimize(
     def evaluate(points: np.ndarray) -> np.ndarray:
         """Objective for ``points`` of shape (variants, m): variant v uses the v-th +-delta run."""
         m = points.shape[1]
-        values, _, runs = _perturbed_values(nominal, uncertainties, base={param: np.zeros(m)}, points=m)
-        values[param] = points.ravel()  # run-major, as _perturbed_values lays out
+        values, _, runs = perturbed_values(nominal, uncertainties, base={param: np.zeros(m)}, points=m)
+        values[param] = points.ravel()  # run-major, as perturbed_values lays out
         calls.append(m)  # one checkpoint sub-folder per evaluation, in the order they happen
         part = part_of(batch_kwargs, f"evaluation-{len(calls):03d}")
         batch = simulate_many(ring, launch, aero, env, method, values=values, **part)

@@ -49,7 +49,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import NamedTuple
 
 import numpy as np
 
@@ -186,16 +185,6 @@ def nominal_values(ring: Ring | Body, launch: Launch, env: Environment) -> dict[
     if isinstance(ring, Ring):
         values["thickness"] = ring.thickness
     return values
-
-
-class FamilyParameter(NamedTuple):
-    """One parameter of an aerodynamic model's family of member tables (see the module docstring)."""
-
-    nominal: float
-    low: float  #: allowed values are >= low
-    high: float  #: and <= high
-    unit: str
-    description: str
 
 
 def _model_name(model) -> str:

@@ -22,9 +22,9 @@ from .batch import MAX_FLIGHTS, BatchResult, part_of, simulate_many
 from .parameters import PARAMETERS, paper_uncertainties, parameter
 from .uncertainty import (
     NORMAL_SIGMAS,
-    _perturbed_values,
     check_uncertainties,
     draw,
+    perturbed_values,
     rss_bounds,
     study_inputs,
 )
@@ -170,7 +170,7 @@ def sweep(
                 column[1:] += offsets[name][:, None]
             values_all[name] = column.ravel()
     else:
-        values_all, _, runs = _perturbed_values(nominal, uncertainties, base=base, points=points)
+        values_all, _, runs = perturbed_values(nominal, uncertainties, base=base, points=points)
     batch = simulate_many(ring, launch, aero, env, method, values=values_all, **batch_kwargs)
     table = pd.DataFrame({known[k].column: v for k, v in base.items()})
     # the body each point flew, when it follows the swept geometry (BatchResult.body)

@@ -207,7 +207,7 @@ class CorridorResult:
         return out
 
 
-def _perturbed_values(nominal: dict, uncertainties: dict, base: dict | None = None, points: int = 1):
+def perturbed_values(nominal: dict, uncertainties: dict, base: dict | None = None, points: int = 1):
     """Values for the nominal and the +-delta flights (per point when ``base`` varies)."""
     base = {k: np.broadcast_to(np.asarray(v, float), (points,)) for k, v in (base or {}).items()}
     names = list(uncertainties)
@@ -287,7 +287,7 @@ def corridor(
     nominal, uncertainties, known = study_inputs(ring, launch, aero, env, uncertainties)
     uncertainties = check_uncertainties(nominal, uncertainties, known=known)
     _check_output_dt(output_dt)
-    values, names, _ = _perturbed_values(nominal, uncertainties)
+    values, names, _ = perturbed_values(nominal, uncertainties)
     first = simulate_many(ring, launch, aero, env, method, values=values, **part_of(batch_kwargs, "landings"))
     if not first.landed.all():
         run = int(np.argmin(first.landed))

@@ -7,7 +7,7 @@ known format, a file is not a folder.  A study's ``--save`` (minutes or
 hours of flights) refuses an existing file unless ``--overwrite``; the files
 of one flight (seconds of work) may be replaced, and the command says so on
 standard error.  The writing itself goes through a temporary file
-(:func:`ringwing.analysis.io.atomic_path`).
+(:func:`ringwing._io.atomic_path`).
 """
 
 from __future__ import annotations

@@ -149,7 +149,7 @@ def _solve(args):
 
 def cmd_solve(args) -> int:
     """``ringwing aero solve``."""
-    from ..analysis.io import atomic_path
+    from .._io import atomic_path
 
     path = check_file(args.out, "--out", CSV_FORMATS, replace=True) if args.out is not None else None
     existed = path is not None and path.exists()

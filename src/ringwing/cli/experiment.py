@@ -123,7 +123,7 @@ def _input_file(text: str, flag: str) -> Path:
 
 
 def cmd_tracks(args) -> int:
-    from ..analysis.io import atomic_path
+    from .._io import atomic_path
     from ..experiment.tables import read_tracks, write_track_csv
     from ._outputs import CSV_FORMATS, check_file, note_replaced
 

@@ -183,8 +183,8 @@ def read_observed(entries) -> list:
     ValueError
         A file the readers refuse (naming the file, line and column).
     """
-    from ..experiment.tables import _PLAIN, read_tracks
-    from ..plotting.observed import Observed
+    from ..experiment.observed import Observed
+    from ..experiment.tables import PLAIN_COLUMN, read_tracks
 
     observed = []
     for text in entries or ():
@@ -206,7 +206,7 @@ def read_observed(entries) -> list:
                     )
                 observed.append(Observed.read_csv(path))
                 continue
-            if not (len(header) >= 2 and all(_PLAIN.match(c) for c in header)):  # the readers' own rule
+            if not (len(header) >= 2 and all(PLAIN_COLUMN.match(c) for c in header)):  # the readers' own rule
                 raise UsageError(
                     f"--observed: {str(path)!r} is neither a Tracker .trk/.trz, a track CSV "
                     "(frame,t_s,x_m,y_m) nor a CSV of launch-frame columns (t_s,x_m,y_m,z_m,...)"
@@ -414,9 +414,9 @@ def cmd_figures(args) -> int:
             check_file(str(path), "--out", (f".{args.format}",), replace=True)
     observed = read_observed(args.observed)
     replaced = [p for p in paths.values() if p.exists()]
-    from ..plotting.figures import _pyplot, save_figure
+    from ..plotting.figures import pyplot, save_figure
 
-    plt = _pyplot()  # the non-interactive backend, before any figure
+    plt = pyplot()  # the non-interactive backend, before any figure
 
     with compile_notice():
         for name, fig in figure_set(names, observed):

@@ -110,7 +110,7 @@ def _format_summary(summary: dict) -> str:
 
 
 def _write_csv(flight, path: Path) -> None:
-    from ..analysis.io import atomic_path
+    from .._io import atomic_path
 
     with atomic_path(path) as tmp:
         flight.to_csv(tmp)

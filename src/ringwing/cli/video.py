@@ -195,7 +195,7 @@ def cmd_track_video(args) -> int:
     if trk is not None:
         write_video_trk(trk, result, coords=coords)
     if csv is not None:
-        from ..analysis.io import atomic_path
+        from .._io import atomic_path
 
         with atomic_path(csv) as tmp:
             result.data(coords).to_csv(tmp, index=False, float_format="%.6f")

@@ -182,6 +182,12 @@ def make_kernel(
     return AeroKernel(breaks, coefs[0], coefs[1], coefs[2], spin_poly, scalars)
 
 
+def gravity_only_kernel() -> AeroKernel:
+    """A valid kernel for flights without aerodynamics (the reference parabola; its values are unused)."""
+    zero = np.zeros((1, 1))
+    return make_kernel([0.0, math.pi], zero, zero, zero, reference_area=1.0)
+
+
 def kernel_options(kernel: AeroKernel) -> dict:
     """The keyword arguments of :func:`make_kernel` that rebuild ``kernel``'s scalars and spin corrections."""
     scalars = kernel.scalars

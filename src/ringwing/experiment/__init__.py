@@ -36,6 +36,7 @@ from .flips import observed_torque_flips
 from .launch_values import LaunchValue, first_frames_value, launch_values, rotation_frequency
 from .launches import MeasuredLaunch, load_launches
 from .observation import Calibration, Camera, ErrorRates, Observation, camera_presets
+from .observed import OBSERVED_COLUMNS, Observed
 from .tables import read_csv_track, read_tracker_table, read_tracks, write_track_csv
 from .throws import Channel, Throw, channels_from_observation, channels_from_table, synthetic_throw
 from .track import Track
@@ -43,6 +44,7 @@ from .tracker import CoordSystem, TrackerProject, read_trk, read_trz, write_trk
 from .trajectory_fit import TrajectoryFit, fit_throws
 
 __all__ = [
+    "OBSERVED_COLUMNS",
     "Calibration",
     "Camera",
     "Channel",
@@ -57,6 +59,7 @@ __all__ = [
     "LaunchValue",
     "MeasuredLaunch",
     "Observation",
+    "Observed",
     "Throw",
     "Track",
     "TrackerProject",

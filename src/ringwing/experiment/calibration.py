@@ -259,7 +259,7 @@ def launches_digest(path=None) -> str:
 
 def data_record(calibration: dict, when: str | None = None) -> dict:
     """The calibrated model's data file: the fit with its provenance (what, when, which tables)."""
-    from .. import __version__
+    from .._version import __version__
     from ..aero.registry import get_model
 
     return {

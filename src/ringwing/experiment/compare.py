@@ -37,6 +37,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .flips import lateral_acceleration_flips, observed_torque_flips
+from .observed import observed_table
 
 SIGMA_PREFIX = "sigma_"
 #: What :func:`quantity_metrics` gives per quantity (None where it has no data).
@@ -54,29 +55,6 @@ METRICS = (
 )
 #: Keys of a measured touchdown (:func:`landing_error`).
 LANDING_KEYS = ("time_aloft_s", "landing_x_m", "landing_y_m")
-
-
-def observed_table(observed):
-    """The observed flight as a DataFrame (``t_s`` and quantities), checked.
-
-    Raises
-    ------
-    ValueError
-        Not a table, no ``t_s``, non-finite or decreasing times.
-    """
-    import pandas as pd
-
-    table = getattr(observed, "data", observed)
-    if isinstance(table, dict):
-        table = pd.DataFrame(table)
-    if not isinstance(table, pd.DataFrame):
-        raise ValueError(f"observed: a table (DataFrame) with t_s is required, got {type(observed).__name__}")
-    if "t_s" not in table.columns:
-        raise ValueError(f"observed: needs a 't_s' column (s since launch); it has {list(table.columns)}")
-    t = table["t_s"].to_numpy(dtype=float)
-    if t.size == 0 or not np.all(np.isfinite(t)) or np.any(np.diff(t) < 0):
-        raise ValueError("observed: 't_s' must hold finite times that do not decrease")
-    return table
 
 
 def quantities_of(observed, flight_columns) -> list[str]:

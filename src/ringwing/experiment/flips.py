@@ -117,9 +117,9 @@ def observed_torque_flips(
     ValueError
         No ``y_m``, too few samples for the window, or samples not evenly spaced.
     """
-    from .compare import observed_table
     from .derivatives import savgol_derivative
     from .error_model import TRACKING_M
+    from .observed import observed_table
 
     table = observed_table(observed)
     if "y_m" not in table.columns:

@@ -19,7 +19,7 @@ from .track import Track
 
 #: In-plane (horizontal, vertical) axes and the normal axis of each plane of measurement.
 PLANES = {"xz": (("x", "z"), "y"), "yz": (("y", "z"), "x")}
-_AXIS = {"x": 0, "y": 1, "z": 2}
+AXIS_INDEX = {"x": 0, "y": 1, "z": 2}
 
 
 @dataclass(frozen=True)
@@ -120,12 +120,12 @@ class Camera:
     def plane_position_m(self) -> float:
         """Coordinate of the plane of measurement along the normal axis."""
         self._need_geometry("the plane's position")
-        return self.position_m[_AXIS[self.normal_axis]] + self.facing * self.distance_m
+        return self.position_m[AXIS_INDEX[self.normal_axis]] + self.facing * self.distance_m
 
     def foot_m(self, axis: str) -> float:
         """The camera's own coordinate along an in-plane axis (x_camera of eq:x_correction)."""
         self._need_geometry("x_camera")
-        return self.position_m[_AXIS[axis]]
+        return self.position_m[AXIS_INDEX[axis]]
 
     def depth_offset_m(self, normal_coordinate):
         """Signed Delta d of eq:x_correction: how far a point lies beyond the plane, seen from the camera.

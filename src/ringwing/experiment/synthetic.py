@@ -69,9 +69,11 @@ def cameras():
 
 def flight_table():
     """Launch 1 flown and resampled every millisecond (t_s, x_m, y_m, z_m, ...)."""
-    import ringwing as rw
+    from ..bodies import Ring
+    from ..flight import simulate
+    from ..launch import Launch
 
-    flight = rw.simulate(rw.Ring.preset(RING), rw.Launch(**LAUNCH1), aero=AERO)
+    flight = simulate(Ring.preset(RING), Launch(**LAUNCH1), aero=AERO)
     return flight.resample(0.001)
 
 

@@ -214,7 +214,7 @@ def _table_track(name, header, first, last, lines, delimiter, decimal, factor, t
 
 
 #: A plain CSV column: frame, a time or a coordinate with an optional unit suffix.
-_PLAIN = re.compile(r"^(?:(?P<frame>frame)|(?P<time>t|time)|(?P<axis>x|y))(?:_(?P<unit>[a-z]+))?$")
+PLAIN_COLUMN = re.compile(r"^(?:(?P<frame>frame)|(?P<time>t|time)|(?P<axis>x|y))(?:_(?P<unit>[a-z]+))?$")
 
 
 def read_csv_track(
@@ -259,7 +259,7 @@ def read_csv_track(
     roles: dict[str, tuple[int, float]] = {}
     ignored = []
     for i, column in enumerate(header):
-        match = _PLAIN.match(column)
+        match = PLAIN_COLUMN.match(column)
         if match is None:
             if extra_columns == "error":
                 raise ValueError(
@@ -382,6 +382,6 @@ def read_tracks(path, **options) -> list[Track]:
     first = path.read_text(encoding="utf-8-sig").split("\n", 1)[0]
     delimiter = options.get("delimiter", ",")
     cells = [c.strip() for c in first.rstrip("\r").split(delimiter)]
-    if len(cells) >= 2 and all(_PLAIN.match(c) for c in cells):
+    if len(cells) >= 2 and all(PLAIN_COLUMN.match(c) for c in cells):
         return [read_csv_track(path, **options)]
     return read_tracker_table(path, **options)

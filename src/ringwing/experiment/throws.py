@@ -183,7 +183,7 @@ def channels_from_table(table, *, axes=None, sigma=None, label: str = "observed"
     sigma : float, optional
         For an axis without a ``sigma_`` column; without either, a ValueError names the column.
     """
-    from .compare import observed_table
+    from .observed import observed_table
 
     table = observed_table(table)
     axes = [a for a in AXES if f"{a}_m" in table.columns] if axes is None else list(axes)
@@ -269,12 +269,11 @@ def synthetic_throw(
         The observation, with eq:ErrorPosition sigmas (no drift term) and Gaussian noise of those
         sigmas added independently to each value, and the true flight.
     """
-    import ringwing as rw
-
+    from ..flight import simulate
     from .camera_model import film
     from .observation import Calibration
 
-    flight = rw.simulate(ring, launch, aero=aero)
+    flight = simulate(ring, launch, aero=aero)
     table = flight.resample(0.001)
     rng = None if seed is None else np.random.default_rng(seed)
     channels = []

@@ -156,7 +156,7 @@ class TrajectoryFit(FitResult):
         ``com``...) is not a :func:`ringwing.simulate` argument: fly those with
         :func:`ringwing.analysis.simulate_many` and :meth:`parameter_values`.
         """
-        import ringwing as rw
+        from ..flight import simulate
 
         values = self.problem.parameter_values([self.values[n] for n in self.names])
         other = sorted(
@@ -171,7 +171,7 @@ class TrajectoryFit(FitResult):
         for launch, v in zip(self.launches(), values, strict=True):
             scales = {k: v[k] for k in ("cl", "cd", "cop", "shear") if k in v}
             out.append(
-                rw.simulate(
+                simulate(
                     m["ring"],
                     launch,
                     aero=m["aero"],

@@ -17,9 +17,9 @@ Observed data enter as :class:`Observed` (launch-frame columns with their
 uncertainties, made from :mod:`ringwing.experiment` output).
 """
 
+from ..experiment.observed import OBSERVED_COLUMNS, Observed
 from .aero import plot_aero_coefficients
 from .figures import figure_formats, plot_trajectories, save_figure
-from .observed import OBSERVED_COLUMNS, Observed
 from .panels import ALL_RESULT_PANELS, plot_all_results
 from .studies import (
     plot_corridor,

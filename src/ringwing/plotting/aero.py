@@ -99,7 +99,7 @@ def plot_aero_coefficients(
     -------
     matplotlib.figure.Figure
     """
-    from .figures import _pyplot, save_figure
+    from .figures import pyplot, save_figure
     from .panels import figure_legend
 
     tables, theories = _models(tables), _models(theories)
@@ -108,7 +108,7 @@ def plot_aero_coefficients(
     for name, value in (("aoa_max_deg", aoa_max_deg), ("theory_max_deg", theory_max_deg)):
         if not (isinstance(value, (int, float)) and 0 < value <= 90):
             raise ValueError(f"{name}: {value!r} is not allowed; give an angle in (0, 90] deg")
-    plt = _pyplot()
+    plt = pyplot()
     fig, axes = plt.subplots(1, 3, figsize=(14.0, 5.2), layout="constrained")
     aoa_deg = np.linspace(0.0, aoa_max_deg, 361)
     aoa = np.radians(aoa_deg)

@@ -13,7 +13,8 @@ from pathlib import Path
 from .labels import column_label, model_name, set_scale
 
 
-def _pyplot():
+def pyplot():
+    """matplotlib.pyplot on the Agg backend (no window), imported on first use."""
     import matplotlib
 
     if matplotlib.get_backend().lower() not in ("agg", "module://matplotlib_inline.backend_inline"):
@@ -49,7 +50,7 @@ def figure_format(path) -> str:
 
 
 def save_figure(fig, path, *, dpi: int = 110, format: str | None = None):
-    """Save ``fig`` to ``path`` atomically (:func:`ringwing.analysis.io.atomic_path`).
+    """Save ``fig`` to ``path`` atomically (:func:`ringwing._io.atomic_path`).
 
     Parameters
     ----------
@@ -67,7 +68,7 @@ def save_figure(fig, path, *, dpi: int = 110, format: str | None = None):
     pathlib.Path
         ``path``.
     """
-    from ..analysis.io import atomic_path
+    from .._io import atomic_path
 
     path = Path(path)
     kind = figure_format(path) if format is None else format
@@ -78,7 +79,6 @@ def save_figure(fig, path, *, dpi: int = 110, format: str | None = None):
 
 
 #: The axis label of a flight-table column (kept under its old name for the study figures).
-_label = column_label
 
 
 def _flights(flights):
@@ -115,7 +115,7 @@ def plot_trajectories(flights, path=None, *, parabola: bool = True, measured=Non
     -------
     matplotlib.figure.Figure
     """
-    plt = _pyplot()
+    plt = pyplot()
     items = _flights(flights)
     fig, axes = plt.subplots(3, 1, figsize=(9, 10), constrained_layout=True)
     ax_xz, ax_xy, ax_aoa = axes
@@ -133,14 +133,14 @@ def plot_trajectories(flights, path=None, *, parabola: bool = True, measured=Non
         ax_xy.plot([], [], "k|", markersize=14, label="torque flip")
     if measured is not None:
         ax_xz.plot(measured["distance_m"], 0.0, "rv", markersize=10, label="measured landing")
-    ax_xz.set_xlabel(_label("x_m"))
-    ax_xz.set_ylabel(_label("z_m"))
+    ax_xz.set_xlabel(column_label("x_m"))
+    ax_xz.set_ylabel(column_label("z_m"))
     ax_xz.set_title("side view (xz)")
-    ax_xy.set_xlabel(_label("x_m"))
-    ax_xy.set_ylabel(_label("y_m"))
+    ax_xy.set_xlabel(column_label("x_m"))
+    ax_xy.set_ylabel(column_label("y_m"))
     ax_xy.set_title("top view (xy); negative y is to the thrower's right")
-    ax_aoa.set_xlabel(_label("t_s"))
-    ax_aoa.set_ylabel(_label("aoa_deg"))
+    ax_aoa.set_xlabel(column_label("t_s"))
+    ax_aoa.set_ylabel(column_label("aoa_deg"))
     ax_aoa.set_title("angle of attack")
     for ax in axes:
         ax.grid(True, alpha=0.3)

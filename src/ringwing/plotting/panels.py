@@ -15,9 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..experiment.observed import check_observed
 from ._series import series
 from .labels import column_label, panel_letter, set_scale
-from .observed import check_observed
 
 
 @dataclass(frozen=True)
@@ -197,7 +197,7 @@ def plot_all_results(
     -------
     matplotlib.figure.Figure
     """
-    from .figures import _pyplot, save_figure
+    from .figures import pyplot, save_figure
 
     if not (isinstance(early_s, (int, float)) and early_s > 0):
         raise ValueError(f"early_s: {early_s!r} is not allowed; give a time > 0 s")
@@ -206,7 +206,7 @@ def plot_all_results(
     if parabola is None:
         parabola = next((item.parabola for item in items if item.parabola is not None), None)
     parabola = parabola_table(parabola)
-    plt = _pyplot()
+    plt = pyplot()
     fig, axes = plt.subplots(5, 3, figsize=(13.5, 17.0), layout="constrained")
     for ax, panel in zip(axes.flat, ALL_RESULT_PANELS, strict=True):
         early = early_s if panel.early else None

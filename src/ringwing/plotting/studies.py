@@ -12,8 +12,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..results import COLUMNS
-from .figures import _label, _pyplot, save_figure
-from .labels import model_name, set_scale, unit_text
+from .figures import pyplot, save_figure
+from .labels import column_label, model_name, set_scale, unit_text
 
 #: Axis labels of summary quantities (columns of sweep tables and batch summaries).
 OUTPUT_LABELS = {
@@ -38,7 +38,7 @@ def _output_label(name: str) -> str:
     if name in OUTPUT_LABELS:
         return OUTPUT_LABELS[name]
     if name in COLUMNS:
-        return _label(name)
+        return column_label(name)
     stem, _, unit = name.rpartition("_")
     return f"{stem.replace('_', ' ')} [{unit}]" if stem else name
 
@@ -125,7 +125,7 @@ def plot_corridor(result, path=None, *, panels=CORRIDOR_PANELS, measured=None):
     matplotlib.figure.Figure
     """
     panels = _check_panels(panels)
-    plt = _pyplot()
+    plt = pyplot()
     nominal, upper, lower = result.nominal, result.upper, result.lower
     cols = min(2, len(panels))
     rows = -(-len(panels) // cols)
@@ -151,8 +151,8 @@ def plot_corridor(result, path=None, *, panels=CORRIDOR_PANELS, measured=None):
             )  # fmt: skip
         if touchdown is not None and x == "t_s":
             ax.axvline(touchdown, color="r", linestyle="-.", linewidth=1.0, label="measured touchdown")
-        ax.set_xlabel(_label(x), fontsize="small")
-        ax.set_ylabel(_label(y), fontsize="small")
+        ax.set_xlabel(column_label(x), fontsize="small")
+        ax.set_ylabel(column_label(y), fontsize="small")
         ax.grid(True, alpha=0.3)
         ax.legend(loc="best", fontsize="x-small")
     for ax, (x, y) in zip(axes.flat, panels, strict=False):
@@ -192,7 +192,7 @@ def plot_monte_carlo(result, path=None):
     """
     from matplotlib.patches import Ellipse
 
-    plt = _pyplot()
+    plt = pyplot()
     bands = result.bands
     n_axes = 1 if bands is None else 3
     fig, axes = plt.subplots(1, n_axes, figsize=(5.2 * n_axes, 4.4), constrained_layout=True, squeeze=False)
@@ -236,8 +236,8 @@ def plot_monte_carlo(result, path=None):
             )  # fmt: skip
             ax.plot(t, shown[f"{column}_p50"], color="C0", linewidth=1.5, label="median")
             ax.set_title(titles[column], fontsize="medium")
-            ax.set_xlabel(_label("t_s"), fontsize="small")
-            ax.set_ylabel(_label(column), fontsize="small")
+            ax.set_xlabel(column_label("t_s"), fontsize="small")
+            ax.set_ylabel(column_label(column), fontsize="small")
             ax.grid(True, alpha=0.3)
             ax.legend(loc="best", fontsize="x-small")
     return _save(fig, path)
@@ -293,7 +293,7 @@ def plot_launch_angle_study(results, path=None, optimum=None):
     param = pairs[0][1].params[0]
     if optimum is not None and optimum.param != param:
         raise ValueError(f"optimum: it optimises {optimum.param!r}, the sweep varies {param!r}")
-    plt = _pyplot()
+    plt = pyplot()
     column = PARAMETERS[param].column
     fig, ax = plt.subplots(figsize=(8, 5), constrained_layout=True)
     parabola = None
@@ -369,7 +369,7 @@ def plot_initial_aoa_study(batch, path=None, *, aoa_window_s: float = 1.0):
     -------
     matplotlib.figure.Figure
     """
-    plt = _pyplot()
+    plt = pyplot()
     columns = ["x_m", "z_m", "aoa_deg", "axis_z", "vx_m_s", "vy_m_s", "vz_m_s"]
     trajectories = batch.trajectories(columns)
     trajectories = trajectories[trajectories["aloft"].astype(bool)]
@@ -383,10 +383,10 @@ def plot_initial_aoa_study(batch, path=None, *, aoa_window_s: float = 1.0):
         early = rows[rows["t_s"] <= aoa_window_s]
         ax_aoa.plot(early["t_s"], signed_aoa(early), color=colour, label=label)
     ax_aoa.axhline(0.0, color="0.6", linewidth=0.8)
-    ax_xz.set_xlabel(_label("x_m"))
-    ax_xz.set_ylabel(_label("z_m"))
+    ax_xz.set_xlabel(column_label("x_m"))
+    ax_xz.set_ylabel(column_label("z_m"))
     ax_xz.set_title("side view (xz)", fontsize="medium")
-    ax_aoa.set_xlabel(_label("t_s"))
+    ax_aoa.set_xlabel(column_label("t_s"))
     ax_aoa.set_ylabel(r"angle of attack $\alpha$, + axis above the velocity [°]")
     ax_aoa.set_title(f"angle of attack, first {aoa_window_s:g} s", fontsize="medium")
     for ax in (ax_xz, ax_aoa):
@@ -416,7 +416,7 @@ def plot_sensitivity(result, path=None):
     -------
     matplotlib.figure.Figure
     """
-    plt = _pyplot()
+    plt = pyplot()
     indices = result.indices
     outputs = list(dict.fromkeys(indices["output"]))
     parameters = list(dict.fromkeys(indices["parameter"]))

@@ -14,9 +14,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..experiment.observed import check_observed
 from ._series import series
 from .labels import TIMES, column_label, nice_factor, set_scale
-from .observed import check_observed
 from .panels import MARKERS, corridor_label, draw_observed, draw_series
 
 #: Height over length of the 3-D box for the sideways and the vertical axis (before rounding the factors).
@@ -50,11 +50,11 @@ def plot_trajectory_3d(results, path=None, *, observed=None, elev: float = 22.0,
     -------
     matplotlib.figure.Figure
     """
-    from .figures import _pyplot, save_figure
+    from .figures import pyplot, save_figure
 
     items = series(results)
     observations = [o for o in check_observed(observed) if o.has("x_m", "y_m", "z_m")]
-    plt = _pyplot()
+    plt = pyplot()
     fig = plt.figure(figsize=(10.0, 6.0), layout="constrained")
     ax = fig.add_subplot(projection="3d")
     for item in items:
@@ -182,11 +182,11 @@ def plot_drift(results, path=None, *, observed=None):
     -------
     matplotlib.figure.Figure
     """
-    from .figures import _pyplot, save_figure
+    from .figures import pyplot, save_figure
 
     items = series(results)
     observations = check_observed(observed)
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(12.0, 5.0), layout="constrained")
     ax.axhline(0.0, color="0.6", linewidth=0.8)
     for item in items:

@@ -7,7 +7,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .. import separation
 from .forces import TrigQuadratic
 from .geometry import RingGeometry
 from .viscous import friction_drag
@@ -15,9 +14,6 @@ from .viscous import friction_drag
 #: Angle (rad) at which the small-angle limits are evaluated (the coefficients are exact closed
 #: forms in the angle, so the limit is reached to ~1e-8 relative).
 SMALL_ANGLE = 1e-4
-#: Separated branch of the solver's tables: onset, width (deg) and CN90, the version-2 X-Zylo
-#: values (docs/aero.md; assumptions for any other ring).
-SEPARATION_DEFAULTS = {"onset_deg": 10.0, "width_deg": 6.0, "cn90": 1.2, "cop90": 0.5}
 
 
 @dataclass(frozen=True)
@@ -211,10 +207,3 @@ class RingSolution:
         from .table import build_table
 
         return build_table(self, separation_model=separation_model, name=name, **separation_options)
-
-
-def attached_curves(solution: RingSolution):
-    """Attached lift and drag of the solution as :class:`ringwing.aero.separation.Curve` objects."""
-    lift = separation.Curve(solution.cl, solution.cl_slope)
-    drag = separation.Curve(solution.cd, solution.cd_induced_slope)
-    return lift, drag

@@ -3,15 +3,29 @@
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .. import separation
 from ..reconstruction import GRID_DEG
-from .solution import SEPARATION_DEFAULTS, RingSolution, attached_curves
+
+if TYPE_CHECKING:  # the solution's own .table() imports this module: no import back at run time
+    from .solution import RingSolution
+
+#: Separated branch of the solver's tables: onset, width (deg) and CN90, the version-2 X-Zylo
+#: values (docs/aero.md; assumptions for any other ring).
+SEPARATION_DEFAULTS = {"onset_deg": 10.0, "width_deg": 6.0, "cn90": 1.2, "cop90": 0.5}
 
 #: Version of the solver's table design (in every table's header).
 TABLE_VERSION = 1
+
+
+def attached_curves(solution: RingSolution):
+    """Attached lift and drag of the solution as :class:`ringwing.aero.separation.Curve` objects."""
+    lift = separation.Curve(solution.cl, solution.cl_slope)
+    drag = separation.Curve(solution.cd, solution.cd_induced_slope)
+    return lift, drag
 
 
 def _provenance(solution: RingSolution, options: dict, kept: float | None) -> str:

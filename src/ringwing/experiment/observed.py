@@ -1,6 +1,8 @@
-"""Observed flights for the figures: positions and velocities in the launch frame, with error bars.
+"""Observed flights: positions and velocities in the launch frame, with error bars.
 
-:class:`Observed` is what the figures draw beside a simulation (the observed
+The observed-flight data model of the experiment side: :class:`Observed` is what
+:mod:`.compare` lays beside the model, what the fit reads and what the figures draw beside a
+simulation (the observed
 curves of fig:allResultPlots, fig:TrajGUI and fig:AoAComparison_xy): a table
 with ``t_s`` (time since launch) and any of :data:`OBSERVED_COLUMNS` in the
 launch frame (x downrange, y to the left, z up), each optionally with its
@@ -192,7 +194,7 @@ class Observed:
         """
         import pandas as pd
 
-        from ..experiment.error_model import TRACKING_M
+        from .error_model import TRACKING_M
 
         horizontal = next((a for a in ("x", "y") if f"{a}_m" in plane.columns), None)
         if horizontal is None or "z_m" not in plane.columns or "t_s" not in plane.columns:
@@ -255,7 +257,7 @@ class Observed:
             A camera preset of the paper (:meth:`ringwing.experiment.Camera.preset`),
             for its error rates.
         """
-        from ..experiment.observation import Calibration, Camera, Observation
+        from .observation import Calibration, Camera, Observation
 
         if camera is not None:
             cam = Camera.preset(camera)
@@ -290,7 +292,7 @@ class Observed:
 
 def _plane_sigma(plane, camera, axes):
     """Error bars of plane data: the paper's error model as far as the camera is known."""
-    from ..experiment.error_model import TRACKING_M, observation_uncertainty
+    from .error_model import TRACKING_M, observation_uncertainty
 
     if camera is None:
         return {}, "tracking term only (no camera given)"
@@ -323,8 +325,8 @@ def _velocity_window(t) -> int:
 
 
 def _add_velocities(table, axes) -> None:
-    from ..experiment.derivatives import savgol_derivative
-    from ..experiment.error_model import TRACKING_M
+    from .derivatives import savgol_derivative
+    from .error_model import TRACKING_M
 
     t = table["t_s"].to_numpy()
     window = _velocity_window(t)
@@ -361,10 +363,33 @@ def check_observed(observed) -> list[Observed]:
     for item in items:
         if not isinstance(item, Observed):
             raise ValueError(
-                f"observed: {type(item).__name__} is not an Observed (ringwing.plotting.Observed.from_table, "
-                "from_plane, from_track or read_csv make one)"
+                f"observed: {type(item).__name__} is not an Observed (ringwing.experiment.Observed."
+                "from_table, from_plane, from_track or read_csv make one)"
             )
     return items
 
 
-__all__ = ["OBSERVED_COLUMNS", "Observed", "check_observed"]
+def observed_table(observed):
+    """The observed flight as a DataFrame (``t_s`` and quantities), checked.
+
+    Raises
+    ------
+    ValueError
+        Not a table, no ``t_s``, non-finite or decreasing times.
+    """
+    import pandas as pd
+
+    table = getattr(observed, "data", observed)
+    if isinstance(table, dict):
+        table = pd.DataFrame(table)
+    if not isinstance(table, pd.DataFrame):
+        raise ValueError(f"observed: a table (DataFrame) with t_s is required, got {type(observed).__name__}")
+    if "t_s" not in table.columns:
+        raise ValueError(f"observed: needs a 't_s' column (s since launch); it has {list(table.columns)}")
+    t = table["t_s"].to_numpy(dtype=float)
+    if t.size == 0 or not np.all(np.isfinite(t)) or np.any(np.diff(t) < 0):
+        raise ValueError("observed: 't_s' must hold finite times that do not decrease")
+    return table
+
+
+__all__ = ["OBSERVED_COLUMNS", "Observed", "check_observed", "observed_table"]
