@@ -19,6 +19,11 @@ from . import _validation as check
 from ._validation import show
 from .core import layout as lay
 
+# SCALE_NAMES: the multipliers of the aerodynamic model a flight can carry (lift, drag,
+# centre-of-pressure distance, wall shear stress; 1 = the model as is), with their slots in the
+# parameter vector, come from the registry
+from .parameters import PARAMETERS, SCALE_NAMES
+
 #: Default relative tolerance of the adaptive method; the benchmark
 #: ``benchmarks/flight.py`` measures the landing error it gives.
 DEFAULT_RTOL = 1e-6
@@ -32,12 +37,6 @@ DEFAULT_T_MAX = 120.0
 #: Step budget of one flight (accepted and rejected steps); then ``"max_steps"``.
 DEFAULT_MAX_STEPS = 1_000_000
 
-#: Multipliers of the aerodynamic model a flight can carry: lift, drag,
-#: centre-of-pressure distance and wall shear stress (1 = the model as is).
-SCALE_NAMES = ("cl", "cd", "cop", "shear")
-_SCALE_INDEX = dict(
-    zip(SCALE_NAMES, (lay.CL_SCALE, lay.CD_SCALE, lay.COP_SCALE, lay.SHEAR_SCALE), strict=True)
-)
 
 
 def parameter_vectors(
@@ -101,8 +100,8 @@ def parameter_vectors(
         lay.SPIN_SIGN: spin_sign,
         lay.AERO_ON: 1.0 if aero_on else 0.0,
     }
-    for name, index in _SCALE_INDEX.items():
-        columns[index] = scales.get(name, 1.0)
+    for name in SCALE_NAMES:
+        columns[PARAMETERS[name].slot] = scales.get(name, 1.0)
     shape = np.broadcast_shapes(*(np.shape(v) for v in columns.values()))
     p = np.zeros((int(np.prod(shape)), lay.N_PARAMS))
     for index, value in columns.items():

@@ -55,9 +55,9 @@ Scale factors
     the paper's CFD margins are 1-15 % (section 'Detailed Results'), and the
     theories it compares differ from its CFD by up to a factor of about 3
     (Tarr's lift slope 'more than 180 %' above it): a warning outside
-    :data:`SCALE_WARN` = [1/3, 3], a refusal outside :data:`SCALE_REFUSE` =
-    [0.1, 10] (not an uncertainty of the same body any more), and a warning
-    when the scaled centre of pressure leaves the body.
+    [1/3, 3], a refusal outside [0.1, 10] (each scale's ``warn`` and ``refuse`` in the
+    registry, :mod:`ringwing.parameters`; outside, not an uncertainty of the same body any
+    more), and a warning when the scaled centre of pressure leaves the body.
 Fixed time steps
     Refused beyond :func:`fixed_step_limits`: the method's stability
     interval on the negative real axis over the fastest rate of the
@@ -74,6 +74,7 @@ import numpy as np
 from ._validation import show
 from .core import aerokernel as ak
 from .core import layout as lay
+from .parameters import PARAMETERS, SCALE_NAMES
 
 
 class ValidityWarning(UserWarning):
@@ -99,10 +100,6 @@ TRANSITION_REYNOLDS = 5e5
 GYROSCOPIC_RATIO = 0.1
 #: Largest launch angle of attack of the small-angle analytic theories, deg.
 THEORY_AOA_DEG = 10.0
-#: Scale factors outside this range warn.
-SCALE_WARN = (1.0 / 3.0, 3.0)
-#: Scale factors outside this range are refused.
-SCALE_REFUSE = (0.1, 10.0)
 #: Stability intervals on the negative real axis, ``|h lambda|`` (Hairer & Wanner, *Solving
 #: ODEs II*, sec. IV.2 for Runge-Kutta, V.1 for Adams-Bashforth).
 STABILITY_INTERVAL = {"euler": 2.0, "ab2": 1.0, "ab3": 6.0 / 11.0, "rk4": 2.785}
@@ -110,8 +107,8 @@ STABILITY_INTERVAL = {"euler": 2.0, "ab2": 1.0, "ab3": 6.0 / 11.0, "rk4": 2.785}
 #: (speed, spin decay, the COP arm), the bound is evaluated at launch.
 STEP_SAFETY = 0.5
 
-#: Scale names -> parameter index (the order of :data:`ringwing._inputs.SCALE_NAMES`).
-_SCALE_INDEX = {"cl": lay.CL_SCALE, "cd": lay.CD_SCALE, "cop": lay.COP_SCALE, "shear": lay.SHEAR_SCALE}
+#: The scale factors a flight carries and their validity ranges (the registry's refuse and warn).
+_SCALES = tuple(PARAMETERS[name] for name in SCALE_NAMES)
 
 
 def _launch_quantities(y0s: np.ndarray, params: np.ndarray) -> dict:
@@ -355,12 +352,11 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
             f"{spin_limit_hz[i]:.0f} Hz at this speed (docs/validity.md)"
         ),
     )
-    low, high = SCALE_REFUSE
-    for name, index in _SCALE_INDEX.items():
-        scale = params[:, index]
+    for p in _SCALES:
+        (low, high), name, scale = p.refuse, p.name, params[:, p.slot]
         report.refuse(
             aero_on & ((scale < low) | (scale > high)),
-            lambda i, name=name, scale=scale: (
+            lambda i, name=name, scale=scale, low=low, high=high: (
                 f"scales[{name!r}]: {show(scale[i])} is not allowed; a scale factor is an uncertainty of "
                 f"the model and must lie in [{low:g}, {high:g}] (docs/validity.md)"
             ),
@@ -445,12 +441,11 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
             ),
             level,
         )
-    low, high = SCALE_WARN
-    for name, index in _SCALE_INDEX.items():
-        scale = params[:, index]
+    for p in _SCALES:
+        (low, high), name, scale = p.warn, p.name, params[:, p.slot]
         report.warn(
             (scale < low) | (scale > high),
-            lambda i, name=name, scale=scale: (
+            lambda i, name=name, scale=scale, low=low, high=high: (
                 f"scales[{name!r}]: {show(scale[i])} is outside [{low:.3g}, {high:g}], the spread of the "
                 "paper's models around its CFD (docs/validity.md)"
             ),

@@ -27,8 +27,9 @@ OBJECTIVES = ("distance_m", "time_aloft_s")
 #: Golden-section iterations: the bracket shrinks by 0.618 each (40: by 4e-9).
 GOLDEN_ITERATIONS = 40
 _INVPHI = (math.sqrt(5.0) - 1.0) / 2.0
-#: Default search bounds per parameter (its units).
-DEFAULT_BOUNDS = {"angle": (0.0, 45.0), "aoa": (-10.0, 20.0), "speed": (5.0, 30.0), "spin": (5.0, 100.0)}
+#: Default search intervals (in each parameter's unit): the registry's ``search``
+#: (:mod:`ringwing.parameters`).
+DEFAULT_BOUNDS = {name: p.search for name, p in PARAMETERS.items() if p.search is not None}
 
 
 @dataclasses.dataclass

@@ -48,143 +48,31 @@ For a dask cluster the family must pickle.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
 from .. import _validation as check
-from .._inputs import SCALE_NAMES, parameter_vectors
+from .._inputs import parameter_vectors
+from ..aero.base import FamilyParameter
 from ..bodies import Body, Ring, shell_spin_inertia, shell_wetted_area
 from ..launch import Environment, Launch, initial_states
 
-
-@dataclass(frozen=True)
-class Parameter:
-    """One variable of a study."""
-
-    name: str
-    column: str  #: column name in result tables (with the unit)
-    unit: str
-    description: str
-    low: float  #: allowed values are > low (or >= low when closed)
-    high: float  #: and < high
-    closed_low: bool = False
-    closed_high: bool = False
-    #: ``"flight"`` (an entry of each flight's state or parameter vector) or
-    #: ``"aero"`` (selects the member of the aerodynamic model's family)
-    kind: str = "flight"
-    #: nominal value of an ``"aero"`` parameter (a flight parameter's comes from
-    #: the nominal ring, launch and air: :func:`nominal_values`)
-    nominal: float | None = None
-
-    def check(self, values: np.ndarray) -> np.ndarray:
-        """Raise a ValueError naming the parameter and the first value outside its domain."""
-        values = np.asarray(values, dtype=float)
-        bad = ~np.isfinite(values)
-        bad |= (values < self.low) if self.closed_low else (values <= self.low)
-        bad |= (values > self.high) if self.closed_high else (values >= self.high)
-        if bad.any():
-            first = values[np.argmax(bad)] if values.ndim else float(values)
-            low = "[" if self.closed_low else "("
-            high = "]" if self.closed_high else ")"
-            raise ValueError(
-                f"{self.name}: {float(first)!r} {self.unit} is outside the allowed range "
-                f"{low}{self.low:g}, {self.high:g}{high} {self.unit}"
-            )
-        return values
-
-
-_INF = math.inf
-#: Everything a study can vary.  Angles in degrees and spin in Hz, as on the command line.
-PARAMETERS = {
-    p.name: p
-    for p in (
-        Parameter("speed", "speed_m_s", "m/s", "launch speed", 0.0, _INF),
-        Parameter("angle", "angle_deg", "deg", "launch angle", -90.0, 90.0),
-        Parameter("spin", "spin_hz", "Hz", "spin rate", 0.0, _INF),
-        Parameter("height", "height_m", "m", "tip height at release", 0.0, _INF),
-        Parameter("aoa", "aoa_deg", "deg", "initial angle of attack", -90.0, 90.0),
-        Parameter("heading", "heading_deg", "deg", "launch heading", -180.0, 180.0, closed_high=True),
-        Parameter("mass", "mass_kg", "kg", "ring mass", 0.0, _INF),
-        Parameter("com", "com_m", "m", "centre of mass behind the leading edge", 0.0, _INF),
-        Parameter("thickness", "thickness_m", "m", "wall thickness at the leading edge", 0.0, _INF),
-        Parameter("gravity", "gravity_m_s2", "m/s^2", "gravitational acceleration", 0.0, _INF),
-        Parameter("density", "density_kg_m3", "kg/m^3", "air density", 0.0, _INF),
-        Parameter("cl", "cl_scale", "x", "lift coefficient scale", 0.0, _INF, closed_low=True),
-        Parameter("cd", "cd_scale", "x", "drag coefficient scale", 0.0, _INF, closed_low=True),
-        Parameter("cop", "cop_scale", "x", "centre-of-pressure distance scale", 0.0, _INF, closed_low=True),
-        Parameter("shear", "shear_scale", "x", "wall shear stress scale", 0.0, _INF, closed_low=True),
-    )
-}
+# The registry of every flight parameter lives below this module (ringwing.parameters); its
+# names stay importable from here, where studies have always found them.
+from ..parameters import (
+    PAPER_CFD_UNCERTAINTY,
+    PAPER_UNCERTAINTY,
+    PARAMETERS,
+    SCALE_NAMES,
+    Parameter,
+    nominal_values,
+    paper_uncertainties,
+    parameter,
+)
 
 #: Parameters whose uncertainty is relative (a fraction of the nominal 1): the
 #: multipliers a single flight takes as ``simulate(scales=...)``.
 SCALE_PARAMETERS = SCALE_NAMES
-
-
-def parameter(name: str) -> Parameter:
-    """The :class:`Parameter` called ``name``, or a ValueError listing the allowed names."""
-    if name not in PARAMETERS:
-        raise ValueError(f"parameter: {name!r} is not known; allowed: {', '.join(PARAMETERS)}")
-    return PARAMETERS[name]
-
-
-#: The paper's one-sigma uncertainties for launch 1 (section 'Detailed Results
-#: for a single Launch'): measured launch values, ring and g, and the CFD
-#: margins chosen from the mesh study (tab:MeshStudy).  The paper lists the
-#: ring thickness as uncertain without a value: 0.05 mm (caliper resolution)
-#: is our assumption.  Scale factors are relative: 0.01 = 1 %.
-PAPER_UNCERTAINTY = {
-    "speed": 0.21,
-    "angle": 0.34,
-    "spin": 0.4,
-    "mass": 0.16e-3,
-    "com": 0.1e-3,
-    "height": 0.01,
-    "gravity": 0.02,
-    "thickness": 0.05e-3,
-    "shear": 0.15,
-}
-PAPER_CFD_UNCERTAINTY = {
-    "k-omega-sst": {"cl": 0.01, "cd": 0.01, "cop": 0.05},
-    "transition-sst": {"cl": 0.02, "cd": 0.02, "cop": 0.08},
-}
-
-
-def paper_uncertainties(aero: str = "k-omega-sst") -> dict[str, float]:
-    """The paper's uncertainties for launch 1 with the CFD margins of ``aero``.
-
-    For a model other than the two turbulence models the CFD margins of
-    k-omega-SST are used; a version (``"transition-sst@1"``) does not change them.
-    """
-    # the paper's margins belong to the turbulence model, whatever the table version
-    model = aero.split("@", 1)[0].strip().lower() if isinstance(aero, str) else ""
-    cfd = PAPER_CFD_UNCERTAINTY.get(model, PAPER_CFD_UNCERTAINTY["k-omega-sst"])
-    return {**PAPER_UNCERTAINTY, **cfd}
-
-
-def nominal_values(ring: Ring | Body, launch: Launch, env: Environment) -> dict[str, float]:
-    """The value of every parameter for the nominal flight, in the units of :data:`PARAMETERS`."""
-    body = ring.body() if isinstance(ring, Ring) else ring
-    values = {
-        "speed": launch.speed,
-        "angle": launch.angle_deg,
-        "spin": launch.spin_hz,
-        "height": launch.height,
-        "aoa": launch.aoa_deg,
-        "heading": launch.heading_deg,
-        "mass": body.mass,
-        "com": body.com_from_nose,
-        "gravity": env.gravity,
-        "density": env.density,
-        "cl": 1.0,
-        "cd": 1.0,
-        "cop": 1.0,
-        "shear": 1.0,
-    }
-    if isinstance(ring, Ring):
-        values["thickness"] = ring.thickness
-    return values
 
 
 def _model_name(model) -> str:
@@ -507,3 +395,23 @@ def batch_inputs(
         flown["spin_inertia"],
     )
     return np.ascontiguousarray(y0s), params, np.ascontiguousarray(headings), flown
+
+
+__all__ = [
+    "BODY_COLUMNS",
+    "BODY_RULES",
+    "GEOMETRY_FIELDS",
+    "PAPER_CFD_UNCERTAINTY",
+    "PAPER_UNCERTAINTY",
+    "PARAMETERS",
+    "SCALE_PARAMETERS",
+    "FamilyParameter",
+    "Parameter",
+    "aero_parameters",
+    "batch_inputs",
+    "member_routing",
+    "nominal_values",
+    "paper_uncertainties",
+    "parameter",
+    "value_arrays",
+]

@@ -12,8 +12,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from ..analysis.parameters import PAPER_UNCERTAINTY
 from ..bodies import XZYLO_PAINTED
+from ..parameters import PAPER_UNCERTAINTY, PARAMETERS
 
 
 class FieldError(ValueError):
@@ -135,24 +135,33 @@ RING_ATTRIBUTES = {
     "waves": ("trailing_edge_waves", 1),
 }
 
-#: The launch: defaults the paper's launch 1, as ``ringwing simulate``.
-LAUNCH_FIELDS = (
-    NumberField("speed", "launch speed", "m/s", 15.94, low=0.0),
-    NumberField("angle", "launch angle", "deg", 11.77, low=-90.0, high=90.0),
-    NumberField("spin", "spin rate", "Hz", 18.5, low=0.0),
-    NumberField("height", "height of the tip at release", "m", 1.40, low=0.0),
-    NumberField("aoa", "initial angle of attack", "deg", 0.0, low=-90.0, high=90.0),
-    NumberField("heading", "heading", "deg", 0.0, low=-180.0, high=180.0, closed_high=True),
+#: The launch values the explorer shows, with their defaults: the paper's launch 1, as
+#: ``ringwing simulate``; labels in the explorer's words.
+_LAUNCH_DEFAULTS = {
+    "speed": ("launch speed", 15.94),
+    "angle": ("launch angle", 11.77),
+    "spin": ("spin rate", 18.5),
+    "height": ("height of the tip at release", 1.40),
+    "aoa": ("initial angle of attack", 0.0),
+    "heading": ("heading", 0.0),
+}
+_LAUNCH_PARAMETERS = tuple(p for p in PARAMETERS.values() if p.field in _LAUNCH_DEFAULTS)
+#: The launch fields; unit and domain are the parameter registry's (:mod:`ringwing.parameters`).
+LAUNCH_FIELDS = tuple(
+    NumberField(
+        p.field,
+        _LAUNCH_DEFAULTS[p.field][0],
+        p.unit,
+        _LAUNCH_DEFAULTS[p.field][1],
+        low=p.low,
+        high=None if math.isinf(p.high) else p.high,
+        closed_low=p.closed_low,
+        closed_high=p.closed_high,
+    )
+    for p in _LAUNCH_PARAMETERS
 )
 #: Launch field -> (Launch attribute, name of the study parameter).
-LAUNCH_ATTRIBUTES = {
-    "speed": ("speed", "speed"),
-    "angle": ("angle_deg", "angle"),
-    "spin": ("spin_hz", "spin"),
-    "height": ("height", "height"),
-    "aoa": ("aoa_deg", "aoa"),
-    "heading": ("heading_deg", "heading"),
-}
+LAUNCH_ATTRIBUTES = {p.field: (p.launch_field, p.name) for p in _LAUNCH_PARAMETERS}
 #: Suffix of the uncertainty field of a launch value.
 PLUS_MINUS = "_pm"
 #: The uncertainty (one sigma, same unit) of each launch value: the paper's for launch 1.

@@ -12,15 +12,13 @@ from __future__ import annotations
 import math
 import re
 
-#: API field named at the start of a message -> the flag that sets it.  Study
-#: fields whose flag differs only in spelling (``n`` -> ``-n``) are here too.
+from ..parameters import PARAMETERS
+
+#: API field named at the start of a message -> the flag that sets it: the launch fields of the
+#: parameter registry (:mod:`ringwing.parameters`), then the other fields.  Study fields whose
+#: flag differs only in spelling (``n`` -> ``-n``) are here too.
 FIELD_FLAGS = {
-    "speed": "--speed",
-    "angle_deg": "--angle",
-    "spin_hz": "--spin",
-    "height": "--height",
-    "aoa_deg": "--aoa",
-    "heading_deg": "--heading",
+    **{p.launch_field: p.flag for p in PARAMETERS.values() if p.launch_field and p.flag},
     "spin_direction": "--spin-direction",
     "ring": "--ring",
     "method": "--method",

@@ -28,6 +28,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..parameters import PARAMETERS
+
 #: Relative forward-difference step of the Jacobian (times max(|value|, typical scale)).
 DIFF_STEP = 1e-6
 #: Most residual evaluations the optimizer may make (a 6-parameter fit needs 10-30).
@@ -41,32 +43,15 @@ RANK_RTOL = 1e-10
 CORRELATION_WARN = 0.9
 
 #: Typical scales of the parameters (finite-difference steps) and default bounds of a fit, by
-#: name; other parameters take their domain (:data:`ringwing.analysis.parameters.PARAMETERS`).
-#: The scale factors stop where :mod:`ringwing.validity` refuses them; ``t0`` is a release-time
-#: offset of a throw (s), the launch on the observation's clock.
+#: name: the registry's ``fit_step`` and ``fit_bounds`` (:mod:`ringwing.parameters`); other
+#: parameters take their domain.  The scale factors stop where :mod:`ringwing.validity` refuses
+#: them; ``t0`` is a release-time offset of a throw (s), the launch on the observation's clock.
 TYPICAL = {
-    "speed": 1.0,
-    "angle": 1.0,
-    "spin": 1.0,
-    "height": 0.1,
-    "aoa": 1.0,
-    "heading": 1.0,
-    "mass": 1e-3,
-    "com": 1e-3,
-    "thickness": 1e-4,
+    **{name: p.fit_step for name, p in PARAMETERS.items() if p.fit_step is not None},
     "t0": 0.01,
 }
 DEFAULT_BOUNDS = {
-    "speed": (0.5, 100.0),
-    "angle": (-89.5, 89.5),
-    "spin": (0.5, 300.0),
-    "height": (0.01, 20.0),
-    "aoa": (-89.5, 89.5),
-    "heading": (-180.0, 180.0),
-    "cl": (0.1, 10.0),
-    "cd": (0.1, 10.0),
-    "cop": (0.1, 10.0),
-    "shear": (0.1, 10.0),
+    **{name: p.fit_bounds for name, p in PARAMETERS.items() if p.fit_bounds is not None},
     "t0": (-0.5, 0.5),
 }
 #: The release-time offset: not a flight parameter, it shifts a throw's sampling times.

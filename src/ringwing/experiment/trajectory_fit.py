@@ -17,18 +17,10 @@ from __future__ import annotations
 
 import numpy as np
 
+# LAUNCH_FIELDS: launch parameters a throw carries in its Launch (name -> Launch attribute)
+from ..parameters import LAUNCH_FIELDS, SCALE_NAMES
 from .fit import TIME_OFFSET, FitResult, parameter_specs, solve
 from .throws import Throw, project
-
-#: Launch parameters a throw carries in its Launch (name -> Launch attribute).
-LAUNCH_FIELDS = {
-    "speed": "speed",
-    "angle": "angle_deg",
-    "spin": "spin_hz",
-    "height": "height",
-    "aoa": "aoa_deg",
-    "heading": "heading_deg",
-}
 
 
 class TrajectoryProblem:
@@ -160,7 +152,7 @@ class TrajectoryFit(FitResult):
 
         values = self.problem.parameter_values([self.values[n] for n in self.names])
         other = sorted(
-            {n for v in values for n in v} - {*LAUNCH_FIELDS, "cl", "cd", "cop", "shear", TIME_OFFSET}
+            {n for v in values for n in v} - {*LAUNCH_FIELDS, *SCALE_NAMES, TIME_OFFSET}
         )
         if other:
             raise ValueError(

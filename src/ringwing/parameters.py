@@ -1,0 +1,273 @@
+"""The one registry of the per-flight parameters: what each is, where it goes and what it may be.
+
+Every parameter a study, a fit, the command line or the explorer can vary is one
+:class:`Parameter` in :data:`PARAMETERS`, and every part of ringwing reads it from here:
+
+* its name (``"speed"``), result-table column (``"speed_m_s"``), unit and description;
+* where its value goes: a field of the :class:`~ringwing.Launch` (``launch_field``), of the body
+  (``body_field``), of the :class:`~ringwing.Environment` (``env_field``), of the
+  :class:`~ringwing.Ring` (``ring_field``), or a slot of the compiled core's per-flight
+  parameter vector (``slot``, :mod:`ringwing.core.layout`; the scale factors);
+* its domain (values outside mean nothing: a ValueError) and, for the scale factors, the
+  validity range of :mod:`ringwing.validity` (a refusal outside ``refuse``, a warning outside
+  ``warn``);
+* its default uncertainty (the paper's one sigma for launch 1, ``uncertainty``), the default
+  interval of an optimum search (``search``), the default bounds and typical step of a fit
+  (``fit_bounds``, ``fit_step``);
+* its command-line flag (``flag``) and explorer field (``field``).
+
+Adding a parameter is one entry here plus the physics that uses it (a slot in
+:mod:`ringwing.core.layout` read by :mod:`ringwing.core.dynamics`, or a field of a domain
+object).  Parameters of an aerodynamic model's *family* (``kind="aero"``) are made from the
+family's own description by :func:`ringwing.analysis.parameters.aero_parameters`.
+
+Angles are in degrees and the spin in Hz here, as on the command line and in result tables;
+the core converts them to SI once (:func:`ringwing.analysis.parameters.batch_inputs`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .core import layout as lay
+
+_INF = math.inf
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One variable of a flight: its meaning, where it goes, its domain and its defaults.
+
+    Attributes
+    ----------
+    name : str
+        The name studies, fits and ``--param`` use (``"angle"``).
+    column : str
+        Its column in result tables, with the unit (``"angle_deg"``).
+    unit : str
+        Unit of its values (``"deg"``; ``"x"`` for a scale factor).
+    description : str
+        What it is, for help texts and messages.
+    low, high : float
+        Domain: allowed values are ``> low`` (``>= low`` when ``closed_low``) and ``< high``
+        (``<= high`` when ``closed_high``).
+    kind : {"flight", "aero"}
+        ``"flight"``: an entry of each flight's state or parameter vector; ``"aero"``: selects
+        the member of the aerodynamic model's family.
+    nominal : float, optional
+        Nominal value of an ``"aero"`` parameter (a flight parameter's comes from the nominal
+        ring, launch and air).
+    launch_field, body_field, env_field, ring_field : str, optional
+        The attribute of the :class:`~ringwing.Launch`, :class:`~ringwing.Body`,
+        :class:`~ringwing.Environment` or :class:`~ringwing.Ring` that holds its nominal value.
+    slot : int, optional
+        Its index in the per-flight parameter vector (:mod:`ringwing.core.layout`), for a
+        parameter that no domain object holds (the scale factors, nominally 1).
+    refuse, warn : tuple of float, optional
+        Closed validity range of a flight (:mod:`ringwing.validity`): outside ``refuse`` the
+        flight is refused, outside ``warn`` it warns.
+    uncertainty : float, optional
+        Default one-sigma uncertainty: the paper's for launch 1 (section 'Detailed Results for
+        a single Launch'), in the parameter's unit (relative for a scale factor).
+    search : tuple of float, optional
+        Default interval of :func:`ringwing.analysis.optimize`.
+    fit_bounds : tuple of float, optional
+        Default bounds of a fit (:class:`ringwing.experiment.FitParameter`).
+    fit_step : float, optional
+        Typical scale of the parameter in a fit (its finite-difference step).
+    flag : str, optional
+        The command-line flag that sets its nominal value (``"--angle"``).
+    field : str, optional
+        The explorer's input field (:mod:`ringwing.app.fields`).
+    """
+
+    name: str
+    column: str
+    unit: str
+    description: str
+    low: float
+    high: float
+    closed_low: bool = False
+    closed_high: bool = False
+    kind: str = "flight"
+    nominal: float | None = None
+    launch_field: str | None = None
+    body_field: str | None = None
+    env_field: str | None = None
+    ring_field: str | None = None
+    slot: int | None = None
+    refuse: tuple[float, float] | None = None
+    warn: tuple[float, float] | None = None
+    uncertainty: float | None = None
+    search: tuple[float, float] | None = None
+    fit_bounds: tuple[float, float] | None = None
+    fit_step: float | None = None
+    flag: str | None = None
+    field: str | None = None
+
+    def check(self, values: np.ndarray) -> np.ndarray:
+        """Raise a ValueError naming the parameter and the first value outside its domain."""
+        values = np.asarray(values, dtype=float)
+        bad = ~np.isfinite(values)
+        bad |= (values < self.low) if self.closed_low else (values <= self.low)
+        bad |= (values > self.high) if self.closed_high else (values >= self.high)
+        if bad.any():
+            first = values[np.argmax(bad)] if values.ndim else float(values)
+            low = "[" if self.closed_low else "("
+            high = "]" if self.closed_high else ")"
+            raise ValueError(
+                f"{self.name}: {float(first)!r} {self.unit} is outside the allowed range "
+                f"{low}{self.low:g}, {self.high:g}{high} {self.unit}"
+            )
+        return values
+
+
+#: Where a scale factor stops meaning an uncertainty of the model (docs/validity.md): refused
+#: outside [0.1, 10], a warning outside [1/3, 3] (the spread of the paper's models around its CFD).
+_SCALE_REFUSE = (0.1, 10.0)
+_SCALE_WARN = (1.0 / 3.0, 3.0)
+
+
+def _scale(name: str, what: str, slot: int, uncertainty: float | None = None) -> Parameter:
+    return Parameter(
+        name, f"{name}_scale", "x", f"{what} scale", 0.0, _INF, closed_low=True, slot=slot,
+        refuse=_SCALE_REFUSE, warn=_SCALE_WARN, uncertainty=uncertainty,
+        # a fit of a scale stops where the flight would be refused
+        fit_bounds=_SCALE_REFUSE,
+    )  # fmt: skip
+
+
+#: Everything a flight can vary, in the order of result tables.  Angles in degrees and spin in
+#: Hz, as on the command line.  Uncertainties: the paper's for launch 1; the ring thickness is
+#: listed there as uncertain without a value: 0.05 mm (caliper resolution) is our assumption.
+PARAMETERS = {
+    p.name: p
+    for p in (
+        Parameter(
+            "speed", "speed_m_s", "m/s", "launch speed", 0.0, _INF, launch_field="speed",
+            uncertainty=0.21, search=(5.0, 30.0), fit_bounds=(0.5, 100.0), fit_step=1.0,
+            flag="--speed", field="speed",
+        ),
+        Parameter(
+            "angle", "angle_deg", "deg", "launch angle", -90.0, 90.0, launch_field="angle_deg",
+            uncertainty=0.34, search=(0.0, 45.0), fit_bounds=(-89.5, 89.5), fit_step=1.0,
+            flag="--angle", field="angle",
+        ),
+        Parameter(
+            "spin", "spin_hz", "Hz", "spin rate", 0.0, _INF, launch_field="spin_hz",
+            uncertainty=0.4, search=(5.0, 100.0), fit_bounds=(0.5, 300.0), fit_step=1.0,
+            flag="--spin", field="spin",
+        ),
+        Parameter(
+            "height", "height_m", "m", "tip height at release", 0.0, _INF, launch_field="height",
+            uncertainty=0.01, fit_bounds=(0.01, 20.0), fit_step=0.1, flag="--height", field="height",
+        ),
+        Parameter(
+            "aoa", "aoa_deg", "deg", "initial angle of attack", -90.0, 90.0, launch_field="aoa_deg",
+            search=(-10.0, 20.0), fit_bounds=(-89.5, 89.5), fit_step=1.0, flag="--aoa", field="aoa",
+        ),
+        Parameter(
+            "heading", "heading_deg", "deg", "launch heading", -180.0, 180.0, closed_high=True,
+            launch_field="heading_deg", fit_bounds=(-180.0, 180.0), fit_step=1.0, flag="--heading",
+            field="heading",
+        ),
+        Parameter(
+            "mass", "mass_kg", "kg", "ring mass", 0.0, _INF, body_field="mass", uncertainty=0.16e-3,
+            fit_step=1e-3,
+        ),
+        Parameter(
+            "com", "com_m", "m", "centre of mass behind the leading edge", 0.0, _INF,
+            body_field="com_from_nose", uncertainty=0.1e-3, fit_step=1e-3,
+        ),
+        Parameter(
+            "thickness", "thickness_m", "m", "wall thickness at the leading edge", 0.0, _INF,
+            ring_field="thickness", uncertainty=0.05e-3, fit_step=1e-4,
+        ),
+        Parameter(
+            "gravity", "gravity_m_s2", "m/s^2", "gravitational acceleration", 0.0, _INF,
+            env_field="gravity", uncertainty=0.02,
+        ),
+        Parameter("density", "density_kg_m3", "kg/m^3", "air density", 0.0, _INF, env_field="density"),
+        _scale("cl", "lift coefficient", lay.CL_SCALE),
+        _scale("cd", "drag coefficient", lay.CD_SCALE),
+        _scale("cop", "centre-of-pressure distance", lay.COP_SCALE),
+        _scale("shear", "wall shear stress", lay.SHEAR_SCALE, uncertainty=0.15),
+    )
+}  # fmt: skip
+
+#: The multipliers of the aerodynamic model a flight carries (``simulate(scales=...)``), 1 at
+#: the model as it is: the parameters with a slot of their own.
+SCALE_NAMES = tuple(name for name, p in PARAMETERS.items() if p.slot is not None)
+#: Launch parameters: name -> the :class:`~ringwing.Launch` attribute that holds it.
+LAUNCH_FIELDS = {name: p.launch_field for name, p in PARAMETERS.items() if p.launch_field}
+
+#: The paper's one-sigma uncertainties for launch 1, in the order the paper lists them (the order
+#: in which a corridor adds up their squares).
+PAPER_UNCERTAINTY = {
+    name: PARAMETERS[name].uncertainty
+    for name in ("speed", "angle", "spin", "mass", "com", "height", "gravity", "thickness", "shear")
+}
+#: The paper's CFD margins for each turbulence model, chosen from the mesh study (tab:MeshStudy).
+PAPER_CFD_UNCERTAINTY = {
+    "k-omega-sst": {"cl": 0.01, "cd": 0.01, "cop": 0.05},
+    "transition-sst": {"cl": 0.02, "cd": 0.02, "cop": 0.08},
+}
+
+
+def parameter(name: str) -> Parameter:
+    """The :class:`Parameter` called ``name``, or a ValueError listing the allowed names."""
+    if name not in PARAMETERS:
+        raise ValueError(f"parameter: {name!r} is not known; allowed: {', '.join(PARAMETERS)}")
+    return PARAMETERS[name]
+
+
+def paper_uncertainties(aero: str = "k-omega-sst") -> dict[str, float]:
+    """The paper's uncertainties for launch 1 with the CFD margins of ``aero``.
+
+    For a model other than the two turbulence models the CFD margins of
+    k-omega-SST are used; a version (``"transition-sst@1"``) does not change them.
+    """
+    # the paper's margins belong to the turbulence model, whatever the table version
+    model = aero.split("@", 1)[0].strip().lower() if isinstance(aero, str) else ""
+    cfd = PAPER_CFD_UNCERTAINTY.get(model, PAPER_CFD_UNCERTAINTY["k-omega-sst"])
+    return {**PAPER_UNCERTAINTY, **cfd}
+
+
+def nominal_values(ring, launch, env) -> dict[str, float]:
+    """The value of every parameter for the nominal flight, in the units of :data:`PARAMETERS`.
+
+    ``ring`` is a :class:`~ringwing.Ring` or a :class:`~ringwing.Body`; ``thickness`` is there
+    only for a Ring.
+    """
+    body = ring.body() if hasattr(ring, "body") else ring  # a Ring makes its Body
+    values = {}
+    for name, p in PARAMETERS.items():
+        if p.launch_field:
+            values[name] = getattr(launch, p.launch_field)
+        elif p.body_field:
+            values[name] = getattr(body, p.body_field)
+        elif p.env_field:
+            values[name] = getattr(env, p.env_field)
+        elif p.slot is not None:
+            values[name] = 1.0
+    # the ring's own fields last (a Body has none)
+    for name, p in PARAMETERS.items():
+        if p.ring_field and hasattr(ring, "body") and hasattr(ring, p.ring_field):
+            values[name] = getattr(ring, p.ring_field)
+    return values
+
+
+__all__ = [
+    "LAUNCH_FIELDS",
+    "PAPER_CFD_UNCERTAINTY",
+    "PAPER_UNCERTAINTY",
+    "PARAMETERS",
+    "SCALE_NAMES",
+    "Parameter",
+    "nominal_values",
+    "paper_uncertainties",
+    "parameter",
+]
