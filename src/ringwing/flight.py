@@ -10,8 +10,6 @@ from __future__ import annotations
 
 import json
 import math
-import warnings
-from collections.abc import Mapping
 from functools import cached_property
 from pathlib import Path
 
@@ -25,19 +23,25 @@ from ._inputs import (
     DEFAULT_RTOL,
     DEFAULT_T_MAX,
     SCALE_NAMES,
-    integration_settings,
-    parameter_vectors,
 )
 from ._validation import show
-from .bodies import Body, Ring
 from .core import layout as lay
 from .core import parabola as closed_form
-from .core.aerokernel import AOA_MAX, AeroKernel, gravity_only_kernel, kernel_options, make_kernel
+from .core.aerokernel import AOA_MAX, AeroKernel
 from .launch import Environment, Launch
-from .validity import check_flights
 
-# The integration defaults and SCALE_NAMES live in _inputs (shared with the batch engine) and
-# stay importable from here, where they were defined before.
+# The resolvers live with the Scenario that uses them, the integration defaults and SCALE_NAMES
+# in _inputs (shared with the batch engine); all stay importable from here, where they were.
+from .scenario import (
+    GeometryWarning,
+    KernelModel,
+    Scenario,
+    fit_to_ring,
+    flight_parameters,
+    resolve_aero,
+    resolve_ring,
+)
+
 __all__ = [
     "DEFAULT_DT",
     "DEFAULT_MAX_STEP",
@@ -48,6 +52,7 @@ __all__ = [
     "Flight",
     "GeometryWarning",
     "KernelModel",
+    "Scenario",
     "fit_to_ring",
     "flight_parameters",
     "resolve_aero",
@@ -56,124 +61,8 @@ __all__ = [
 ]
 
 
-def resolve_ring(ring) -> tuple[Ring | None, Body]:
-    """Accept a :class:`Ring`, a preset name or a generic :class:`Body`."""
-    if isinstance(ring, str):
-        ring = Ring.preset(ring)
-    if isinstance(ring, Ring):
-        return ring, ring.body()
-    if isinstance(ring, Body):
-        return None, ring
-    raise ValueError(f"ring: {ring!r} is not a Ring, a Body or one of the presets {Ring.preset_names()}")
-
-
-class KernelModel:
-    """A ready :class:`~ringwing.core.aerokernel.AeroKernel` used as an aerodynamic model.
-
-    Parameters
-    ----------
-    kernel : AeroKernel
-        The model's (nominal) kernel.
-    name : str
-        Name shown in results and study files.
-    family : object, optional
-        A family of member kernels around ``kernel`` that studies can vary
-        (the protocol of :func:`ringwing.analysis.parameters.aero_parameters`);
-        default none.
-    """
-
-    def __init__(self, kernel: AeroKernel, name: str = "kernel", *, family=None):
-        self._kernel = kernel
-        self.name = name
-        self.family = family
-
-    def kernel(self) -> AeroKernel:
-        """The kernel itself."""
-        return self._kernel
-
-
-def resolve_aero(aero, ring: Ring | None):
-    """Accept ``"none"``/``None``, a model name, a CSV path, an AeroModel or an AeroKernel."""
-    if aero is None or (isinstance(aero, str) and aero == "none"):
-        return None
-    if isinstance(aero, AeroKernel):
-        # checked again: a hand-made kernel gets the same validation as a model's
-        checked = make_kernel(aero.breaks, aero.cl_coef, aero.cd_coef, aero.cop_coef, **kernel_options(aero))
-        return KernelModel(checked)
-    if isinstance(aero, KernelModel):
-        return aero
-    from .aero import get_model
-
-    return fit_to_ring(get_model(aero, ring=ring), ring)
-
-
-class GeometryWarning(UserWarning):
-    """An aerodynamic table is flown on a ring that is not geometrically similar to its own."""
-
-
-#: Relative difference of aspect ratio above which :func:`fit_to_ring` warns.
-ASPECT_RATIO_TOLERANCE = 0.02
-
-
-def fit_to_ring(model, ring: Ring | None):
-    """Put a model on the ring's reference area ``d l`` and mean chord.
-
-    The coefficients are non-dimensional, so a table made for the X-Zylo
-    applies to a geometrically similar ring of another size after this
-    rescaling (``AeroModel.for_geometry``); for a ring of another aspect
-    ratio it is only a guess, and a :class:`GeometryWarning` says so.
-    """
-    if ring is None or not hasattr(model, "for_geometry"):
-        return model
-    area, length = ring.reference_area, ring.chord_mean
-    if math.isclose(model.reference_area, area, rel_tol=1e-9) and math.isclose(
-        model.reference_length, length, rel_tol=1e-9
-    ):
-        return model
-    model_aspect = model.reference_length**2 / model.reference_area
-    if abs(ring.aspect_ratio / model_aspect - 1.0) > ASPECT_RATIO_TOLERANCE:
-        warnings.warn(
-            f"aero: {model.name!r} was made for an aspect ratio l/d = {model_aspect:.3f}; flown on a ring "
-            f"with l/d = {ring.aspect_ratio:.3f} after rescaling to its d*l and chord",
-            GeometryWarning,
-            stacklevel=3,
-        )
-    return model.for_geometry(area, length)
-
-
-def flight_parameters(
-    body: Body, launch: Launch, env: Environment, *, aero_on: bool, scales: dict | None = None
-) -> np.ndarray:
-    """The per-flight parameter vector of :mod:`ringwing.core.layout`."""
-    if scales is None:
-        scales = {}
-    if not isinstance(scales, Mapping):
-        raise ValueError(
-            f"scales: {show(scales)} is not allowed; a dict of multipliers by name is required, "
-            f"e.g. {{'cl': 1.01, 'cop': 0.95}}, with names from {', '.join(SCALE_NAMES)}"
-        )
-    scales = dict(scales)
-    unknown = set(scales) - set(SCALE_NAMES)
-    if unknown:
-        raise ValueError(f"scales: unknown name(s) {sorted(unknown)}; allowed: {list(SCALE_NAMES)}")
-    scales = {name: check.positive(f"scales[{name!r}]", value) for name, value in scales.items()}
-    return parameter_vectors(
-        mass=body.mass,
-        spin_inertia=body.spin_inertia,
-        com=body.com_from_nose,
-        spin_radius=body.spin_radius,
-        wetted_area=body.wetted_area,
-        density=env.density,
-        nu=env.kinematic_viscosity,
-        gravity=env.gravity,
-        spin_sign=launch.spin_sign,
-        scales=scales,
-        aero_on=aero_on,
-    )[0]
-
-
 def simulate(
-    ring="xzylo-painted",
+    ring: Scenario | object = "xzylo-painted",
     launch: Launch | None = None,
     aero="k-omega-sst",
     env: Environment | None = None,
@@ -190,8 +79,9 @@ def simulate(
 
     Parameters
     ----------
-    ring : Ring, Body or str
-        The body, or a preset name (``"xzylo"``, ``"xzylo-painted"``).
+    ring : Scenario, Ring, Body or str
+        A :class:`~ringwing.scenario.Scenario` (everything resolved; then no other argument is
+        given), or the body, or a preset name (``"xzylo"``, ``"xzylo-painted"``).
     launch : Launch
         Launch conditions.
     aero : str, AeroModel, path or None
@@ -246,28 +136,30 @@ def simulate(
     """
     from .core.integrators import integrate
 
-    if launch is None:
-        raise ValueError(
-            "launch: a Launch is required, e.g. Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5)"
-        )
-    if not isinstance(launch, Launch):
-        raise ValueError(f"launch: {launch!r} is not a Launch")
-    env = Environment() if env is None else env
-    if not isinstance(env, Environment):
-        raise ValueError(f"env: {env!r} is not an Environment")
-    settings = integration_settings(
-        method, dt=dt, rtol=rtol, max_step=max_step, t_max=t_max, max_steps=max_steps
-    )
-
-    ring_obj, body = resolve_ring(ring)
-    model = resolve_aero(aero, ring_obj)
-    kernel = gravity_only_kernel() if model is None else model.kernel()
-    params = flight_parameters(body, launch, env, aero_on=model is not None, scales=scales)
-    y0 = launch.initial_state(body.com_from_nose, body.spin_inertia)
+    if isinstance(ring, Scenario):
+        scenario = ring
+        given = {
+            "launch": launch is not None, "aero": aero != "k-omega-sst", "env": env is not None,
+            "method": method != "rk45", "dt": dt is not None, "rtol": rtol is not None,
+            "max_step": max_step is not None, "t_max": t_max != DEFAULT_T_MAX,
+            "max_steps": max_steps != DEFAULT_MAX_STEPS, "scales": scales is not None,
+        }  # fmt: skip
+        extra = [name for name, is_given in given.items() if is_given]
+        if extra:
+            raise ValueError(
+                f"{extra[0]}: a Scenario carries its own {', '.join(extra)}; give them to "
+                "Scenario.resolve, or fly scenario.with_launch(...) for another launch"
+            )
+    else:
+        scenario = Scenario.resolve(
+            ring, launch, aero, env, method, dt=dt, rtol=rtol, max_step=max_step, t_max=t_max,
+            max_steps=max_steps, scales=scales,
+        )  # fmt: skip
     # refusals and ValidityWarnings before any work: docs/validity.md
-    check_flights(y0, params, kernel, model, settings, body_length=body.length)
+    scenario.check(stacklevel=2)
+    settings, kernel, params, y0 = scenario.settings, scenario.kernel, scenario.params, scenario.y0
     t, states, derivatives, status = integrate(
-        lay.METHODS[method],
+        lay.METHODS[settings["method"]],
         y0,
         params,
         kernel,
@@ -278,17 +170,17 @@ def simulate(
         settings["max_steps"],
     )
     if len(t) == 1 and status not in (lay.LANDED, lay.UNPHYSICAL):
-        _raise_for_initial_state(status, launch, kernel)
+        _raise_for_initial_state(status, scenario.launch, kernel)
     return Flight(
         t,
         states,
         derivatives,
         int(status),
-        body=body,
-        ring=ring_obj,
-        launch=launch,
-        env=env,
-        aero=model,
+        body=scenario.body,
+        ring=scenario.ring,
+        launch=scenario.launch,
+        env=scenario.env,
+        aero=scenario.aero,
         params=params,
         kernel=kernel,
         settings=settings,

@@ -316,9 +316,41 @@ def check_flights(
     ValueError
         Naming the field, its value and the limit (with the flight of a batch).
     """
+    single_body = spin_radius is None and np.ndim(body_length) == 0
+    if single_body and _quiet(y0s, params, kernel, model, settings, body_length):
+        return  # no check comes near its limit (the compiled pre-check, core.launch_check)
     # absurd inputs (a speed of 1e308 m/s) overflow here: they are refused below, not warned about
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
         _check(y0s, params, kernel, model, settings, body_length, spin_radius, labels, stacklevel + 1)
+
+
+def _quiet(y0s, params, kernel, model, settings, body_length) -> bool:
+    """True when the compiled pre-check finds every check clear of its limit (the limits of _check)."""
+    from .core import launch_check as lc
+
+    limits = np.empty(lc.N_LIMITS)
+    limits[lc.LIMIT_SPEED] = MACH_LIMIT * SPEED_OF_SOUND
+    scale = PARAMETERS[SCALE_NAMES[0]]  # every scale factor has the same ranges (asserted in the tests)
+    limits[lc.LIMIT_SCALE_REFUSE_LOW], limits[lc.LIMIT_SCALE_REFUSE_HIGH] = scale.refuse
+    limits[lc.LIMIT_SCALE_WARN_LOW], limits[lc.LIMIT_SCALE_WARN_HIGH] = scale.warn
+    method = settings["method"]
+    fixed = method in STABILITY_INTERVAL and model is not None
+    limits[lc.LIMIT_STEP_FACTOR] = STEP_SAFETY * STABILITY_INTERVAL[method] if fixed else 0.0
+    limits[lc.LIMIT_DT] = settings["dt"]
+    limits[lc.LIMIT_MODEL] = 0.0 if model is None else 1.0
+    table_range = None if model is None else _table_reynolds_range(model)
+    limits[lc.LIMIT_REYNOLDS_LOW], limits[lc.LIMIT_REYNOLDS_HIGH] = table_range or (math.nan, math.nan)
+    limits[lc.LIMIT_REFERENCE_LENGTH] = float(getattr(model, "reference_length", math.nan))
+    limits[lc.LIMIT_TRANSITION_REYNOLDS] = TRANSITION_REYNOLDS
+    limits[lc.LIMIT_GYROSCOPIC_RATIO] = GYROSCOPIC_RATIO
+    theory = model is not None and _is_theory(model)
+    limits[lc.LIMIT_THEORY_AOA] = math.radians(THEORY_AOA_DEG) if theory else math.inf
+    limits[lc.LIMIT_BODY_LENGTH] = float(body_length)
+    y0s = np.ascontiguousarray(np.atleast_2d(y0s), dtype=np.float64)
+    params = np.ascontiguousarray(np.atleast_2d(params), dtype=np.float64)
+    k = kernel
+    arrays = (k.breaks, k.cl_coef, k.cd_coef, k.cop_coef, k.spin_poly, k.scalars)
+    return bool(lc.quiet_launches(y0s, params, *arrays, limits))
 
 
 def _check(y0s, params, kernel, model, settings, body_length, spin_radius, labels, stacklevel) -> None:

@@ -1,0 +1,322 @@
+"""A flight's inputs resolved once: :class:`Scenario`, and the resolvers of rings and models.
+
+A :class:`Scenario` holds everything one flight needs, resolved and validated at construction:
+the body (a :class:`~ringwing.Ring` or a generic :class:`~ringwing.Body`), the
+:class:`~ringwing.Launch`, the :class:`~ringwing.Environment`, the aerodynamic model (with its
+family of member tables, if it has one), the scale factors and the integration settings.
+:func:`ringwing.simulate` flies it; the keyword signature of ``simulate`` is a thin adapter that
+makes one (:meth:`Scenario.resolve`).  Built from a scenario, the compiled core's inputs (the
+kernel, the per-flight parameter vector, the launch state) are computed once and kept, and the
+validity checks (:mod:`ringwing.validity`) run once per scenario.
+
+Resolving a model from a name (``"k-omega-sst"``, a CSV path) is cached: a name is looked up
+and its table put on the ring's geometry once per process (a CSV file is assumed not to change
+while the program runs, as :func:`ringwing.aero.registry.load_table` assumes); the warnings
+the resolution gave are given again at every use.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+import os
+import warnings
+from collections.abc import Mapping
+from functools import cached_property
+
+import numpy as np
+
+from . import _validation as check
+from ._inputs import DEFAULT_MAX_STEPS, DEFAULT_T_MAX, SCALE_NAMES, integration_settings, parameter_vectors
+from ._validation import show
+from .bodies import Body, Ring
+from .core.aerokernel import AeroKernel, gravity_only_kernel, kernel_options, make_kernel
+from .launch import Environment, Launch
+from .validity import check_flights
+
+
+@functools.lru_cache(maxsize=64)
+def _preset(name: str) -> Ring:
+    return Ring.preset(name)
+
+
+@functools.lru_cache(maxsize=256)
+def _body_of(ring: Ring) -> Body:
+    # a Ring and its Body are frozen: the same ring always makes the same body
+    return ring.body()
+
+
+def resolve_ring(ring) -> tuple[Ring | None, Body]:
+    """Accept a :class:`Ring`, a preset name or a generic :class:`Body`."""
+    if isinstance(ring, str):
+        ring = _preset(ring)
+    if isinstance(ring, Ring):
+        return ring, _body_of(ring)
+    if isinstance(ring, Body):
+        return None, ring
+    raise ValueError(f"ring: {ring!r} is not a Ring, a Body or one of the presets {Ring.preset_names()}")
+
+
+class KernelModel:
+    """A ready :class:`~ringwing.core.aerokernel.AeroKernel` used as an aerodynamic model.
+
+    Parameters
+    ----------
+    kernel : AeroKernel
+        The model's (nominal) kernel.
+    name : str
+        Name shown in results and study files.
+    family : object, optional
+        A family of member kernels around ``kernel`` that studies can vary
+        (the protocol of :func:`ringwing.analysis.parameters.aero_parameters`);
+        default none.
+    """
+
+    def __init__(self, kernel: AeroKernel, name: str = "kernel", *, family=None):
+        self._kernel = kernel
+        self.name = name
+        self.family = family
+
+    def kernel(self) -> AeroKernel:
+        """The kernel itself."""
+        return self._kernel
+
+
+def resolve_aero(aero, ring: Ring | None):
+    """Accept ``"none"``/``None``, a model name, a CSV path, an AeroModel or an AeroKernel."""
+    if aero is None or (isinstance(aero, str) and aero == "none"):
+        return None
+    if isinstance(aero, AeroKernel):
+        # checked again: a hand-made kernel gets the same validation as a model's
+        checked = make_kernel(aero.breaks, aero.cl_coef, aero.cd_coef, aero.cop_coef, **kernel_options(aero))
+        return KernelModel(checked)
+    if isinstance(aero, KernelModel):
+        return aero
+    if isinstance(aero, str):
+        # a name or a path: resolved once (a relative path in the folder it was given in); the
+        # warnings of the resolution are given again at every use
+        model, caught = _resolved_name(aero, ring, None if os.path.isabs(aero) else os.getcwd())
+        for message, category in caught:
+            warnings.warn(message, category, stacklevel=3)
+        return model
+    from .aero import get_model
+
+    return fit_to_ring(get_model(aero, ring=ring), ring)
+
+
+@functools.lru_cache(maxsize=128)
+def _resolved_name(aero: str, ring: Ring | None, folder: str | None) -> tuple[object, tuple]:
+    from .aero import get_model
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        model = fit_to_ring(get_model(aero, ring=ring), ring)
+    return model, tuple((str(w.message), w.category) for w in caught)
+
+
+class GeometryWarning(UserWarning):
+    """An aerodynamic table is flown on a ring that is not geometrically similar to its own."""
+
+
+#: Relative difference of aspect ratio above which :func:`fit_to_ring` warns.
+ASPECT_RATIO_TOLERANCE = 0.02
+
+
+def fit_to_ring(model, ring: Ring | None):
+    """Put a model on the ring's reference area ``d l`` and mean chord.
+
+    The coefficients are non-dimensional, so a table made for the X-Zylo
+    applies to a geometrically similar ring of another size after this
+    rescaling (``AeroModel.for_geometry``); for a ring of another aspect
+    ratio it is only a guess, and a :class:`GeometryWarning` says so.
+    """
+    if ring is None or not hasattr(model, "for_geometry"):
+        return model
+    area, length = ring.reference_area, ring.chord_mean
+    if math.isclose(model.reference_area, area, rel_tol=1e-9) and math.isclose(
+        model.reference_length, length, rel_tol=1e-9
+    ):
+        return model
+    model_aspect = model.reference_length**2 / model.reference_area
+    if abs(ring.aspect_ratio / model_aspect - 1.0) > ASPECT_RATIO_TOLERANCE:
+        warnings.warn(
+            f"aero: {model.name!r} was made for an aspect ratio l/d = {model_aspect:.3f}; flown on a ring "
+            f"with l/d = {ring.aspect_ratio:.3f} after rescaling to its d*l and chord",
+            GeometryWarning,
+            stacklevel=3,
+        )
+    return model.for_geometry(area, length)
+
+
+def flight_parameters(
+    body: Body, launch: Launch, env: Environment, *, aero_on: bool, scales: dict | None = None
+) -> np.ndarray:
+    """The per-flight parameter vector of :mod:`ringwing.core.layout`."""
+    return _parameter_vector(body, env, launch.spin_sign, aero_on, _checked_scales(scales))
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class Scenario:
+    """Body, launch, air, aerodynamic model and integration settings of one flight, resolved once.
+
+    Make one with :meth:`resolve` (the keywords of :func:`ringwing.simulate`); fly it with
+    ``ringwing.simulate(scenario)``.  Every input is checked at construction, and the validity
+    checks of :mod:`ringwing.validity` run on the first flight (their warnings then come with
+    every flight of the scenario).
+
+    Attributes
+    ----------
+    ring : Ring or None
+        The ring, or None for a generic body.
+    body : Body
+        What the core flies (mass, inertia, centre of mass, ...).
+    launch : Launch
+    env : Environment
+    aero : object or None
+        The resolved aerodynamic model (an :class:`~ringwing.aero.AeroModel` or a
+        :class:`KernelModel`, with its ``family`` if any); None for the reference parabola.
+    settings : dict
+        The integration settings (:func:`ringwing._inputs.integration_settings`).
+    scales : dict
+        Multipliers of ``"cl"``, ``"cd"``, ``"cop"``, ``"shear"`` (the others are 1).
+    """
+
+    ring: Ring | None
+    body: Body
+    launch: Launch
+    env: Environment
+    aero: object | None
+    settings: Mapping
+    scales: Mapping
+
+    @classmethod
+    def resolve(
+        cls,
+        ring="xzylo-painted",
+        launch: Launch | None = None,
+        aero="k-omega-sst",
+        env: Environment | None = None,
+        method: str = "rk45",
+        *,
+        dt: float | None = None,
+        rtol: float | None = None,
+        max_step: float | None = None,
+        t_max: float = DEFAULT_T_MAX,
+        max_steps: int = DEFAULT_MAX_STEPS,
+        scales: dict | None = None,
+    ) -> Scenario:
+        """Resolve and check the inputs of one flight (the parameters of :func:`ringwing.simulate`).
+
+        Raises
+        ------
+        ValueError
+            For a bad input, naming the field, its value and what is allowed.
+        """
+        if launch is None:
+            raise ValueError(
+                "launch: a Launch is required, e.g. Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5)"
+            )
+        if not isinstance(launch, Launch):
+            raise ValueError(f"launch: {launch!r} is not a Launch")
+        env = Environment() if env is None else env
+        if not isinstance(env, Environment):
+            raise ValueError(f"env: {env!r} is not an Environment")
+        settings = integration_settings(
+            method, dt=dt, rtol=rtol, max_step=max_step, t_max=t_max, max_steps=max_steps
+        )
+        ring_obj, body = resolve_ring(ring)
+        model = resolve_aero(aero, ring_obj)
+        return cls(ring_obj, body, launch, env, model, settings, _checked_scales(scales))
+
+    def with_launch(self, launch: Launch) -> Scenario:
+        """The same scenario with another launch (everything else stays resolved)."""
+        if not isinstance(launch, Launch):
+            raise ValueError(f"launch: {launch!r} is not a Launch")
+        return dataclasses.replace(self, launch=launch)
+
+    @property
+    def method(self) -> str:
+        """The integration method's name."""
+        return self.settings["method"]
+
+    @cached_property
+    def kernel(self) -> AeroKernel:
+        """The aerodynamic kernel the core flies (a gravity-only one for the parabola)."""
+        return gravity_only_kernel() if self.aero is None else self.aero.kernel()
+
+    @cached_property
+    def params(self) -> np.ndarray:
+        """The per-flight parameter vector (:mod:`ringwing.core.layout`)."""
+        return _parameter_vector(
+            self.body, self.env, self.launch.spin_sign, self.aero is not None, self.scales
+        )
+
+    @cached_property
+    def y0(self) -> np.ndarray:
+        """The state at release (:meth:`ringwing.Launch.initial_state`)."""
+        return self.launch.initial_state(self.body.com_from_nose, self.body.spin_inertia)
+
+    def check(self, stacklevel: int = 2) -> None:
+        """Refuse or warn about a flight outside the model's validity (:mod:`ringwing.validity`).
+
+        The checks run once; later calls give the same warnings again (and a refusal raises again).
+        """
+        outcome = self.__dict__.get("_validity")
+        if outcome is None:
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                try:
+                    check_flights(
+                        self.y0, self.params, self.kernel, self.aero, self.settings,
+                        body_length=self.body.length,
+                    )  # fmt: skip
+                    refusal = None
+                except ValueError as error:
+                    refusal = error
+            outcome = (refusal, tuple((str(w.message), w.category) for w in caught))
+            self.__dict__["_validity"] = outcome  # frozen: cached like the cached properties
+        refusal, caught = outcome
+        for message, category in caught:
+            warnings.warn(message, category, stacklevel=stacklevel + 1)
+        if refusal is not None:
+            raise ValueError(str(refusal))
+
+
+def _checked_scales(scales) -> dict:
+    if scales is None:
+        return {}
+    if not isinstance(scales, Mapping):
+        raise ValueError(
+            f"scales: {show(scales)} is not allowed; a dict of multipliers by name is required, "
+            f"e.g. {{'cl': 1.01, 'cop': 0.95}}, with names from {', '.join(SCALE_NAMES)}"
+        )
+    scales = dict(scales)
+    unknown = set(scales) - set(SCALE_NAMES)
+    if unknown:
+        raise ValueError(f"scales: unknown name(s) {sorted(unknown)}; allowed: {list(SCALE_NAMES)}")
+    return {name: check.positive(f"scales[{name!r}]", value) for name, value in scales.items()}
+
+
+@functools.lru_cache(maxsize=256)
+def _parameter_row(body: Body, env: Environment, spin_sign: float, aero_on: bool, scales: tuple):
+    row = parameter_vectors(
+        mass=body.mass,
+        spin_inertia=body.spin_inertia,
+        com=body.com_from_nose,
+        spin_radius=body.spin_radius,
+        wetted_area=body.wetted_area,
+        density=env.density,
+        nu=env.kinematic_viscosity,
+        gravity=env.gravity,
+        spin_sign=spin_sign,
+        scales=dict(scales),
+        aero_on=aero_on,
+    )[0]
+    return row
+
+
+def _parameter_vector(body, env, spin_sign, aero_on, scales) -> np.ndarray:
+    # a copy: the cached row is shared by every flight with these inputs
+    key = tuple(sorted(scales.items()))
+    return _parameter_row(body, env, float(spin_sign), bool(aero_on), key).copy()
