@@ -126,3 +126,8 @@ def test_check_accepts_exactly_the_domain(name, value):
     else:
         with pytest.raises(ValueError, match=rf"^{name}: .* is outside the allowed range"):
             p.check(value)
+
+
+def test_every_scale_factor_has_the_same_validity_ranges():
+    # the compiled validity pre-check (core.launch_check) takes one pair of ranges for all four
+    assert len({(PARAMETERS[n].refuse, PARAMETERS[n].warn) for n in SCALE_NAMES}) == 1

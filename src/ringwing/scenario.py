@@ -219,7 +219,7 @@ class Scenario:
             )
         if not isinstance(launch, Launch):
             raise ValueError(f"launch: {launch!r} is not a Launch")
-        env = Environment() if env is None else env
+        env = _default_environment() if env is None else env
         if not isinstance(env, Environment):
             raise ValueError(f"env: {env!r} is not an Environment")
         settings = integration_settings(
@@ -255,7 +255,7 @@ class Scenario:
     @cached_property
     def y0(self) -> np.ndarray:
         """The state at release (:meth:`ringwing.Launch.initial_state`)."""
-        return self.launch.initial_state(self.body.com_from_nose, self.body.spin_inertia)
+        return _initial_state(self.launch, self.body.com_from_nose, self.body.spin_inertia).copy()
 
     def check(self, stacklevel: int = 2) -> None:
         """Refuse or warn about a flight outside the model's validity (:mod:`ringwing.validity`).
@@ -281,6 +281,18 @@ class Scenario:
             warnings.warn(message, category, stacklevel=stacklevel + 1)
         if refusal is not None:
             raise ValueError(str(refusal))
+
+
+@functools.lru_cache(maxsize=1)
+def _default_environment() -> Environment:
+    # the paper's 20 C air; frozen, so one is shared
+    return Environment()
+
+
+@functools.lru_cache(maxsize=1024)
+def _initial_state(launch: Launch, com_from_nose: float, spin_inertia: float) -> np.ndarray:
+    # a copy is flown: the cached state is shared by every flight of this launch and body
+    return launch.initial_state(com_from_nose, spin_inertia)
 
 
 def _checked_scales(scales) -> dict:

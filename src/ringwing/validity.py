@@ -328,24 +328,7 @@ def _quiet(y0s, params, kernel, model, settings, body_length) -> bool:
     """True when the compiled pre-check finds every check clear of its limit (the limits of _check)."""
     from .core import launch_check as lc
 
-    limits = np.empty(lc.N_LIMITS)
-    limits[lc.LIMIT_SPEED] = MACH_LIMIT * SPEED_OF_SOUND
-    scale = PARAMETERS[SCALE_NAMES[0]]  # every scale factor has the same ranges (asserted in the tests)
-    limits[lc.LIMIT_SCALE_REFUSE_LOW], limits[lc.LIMIT_SCALE_REFUSE_HIGH] = scale.refuse
-    limits[lc.LIMIT_SCALE_WARN_LOW], limits[lc.LIMIT_SCALE_WARN_HIGH] = scale.warn
-    method = settings["method"]
-    fixed = method in STABILITY_INTERVAL and model is not None
-    limits[lc.LIMIT_STEP_FACTOR] = STEP_SAFETY * STABILITY_INTERVAL[method] if fixed else 0.0
-    limits[lc.LIMIT_DT] = settings["dt"]
-    limits[lc.LIMIT_MODEL] = 0.0 if model is None else 1.0
-    table_range = None if model is None else _table_reynolds_range(model)
-    limits[lc.LIMIT_REYNOLDS_LOW], limits[lc.LIMIT_REYNOLDS_HIGH] = table_range or (math.nan, math.nan)
-    limits[lc.LIMIT_REFERENCE_LENGTH] = float(getattr(model, "reference_length", math.nan))
-    limits[lc.LIMIT_TRANSITION_REYNOLDS] = TRANSITION_REYNOLDS
-    limits[lc.LIMIT_GYROSCOPIC_RATIO] = GYROSCOPIC_RATIO
-    theory = model is not None and _is_theory(model)
-    limits[lc.LIMIT_THEORY_AOA] = math.radians(THEORY_AOA_DEG) if theory else math.inf
-    limits[lc.LIMIT_BODY_LENGTH] = float(body_length)
+    limits = _limits(model, settings["method"], settings["dt"], float(body_length))
     y0s = np.ascontiguousarray(np.atleast_2d(y0s), dtype=np.float64)
     params = np.ascontiguousarray(np.atleast_2d(params), dtype=np.float64)
     k = kernel
@@ -517,3 +500,40 @@ def check_batch(y0s, params, model, settings: dict, *, body_length, values: dict
     check_flights(
         y0s, params, kernel, model, settings, body_length=body_length, labels=labels if shown else None
     )
+
+
+#: Limits vectors of the pre-check by (id(model), method, dt, body length), with the model kept
+#: beside each so that an id is never reused for another model while its entry lives.
+_LIMITS: dict = {}
+_LIMITS_KEPT = 64
+
+
+def _limits(model, method: str, dt: float, body_length: float) -> np.ndarray:
+    """The limits of the checks of :func:`_check` for :func:`ringwing.core.launch_check.quiet_launches`."""
+    key = (id(model), method, dt, body_length)
+    entry = _LIMITS.get(key)
+    if entry is not None and entry[0] is model:
+        return entry[1]
+    from .core import launch_check as lc
+
+    limits = np.empty(lc.N_LIMITS)
+    limits[lc.LIMIT_SPEED] = MACH_LIMIT * SPEED_OF_SOUND
+    scale = PARAMETERS[SCALE_NAMES[0]]  # every scale factor has the same ranges (asserted in the tests)
+    limits[lc.LIMIT_SCALE_REFUSE_LOW], limits[lc.LIMIT_SCALE_REFUSE_HIGH] = scale.refuse
+    limits[lc.LIMIT_SCALE_WARN_LOW], limits[lc.LIMIT_SCALE_WARN_HIGH] = scale.warn
+    fixed = method in STABILITY_INTERVAL and model is not None
+    limits[lc.LIMIT_STEP_FACTOR] = STEP_SAFETY * STABILITY_INTERVAL[method] if fixed else 0.0
+    limits[lc.LIMIT_DT] = dt
+    limits[lc.LIMIT_MODEL] = 0.0 if model is None else 1.0
+    table_range = None if model is None else _table_reynolds_range(model)
+    limits[lc.LIMIT_REYNOLDS_LOW], limits[lc.LIMIT_REYNOLDS_HIGH] = table_range or (math.nan, math.nan)
+    limits[lc.LIMIT_REFERENCE_LENGTH] = float(getattr(model, "reference_length", math.nan))
+    limits[lc.LIMIT_TRANSITION_REYNOLDS] = TRANSITION_REYNOLDS
+    limits[lc.LIMIT_GYROSCOPIC_RATIO] = GYROSCOPIC_RATIO
+    theory = model is not None and _is_theory(model)
+    limits[lc.LIMIT_THEORY_AOA] = math.radians(THEORY_AOA_DEG) if theory else math.inf
+    limits[lc.LIMIT_BODY_LENGTH] = body_length
+    if len(_LIMITS) >= _LIMITS_KEPT:
+        _LIMITS.clear()
+    _LIMITS[key] = (model, limits)
+    return limits
