@@ -498,14 +498,18 @@ def test_existing_files_as_folders_are_explained(tmp_path, capsys):
 
 def test_messages_write_numbers_plainly():
     """Issue 7, 'Messages': values printed as `np.float64(-5.0)`; the command line writes numbers."""
-    from ringwing.cli._messages import cli_words, plain
+    from ringwing.cli._messages import cli_words, input_words, plain
+    from ringwing.errors import InputError
 
     assert cli_words("uncertainty of speed: np.float64(-5.0) is not allowed") == (
         "uncertainty of speed: -5.0 is not allowed"
     )
-    assert cli_words("angle_deg: 95.0 deg is outside") == "--angle: 95.0 deg is outside"
-    clamp = cli_words("load it with extrapolate='clamp' to extend it")
-    assert clamp == "load it with --extrapolate clamp to extend it"
+    # issue 16: the field and the remedy come from the error's structure, not from its text
+    assert input_words(InputError("angle_deg", "95.0 deg is outside")) == "--angle: 95.0 deg is outside"
+    clamp = input_words(InputError("aoa", "load it with {remedy:clamp} to extend it"))
+    assert clamp == "aoa: load it with --extrapolate clamp to extend it"
+    assert str(InputError("aoa", "load it with {remedy:clamp}")) == "aoa: load it with extrapolate='clamp'"
+    assert cli_words("angle_deg: 95.0 deg is outside") == "angle_deg: 95.0 deg is outside"  # no rewriting
     assert [plain(v) for v in (15.94, 1e-6, -5.0, 2000)] == ["15.94", "1e-06", "-5", "2000"]
 
 
@@ -546,9 +550,11 @@ def test_a_warning_is_one_line_in_the_flags_words(monkeypatch, capsys):
     import warnings
 
     import ringwing.cli as cli
+    from ringwing.errors import FieldWarning
 
     def warns(args):
-        warnings.warn("speed: 340.0 m/s is beyond the incompressible model", UserWarning, stacklevel=1)
+        # issue 16: a warning about an input carries its field, which the command line words as its flag
+        warnings.warn(FieldWarning("speed", "340.0 m/s is beyond the incompressible model"), stacklevel=1)
         return 0
 
     monkeypatch.setitem(cli.COMMANDS, "models", warns)

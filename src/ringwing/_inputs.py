@@ -18,6 +18,7 @@ import numpy as np
 from . import _validation as check
 from ._validation import show
 from .core import layout as lay
+from .errors import InputError
 
 # SCALE_NAMES: the multipliers of the aerodynamic model a flight can carry (lift, drag,
 # centre-of-pressure distance, wall shear stress; 1 = the model as is), with their slots in the
@@ -153,8 +154,9 @@ def integration_settings(
     # an option the method does not use would be ignored without a word: refuse it instead
     fixed = ", ".join(lay.FIXED_STEP_METHODS)
     if method == "rk45" and dt is not None:
-        raise ValueError(
-            f"dt: {show(dt)} s applies only to the fixed-step methods ({fixed}); "
+        raise InputError(
+            "dt",
+            f"{show(dt)} s applies only to the fixed-step methods ({fixed}); "
             "method 'rk45' chooses its own steps: give rtol (and max_step) instead, or a fixed-step method"
         )
     for name, value in (("rtol", rtol), ("max_step", max_step)):
@@ -170,7 +172,7 @@ def integration_settings(
     if isinstance(max_steps, bool) or not isinstance(max_steps, int) or max_steps < 1:
         raise ValueError(f"max_steps: {show(max_steps)} is not allowed; it must be a whole number >= 1")
     if dt > t_max:
-        raise ValueError(f"dt: {show(dt)} s is longer than t_max {show(t_max)} s")
+        raise InputError("dt", f"{show(dt)} s is longer than t_max {show(t_max)} s")
     return {
         "method": method,
         "dt": dt,

@@ -1,6 +1,6 @@
 """Input checks shared by the domain objects.
 
-Every check raises :class:`ValueError` whose message names the field, the
+Every check raises :class:`~ringwing.errors.InputError` (a ValueError) that names the field, the
 value it got and what is allowed, so that the command line can print it as a
 one-line error.  Values are shown by :func:`show`: plain numbers as the user
 typed them (``-5.0``, never numpy's ``np.float64(-5.0)``).
@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import math
 from numbers import Integral, Real
+
+from .errors import InputError
 
 #: Most elements of an array shown in a message.
 SHOWN_ELEMENTS = 6
@@ -43,10 +45,15 @@ def finite(name: str, value) -> float:
     Booleans and strings are not numbers here (``True`` would silently be 1).
     """
     if not _is_number(value):
-        raise ValueError(f"{name}: {show(value)} is not a number")
+        raise InputError(name, f"{show(value)} is not a number", value=value, allowed="a number")
     value = float(value)
     if not math.isfinite(value):
-        raise ValueError(f"{name}: {show(value)} is not allowed; it must be a finite number")
+        raise InputError(
+            name,
+            f"{show(value)} is not allowed; it must be a finite number",
+            value=value,
+            allowed="a finite number",
+        )
     return value
 
 
@@ -79,10 +86,12 @@ def _bounded(name: str, value, unit: str, bound: str, inside) -> float:
     # NaN and inf fail with the same message as out-of-range values: every refusal states the range
     allowed = f"it must be a finite number {bound}{unit}"
     if not _is_number(value):
-        raise ValueError(f"{name}: {show(value)} is not a number; {allowed}")
+        raise InputError(name, f"{show(value)} is not a number; {allowed}", value=value, allowed=allowed)
     number = float(value)
     if not (math.isfinite(number) and inside(number)):
-        raise ValueError(f"{name}: {show(number)}{unit} is not allowed; {allowed}")
+        raise InputError(
+            name, f"{show(number)}{unit} is not allowed; {allowed}", value=number, allowed=allowed
+        )
     return number
 
 
@@ -95,8 +104,9 @@ def open_interval(name: str, value, low: float, high: float, unit: str = "") -> 
     """Return ``value`` if it is finite and strictly between ``low`` and ``high``."""
     value = finite(name, value)
     if not low < value < high:
-        raise ValueError(
-            f"{name}: {show(value)}{unit} is outside the allowed range ({low:g}{unit}, {high:g}{unit})"
+        allowed = f"({low:g}{unit}, {high:g}{unit})"
+        raise InputError(
+            name, f"{show(value)}{unit} is outside the allowed range {allowed}", value=value, allowed=allowed
         )
     return value
 
@@ -105,7 +115,9 @@ def choice(name: str, value, allowed) -> str:
     """Return ``value`` if it is one of ``allowed``."""
     if value not in allowed:
         listed = ", ".join(repr(a) for a in allowed)
-        raise ValueError(f"{name}: {show(value)} is not allowed; choose one of {listed}")
+        raise InputError(
+            name, f"{show(value)} is not allowed; choose one of {listed}", value=value, allowed=listed
+        )
     return value
 
 
@@ -113,4 +125,4 @@ def field_names(kind: str, changes: dict, fields) -> None:
     """Raise if ``changes`` names a field that ``kind`` (a dataclass) does not have."""
     unknown = [name for name in changes if name not in fields]
     if unknown:
-        raise ValueError(f"{unknown[0]}: not a field of {kind}; its fields are {', '.join(fields)}")
+        raise InputError(unknown[0], f"not a field of {kind}; its fields are {', '.join(fields)}")

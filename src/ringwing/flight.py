@@ -28,6 +28,7 @@ from ._validation import show
 from .core import layout as lay
 from .core import parabola as closed_form
 from .core.aerokernel import AOA_MAX, AeroKernel
+from .errors import InputError
 from .launch import Environment, Launch
 
 # The resolvers live with the Scenario that uses them, the integration defaults and SCALE_NAMES
@@ -191,8 +192,9 @@ def _raise_for_initial_state(status: int, launch: Launch, kernel: AeroKernel) ->
     """Explain why a flight could not take its first step."""
     if status == lay.AOA_OUT_OF_MODEL:
         limit = math.degrees(kernel.scalars[AOA_MAX])
-        raise ValueError(
-            f"aoa_deg: the launch's angle of attack {show(abs(launch.aoa_deg))} deg is outside the "
+        raise InputError(
+            "aoa_deg",
+            f"the launch's angle of attack {show(abs(launch.aoa_deg))} deg is outside the "
             f"aerodynamic model, which covers 0 to {limit:g} deg"
         )
     if status == lay.NON_FINITE:

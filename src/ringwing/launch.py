@@ -15,6 +15,7 @@ import numpy as np
 from . import _validation as check
 from ._validation import show
 from .core import layout as lay
+from .errors import InputError
 
 #: Spin directions, named as the thrower sees the ring from behind.
 #: ``"cw"`` (clockwise seen from behind) is right-handed about the flight
@@ -78,12 +79,14 @@ class Launch:
             "heading_deg": check.finite("heading_deg", self.heading_deg),
         }
         if checked["height"] <= 0.0:
-            raise ValueError(
-                f"height: {show(self.height)} m puts the release on or below the ground; it must be > 0 m"
+            raise InputError(
+                "height",
+                f"{show(self.height)} m puts the release on or below the ground; it must be > 0 m"
             )
         if not -180.0 < checked["heading_deg"] <= 180.0:
-            raise ValueError(
-                f"heading_deg: {show(self.heading_deg)} deg is outside the allowed range (-180, 180] deg"
+            raise InputError(
+                "heading_deg",
+                f"{show(self.heading_deg)} deg is outside the allowed range (-180, 180] deg"
             )
         check.choice("spin_direction", self.spin_direction, tuple(SPIN_DIRECTIONS))
         for name, value in checked.items():  # store plain floats (numpy scalars, ints in)

@@ -33,6 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .core import layout as lay
+from .errors import InputError
 
 _INF = math.inf
 
@@ -118,9 +119,12 @@ class Parameter:
             first = values[np.argmax(bad)] if values.ndim else float(values)
             low = "[" if self.closed_low else "("
             high = "]" if self.closed_high else ")"
-            raise ValueError(
-                f"{self.name}: {float(first)!r} {self.unit} is outside the allowed range "
-                f"{low}{self.low:g}, {self.high:g}{high} {self.unit}"
+            allowed = f"{low}{self.low:g}, {self.high:g}{high} {self.unit}"
+            raise InputError(
+                self.name,
+                f"{float(first)!r} {self.unit} is outside the allowed range {allowed}",
+                value=float(first),
+                allowed=allowed,
             )
         return values
 

@@ -17,6 +17,7 @@ the resolution gave are given again at every use.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import functools
 import math
@@ -32,6 +33,7 @@ from ._inputs import DEFAULT_MAX_STEPS, DEFAULT_T_MAX, SCALE_NAMES, integration_
 from ._validation import show
 from .bodies import Body, Ring
 from .core.aerokernel import AeroKernel, gravity_only_kernel, kernel_options, make_kernel
+from .errors import InputError
 from .launch import Environment, Launch
 from .validity import check_flights
 
@@ -55,7 +57,7 @@ def resolve_ring(ring) -> tuple[Ring | None, Body]:
         return ring, _body_of(ring)
     if isinstance(ring, Body):
         return None, ring
-    raise ValueError(f"ring: {ring!r} is not a Ring, a Body or one of the presets {Ring.preset_names()}")
+    raise InputError("ring", f"{ring!r} is not a Ring, a Body or one of the presets {Ring.preset_names()}")
 
 
 class KernelModel:
@@ -97,8 +99,8 @@ def resolve_aero(aero, ring: Ring | None):
         # a name or a path: resolved once (a relative path in the folder it was given in); the
         # warnings of the resolution are given again at every use
         model, caught = _resolved_name(aero, ring, None if os.path.isabs(aero) else os.getcwd())
-        for message, category in caught:
-            warnings.warn(message, category, stacklevel=3)
+        for warning in caught:
+            warnings.warn(warning, stacklevel=3)
         return model
     from .aero import get_model
 
@@ -112,7 +114,7 @@ def _resolved_name(aero: str, ring: Ring | None, folder: str | None) -> tuple[ob
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         model = fit_to_ring(get_model(aero, ring=ring), ring)
-    return model, tuple((str(w.message), w.category) for w in caught)
+    return model, tuple(w.message for w in caught)
 
 
 class GeometryWarning(UserWarning):
@@ -274,13 +276,13 @@ class Scenario:
                     refusal = None
                 except ValueError as error:
                     refusal = error
-            outcome = (refusal, tuple((str(w.message), w.category) for w in caught))
+            outcome = (refusal, tuple(w.message for w in caught))
             self.__dict__["_validity"] = outcome  # frozen: cached like the cached properties
         refusal, caught = outcome
-        for message, category in caught:
-            warnings.warn(message, category, stacklevel=stacklevel + 1)
+        for warning in caught:
+            warnings.warn(warning, stacklevel=stacklevel + 1)
         if refusal is not None:
-            raise ValueError(str(refusal))
+            raise copy.copy(refusal)  # a fresh error each time, with its structure (field, value)
 
 
 @functools.lru_cache(maxsize=1)

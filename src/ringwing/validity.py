@@ -74,11 +74,15 @@ import numpy as np
 from ._validation import show
 from .core import aerokernel as ak
 from .core import layout as lay
+from .errors import FieldWarning, InputError
 from .parameters import PARAMETERS, SCALE_NAMES
 
 
-class ValidityWarning(UserWarning):
-    """A flight uses the model outside the range its data or theory covers (docs/validity.md)."""
+class ValidityWarning(FieldWarning):
+    """A flight uses the model outside the range its data or theory covers (docs/validity.md).
+
+    Its ``field`` names the input the warning is about (``"speed"``, ``"spin_hz"``).
+    """
 
 
 #: Speed of sound in dry air at 20 C, m/s: ``sqrt(1.4 * 287.05 J/(kg K) * 293.15 K)``, the
@@ -261,18 +265,18 @@ class _Report:
         label = f" ({self.labels(i)})" if self.labels is not None else ""
         return f"flight {i} of {self.n}{label}: "
 
-    def refuse(self, bad: np.ndarray, message) -> None:
+    def refuse(self, bad: np.ndarray, field: str, message) -> None:
         if bad.any():
             i = int(np.argmax(bad))
-            raise ValueError(self.where(i) + message(i))
+            raise InputError(field, message(i), where=self.where(i))
 
-    def warn(self, bad: np.ndarray, message, stacklevel: int) -> None:
+    def warn(self, bad: np.ndarray, field: str, message, stacklevel: int) -> None:
         if not bad.any():
             return
         i = int(np.argmax(bad))
         count = int(np.count_nonzero(bad))
         prefix = "" if self.n == 1 else f"{count} of {self.n} flights, e.g. flight {i}: "
-        warnings.warn(prefix + message(i), ValidityWarning, stacklevel=stacklevel)
+        warnings.warn(ValidityWarning(field, message(i), where=prefix), stacklevel=stacklevel)
 
 
 def check_flights(
@@ -349,8 +353,9 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
     # --- refusals: the result could not mean anything -------------------------------------
     report.refuse(
         aero_on & (speed > limit_speed),
+        "speed",
         lambda i: (
-            f"speed: {speed[i]:.6g} m/s is Mach {speed[i] / SPEED_OF_SOUND:.3g}; the model is "
+            f"{speed[i]:.6g} m/s is Mach {speed[i] / SPEED_OF_SOUND:.3g}; the model is "
             f"incompressible (tables made at Mach 0.05) and valid below Mach {MACH_LIMIT:g} "
             f"({limit_speed:.0f} m/s, docs/validity.md)"
         ),
@@ -360,8 +365,9 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
     spin_limit_hz = np.broadcast_to(spin_limit_hz, speed.shape)
     report.refuse(
         aero_on & (surface > limit_speed),
+        "spin_hz",
         lambda i: (
-            f"spin_hz: {omega[i] / (2 * math.pi):.6g} Hz moves the ring's surface through the "
+            f"{omega[i] / (2 * math.pi):.6g} Hz moves the ring's surface through the "
             f"air at {surface[i]:.4g} m/s (Mach {surface[i] / SPEED_OF_SOUND:.3g}); the wall shear and the "
             f"spin corrections are incompressible, valid below Mach {MACH_LIMIT:g}: below "
             f"{spin_limit_hz[i]:.0f} Hz at this speed (docs/validity.md)"
@@ -371,8 +377,9 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
         (low, high), name, scale = p.refuse, p.name, params[:, p.slot]
         report.refuse(
             aero_on & ((scale < low) | (scale > high)),
+            f"scales[{name!r}]",
             lambda i, name=name, scale=scale, low=low, high=high: (
-                f"scales[{name!r}]: {show(scale[i])} is not allowed; a scale factor is an uncertainty of "
+                f"{show(scale[i])} is not allowed; a scale factor is an uncertainty of "
                 f"the model and must lie in [{low:g}, {high:g}] (docs/validity.md)"
             ),
         )
@@ -383,8 +390,9 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
         dt = settings["dt"]
         report.refuse(
             dt > limits,
+            "dt",
             lambda i: (
-                f"dt: {show(dt)} s is beyond the stability bound of {method!r} for this launch, "
+                f"{show(dt)} s is beyond the stability bound of {method!r} for this launch, "
                 f"{limits[i]:.3g} s: half of {STABILITY_INTERVAL[method]:.4g} over the fastest rate of the "
                 f"flight at launch, {rates['fastest'][i]:.3g} /s (lift relaxation "
                 f"{rates['lift'][i]:.3g} /s, precession {rates['precession'][i]:.3g} /s, drag "
@@ -404,8 +412,9 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
         low, high = table_range
         report.warn(
             (reynolds < low) | (reynolds > high),
+            "speed",
             lambda i: (
-                f"speed: {speed[i]:.6g} m/s gives a Reynolds number of {reynolds[i]:.3g}, "
+                f"{speed[i]:.6g} m/s gives a Reynolds number of {reynolds[i]:.3g}, "
                 f"outside {low:.3g} to {high:.3g}, where the coefficients of {model.name!r} hold (the "
                 f"paper neglects the Reynolds number from {PAPER_SPEED_RANGE[0]:g} to "
                 f"{PAPER_SPEED_RANGE[1]:g} m/s for tables made at {PAPER_TABLE_SPEED:g} m/s; "
@@ -417,8 +426,9 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
     if math.isfinite(spin_max):
         report.warn(
             omega > spin_max * (1 + 1e-12),
+            "spin_hz",
             lambda i: (
-                f"spin_hz: {omega[i] / (2 * math.pi):.6g} Hz is above "
+                f"{omega[i] / (2 * math.pi):.6g} Hz is above "
                 f"{spin_max / (2 * math.pi):.4g} Hz, where the spin corrections of {model.name!r} end; "
                 "they are held at their last value above (docs/validity.md)"
             ),
@@ -428,8 +438,9 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
         surface_reynolds = surface * reference_length / nu
         report.warn(
             surface_reynolds > TRANSITION_REYNOLDS,
+            "speed",
             lambda i: (
-                f"speed: the surface Reynolds number {surface_reynolds[i]:.3g} is above "
+                f"the surface Reynolds number {surface_reynolds[i]:.3g} is above "
                 f"{TRANSITION_REYNOLDS:.0e}, where the laminar (Blasius) wall shear of the spin decay "
                 "holds (docs/validity.md)"
             ),
@@ -438,8 +449,9 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
     ratio = rates["precession"] / omega
     report.warn(
         ratio > GYROSCOPIC_RATIO,
+        "spin_hz",
         lambda i: (
-            f"spin_hz: {omega[i] / (2 * math.pi):.6g} Hz is slow for the gyroscopic model: the "
+            f"{omega[i] / (2 * math.pi):.6g} Hz is slow for the gyroscopic model: the "
             f"axis precesses at {rates['precession'][i]:.3g} rad/s, {ratio[i]:.2g} of the spin rate (the "
             f"model keeps the axis on the angular momentum, valid below {GYROSCOPIC_RATIO:g}; "
             "docs/validity.md)"
@@ -450,8 +462,9 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
         aoa_deg = np.degrees(launch["aoa"])
         report.warn(
             aoa_deg > THEORY_AOA_DEG,
+            "aoa_deg",
             lambda i: (
-                f"aoa_deg: {aoa_deg[i]:.4g} deg is above {THEORY_AOA_DEG:g} deg, where the small-angle "
+                f"{aoa_deg[i]:.4g} deg is above {THEORY_AOA_DEG:g} deg, where the small-angle "
                 f"theory {model.name!r} holds (flow separation; docs/validity.md)"
             ),
             level,
@@ -460,8 +473,9 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
         (low, high), name, scale = p.warn, p.name, params[:, p.slot]
         report.warn(
             (scale < low) | (scale > high),
+            f"scales[{name!r}]",
             lambda i, name=name, scale=scale, low=low, high=high: (
-                f"scales[{name!r}]: {show(scale[i])} is outside [{low:.3g}, {high:g}], the spread of the "
+                f"{show(scale[i])} is outside [{low:.3g}, {high:g}], the spread of the "
                 "paper's models around its CFD (docs/validity.md)"
             ),
             level,
@@ -473,8 +487,9 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
     length = np.broadcast_to(np.asarray(body_length, dtype=float), scaled_cop.shape)
     report.warn(
         scaled_cop > length,
+        "scales['cop']",
         lambda i: (
-            f"scales['cop']: {show(params[i, lay.COP_SCALE])} puts the centre of pressure up to "
+            f"{show(params[i, lay.COP_SCALE])} puts the centre of pressure up to "
             f"{scaled_cop[i] * 1e3:.3g} mm behind the leading edge, off the body ({length[i] * 1e3:.3g} mm "
             "long; docs/validity.md)"
         ),

@@ -31,6 +31,7 @@ import math
 import numpy as np
 
 from .. import _validation as check
+from ..errors import InputError
 from .base import NU_AIR, AeroModel
 
 #: Tarr's velocity gradients on the upper and lower surface (eq:dragTarr),
@@ -169,7 +170,7 @@ def cd_tarr_viscous(speed, chord, nu=NU_AIR, s_upper=TARR_S_UPPER, s_lower=TARR_
     """
     v = np.asarray(speed, dtype=np.float64)
     if not np.all(np.isfinite(v)) or np.any(v <= 0):
-        raise ValueError(f"speed: {speed!r} is not allowed; finite speeds > 0 m/s are required")
+        raise InputError("speed", f"{speed!r} is not allowed; finite speeds > 0 m/s are required")
     return tarr_viscous_coef(chord, s_upper, s_lower) * np.sqrt(check.positive("nu", nu) / v)
 
 

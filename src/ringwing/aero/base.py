@@ -50,6 +50,7 @@ from ringwing.core.aerokernel import (
     SPIN_COP,
     AeroKernel,
 )
+from ringwing.errors import InputError
 
 
 class FamilyParameter(NamedTuple):
@@ -248,7 +249,7 @@ class AeroModel(ABC):
         if speed is not None and self.cd_viscous_coef > 0.0:
             v = np.asarray(speed, dtype=np.float64)
             if not np.all(np.isfinite(v)) or np.any(v <= 0):
-                raise ValueError(f"speed: {show(speed)} is not allowed; finite speeds > 0 m/s are required")
+                raise InputError("speed", f"{show(speed)} is not allowed; finite speeds > 0 m/s are required")
             value = value + self.cd_viscous_coef * np.sqrt(check.positive("nu", nu) / v)
         return value * self._spin_factor(SPIN_CD, spin)
 

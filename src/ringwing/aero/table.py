@@ -37,6 +37,7 @@ import numpy as np
 from ringwing import _validation as check
 from ringwing._validation import show
 from ringwing.core.aerokernel import SPIN_CD, SPIN_CL, SPIN_COP
+from ringwing.errors import InputError
 
 from .base import AeroModel
 
@@ -355,7 +356,9 @@ class AeroTable(AeroModel):
             i = int(np.argmax((cop_fraction < 0) | (cop_fraction > 1)))
             raise ValueError(f"cop_fraction[{i}]: {show(cop_fraction[i])} is not allowed; 0 to 1 is required")
         if extrapolate not in EXTRAPOLATE:
-            raise ValueError(f"extrapolate: {extrapolate!r} is not allowed; one of {EXTRAPOLATE} is required")
+            raise InputError(
+                "extrapolate", f"{extrapolate!r} is not allowed; one of {EXTRAPOLATE} is required"
+            )
         self.extrapolate = extrapolate
         covers = aoa[0] <= lo + _TOL and aoa[-1] >= hi - _TOL
         super().__init__(
@@ -437,9 +440,11 @@ class AeroTable(AeroModel):
         if self.extrapolate == "clamp":
             return np.clip(a, self.aoa[0], self.aoa[-1])
         if np.any(a < self.aoa[0] - 1e-12):
-            raise ValueError(
-                f"aoa: {show(aoa)} rad is below the table {self.name!r}, which starts at "
-                f"{show(self.aoa[0])} rad; load it with extrapolate='clamp' to extend it"
+            raise InputError(
+                "aoa",
+                f"{show(aoa)} rad is below the table {self.name!r}, which starts at "
+                f"{show(self.aoa[0])} rad; load it with {{remedy:clamp}} to extend it",
+                value=aoa,
             )
         return np.clip(a, self.aoa[0], self.aoa[-1])
 
@@ -454,10 +459,10 @@ class AeroTable(AeroModel):
 
     def _pieces(self):
         if not self.covers_flight_range and self.extrapolate != "clamp":
-            raise ValueError(
-                f"table {self.name!r} covers {self.aoa_deg[0]:g} to {self.aoa_deg[-1]:g} deg, "
-                "but flight needs "
-                "0 to 90 deg; extend the data or load it with extrapolate='clamp' (constant extension)"
+            raise InputError(
+                "table",
+                f"{self.name!r} covers {self.aoa_deg[0]:g} to {self.aoa_deg[-1]:g} deg, but flight needs "
+                "0 to 90 deg; extend the data or load it with {remedy:clamp} (constant extension)",
             )
         breaks = self.aoa  # the spline's knots are the data points (make_kernel copies what it keeps)
         cl, cd, cop_fraction = self.spline_coefficients()

@@ -36,6 +36,7 @@ from .._version import __version__
 from ..core import layout as lay
 from ..core import summary as cs
 from ..core.members import StackedKernel, check_members, check_stacked, single
+from ..errors import InputError
 from ..flight import resolve_aero, resolve_ring
 from ..launch import Environment, Launch
 from ..validity import check_batch
@@ -622,7 +623,7 @@ def simulate_many(
         method, dt=dt, rtol=rtol, max_step=max_step, t_max=t_max, max_steps=max_steps
     )
     if isinstance(chunk_size, bool) or not isinstance(chunk_size, int) or chunk_size < 1:
-        raise ValueError(f"chunk_size: {chunk_size!r} must be a whole number >= 1")
+        raise InputError("chunk_size", f"{chunk_size!r} must be a whole number >= 1")
     if invalid not in INVALID_CHOICES:
         raise ValueError(f"invalid: {invalid!r} is not allowed; choose one of {', '.join(INVALID_CHOICES)}")
     ring_obj, nominal_body = resolve_ring(ring)
@@ -746,9 +747,10 @@ def simulate_many(
     )
     study["members"]["digest"] = _digest(text="\n".join(str(r["members_digest"]) for r in results))
     if expected and study["members"]["digest"] != expected:
-        raise RuntimeError(
-            f"aero: the family of {study['aero']!r} built other members in the tasks than for the "
-            "checkpoint key; stacked_kernels must give the same members for the same values"
+        raise InputError(
+            "aero",
+            f"the family of {study['aero']!r} built other members in the tasks than for the "
+            "checkpoint key; stacked_kernels must give the same members for the same values",
         )
     summaries = (
         np.concatenate([np.asarray(r["summaries"]) for r in results])

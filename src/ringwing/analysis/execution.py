@@ -39,6 +39,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import InputError, MissingExtra, TaskError
+
 __all__ = [
     "DEFAULT_CONNECT_TIMEOUT",
     "SchedulerUnavailable",
@@ -56,14 +58,6 @@ _RICH_HINT = 'install rich to show progress: pip install "rich>=13" (a dependenc
 _MANIFEST = "manifest.json"
 _FORMAT = "ringwing-checkpoint"
 _FORMAT_VERSION = 1
-
-
-class TaskError(RuntimeError):
-    """A task failed permanently (after its retries); ``index`` is its position in ``tasks``."""
-
-    def __init__(self, index, n_tasks, cause):
-        self.index = index
-        super().__init__(f"task {index} of {n_tasks} failed: {type(cause).__name__}: {cause}")
 
 
 class StudyInterrupted(KeyboardInterrupt):
@@ -214,9 +208,16 @@ class SchedulerUnavailable(ConnectionError):
         dask's protocol) or ``"not-scheduler"`` (a dask worker or nanny).
     """
 
-    def __init__(self, address, reason, message):
-        self.address, self.reason = address, reason
-        super().__init__(message)
+    #: The input this error is about (the command line names its flag).
+    field = "scheduler"
+
+    def __init__(self, address, reason, detail):
+        self.address, self.reason, self.detail = address, reason, detail
+        super().__init__(self.words())
+
+    def words(self, field: str | None = None, remedies: dict | None = None) -> str:
+        """The message with the field named ``field`` (as :meth:`ringwing.errors.InputError.words`)."""
+        return f"{field or self.field}: {self.address}: {self.detail}"
 
 
 def check_scheduler_address(address) -> str:
@@ -241,22 +242,22 @@ def check_scheduler_address(address) -> str:
     """
     expected = "expected tcp://HOST:PORT (or tls://, ws://, wss://, ucx://, inproc://) with a port 1-65535"
     if not isinstance(address, str) or not address.strip():
-        raise ValueError(f"scheduler: {address!r} is not a scheduler address; {expected}")
+        raise InputError("scheduler", f"{address!r} is not a scheduler address; {expected}")
     text = address.strip()
     scheme, sep, rest = text.partition("://")
     if not sep:
         scheme, rest = "tcp", text
     elif scheme not in _SCHEMES:
-        raise ValueError(f"scheduler: {address!r} has the unknown scheme {scheme!r}; {expected}")
+        raise InputError("scheduler", f"{address!r} has the unknown scheme {scheme!r}; {expected}")
     if scheme == "inproc":
         if not rest:
-            raise ValueError(f"scheduler: {address!r} names no in-process scheduler; {expected}")
+            raise InputError("scheduler", f"{address!r} names no in-process scheduler; {expected}")
         return f"{scheme}://{rest}"
     host, port = _host_port(rest)
     if not host or port is None or "/" in host:
-        raise ValueError(f"scheduler: {address!r} is not a scheduler address; {expected}")
+        raise InputError("scheduler", f"{address!r} is not a scheduler address; {expected}")
     if not 1 <= port <= 65535:
-        raise ValueError(f"scheduler: {address!r} has the port {port}; {expected}")
+        raise InputError("scheduler", f"{address!r} has the port {port}; {expected}")
     return f"{scheme}://{rest}"
 
 
@@ -306,7 +307,7 @@ def _probe_scheduler(address, timeout):
     deadline = time.monotonic() + timeout
 
     def fail(reason, why):
-        raise SchedulerUnavailable(address, reason, f"scheduler: {address}: {why}")
+        raise SchedulerUnavailable(address, reason, why)
 
     try:
         sock = socket.create_connection((host, port), timeout=timeout)
@@ -400,7 +401,7 @@ def _connect(distributed, address, timeout):
         try:
             return distributed.Client(address, timeout=timeout, set_as_default=False)
         except OSError as exc:  # the scheduler went away between the probe and the client
-            raise SchedulerUnavailable(address, "unreachable", f"scheduler: {address}: {exc}") from exc
+            raise SchedulerUnavailable(address, "unreachable", str(exc)) from exc
 
 
 def run_tasks(
@@ -550,7 +551,7 @@ def _import_distributed():
     try:
         import distributed
     except ImportError:
-        raise RuntimeError(_DASK_HINT) from None
+        raise MissingExtra(_DASK_HINT) from None
     return distributed
 
 
@@ -775,7 +776,7 @@ def _progress_bar(progress, description, total):
         import rich  # noqa: F401
     except ImportError:
         if progress:
-            raise RuntimeError(_RICH_HINT) from None
+            raise MissingExtra(_RICH_HINT) from None
         return _NoBar()  # progress=None: the bar is a nicety, not worth failing over
     if progress is None and not (hasattr(sys.stderr, "isatty") and sys.stderr.isatty()):
         return _NoBar()

@@ -30,6 +30,7 @@ import numpy as np
 
 from .._io import atomic_path
 from .._version import __version__
+from ..errors import MissingExtra
 
 METADATA_KEY = "ringwing_study"
 FORMATS = (".parquet", ".csv")
@@ -98,7 +99,7 @@ def save_table(table, path, study: dict) -> Path:
             import pyarrow as pa
             import pyarrow.parquet as pq
         except ImportError:  # pragma: no cover - depends on the environment
-            raise RuntimeError('Parquet needs pyarrow: pip install "ringwing[parquet]"') from None
+            raise MissingExtra('Parquet needs pyarrow: pip install "ringwing[parquet]"') from None
         arrow = pa.Table.from_pandas(table, preserve_index=False)
         metadata = dict(arrow.schema.metadata or {})
         metadata[METADATA_KEY.encode()] = text.encode()

@@ -19,6 +19,7 @@ import math
 
 import numpy as np
 
+from ..errors import InputError
 from .batch import part_of, simulate_many
 from .parameters import PARAMETERS, parameter
 from .uncertainty import check_uncertainties, perturbed_values, rss_bounds, study_inputs
@@ -136,7 +137,7 @@ def optimize(
     if objective not in OBJECTIVES:
         raise ValueError(f"objective: {objective!r} is not allowed; choose one of {', '.join(OBJECTIVES)}")
     if not 0.0 < fraction < 1.0:
-        raise ValueError(f"fraction: {fraction!r} must lie in (0, 1)")
+        raise InputError("fraction", f"{fraction!r} must lie in (0, 1)")
     if isinstance(grid_points, bool) or not isinstance(grid_points, int) or grid_points < 5:
         raise ValueError(f"grid_points: {grid_points!r} must be a whole number >= 5")
     nominal, uncertainties, known = study_inputs(ring, launch, aero, env, uncertainties)
@@ -145,7 +146,7 @@ def optimize(
         bounds = _default_bounds(chosen, nominal[param])
     low, high = (float(b) for b in bounds)
     if not low < high:
-        raise ValueError(f"bounds: {bounds!r} must be (low, high) with low < high")
+        raise InputError("bounds", f"{bounds!r} must be (low, high) with low < high")
     chosen.check(np.array([low, high]))
     uncertainties.pop(param, None)  # the optimised parameter is chosen, not uncertain
     for edge in (low, high):
@@ -273,7 +274,7 @@ def optimize_many(
     if objective not in OBJECTIVES:
         raise ValueError(f"objective: {objective!r} is not allowed; choose one of {', '.join(OBJECTIVES)}")
     if not bounds:
-        raise ValueError("bounds: name at least one parameter")
+        raise InputError("bounds", "name at least one parameter")
     names = list(bounds)
     _, _, known = study_inputs(ring, launch, aero, env, {})
     for name in names:

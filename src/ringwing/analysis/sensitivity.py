@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 
+from ..errors import InputError, MissingExtra
 from .batch import MAX_FLIGHTS, simulate_many
 from .outcome import FlightsDidNotLand
 from .uncertainty import NORMAL_SIGMAS, check_uncertainties, study_inputs
@@ -90,14 +91,14 @@ def sobol_indices(
         from SALib.analyze import sobol as sobol_analyze
         from SALib.sample import sobol as sobol_sample
     except ImportError:  # pragma: no cover - depends on the environment
-        raise RuntimeError('Sobol indices need SALib: pip install "ringwing[sensitivity]"') from None
+        raise MissingExtra('Sobol indices need SALib: pip install "ringwing[sensitivity]"') from None
     if (
         isinstance(n_base, bool)
         or not isinstance(n_base, int)
         or n_base < MIN_N_BASE
         or n_base & (n_base - 1)
     ):
-        raise ValueError(f"n_base: {n_base!r} is not allowed; it must be a power of two >= {MIN_N_BASE}")
+        raise InputError("n_base", f"{n_base!r} is not allowed; it must be a power of two >= {MIN_N_BASE}")
     if distribution not in ("normal", "uniform"):
         raise ValueError(f"distribution: {distribution!r}; allowed: 'normal', 'uniform'")
     nominal, uncertainties, known = study_inputs(ring, launch, aero, env, uncertainties)
@@ -112,8 +113,9 @@ def sobol_indices(
     n_flights = n_base * (len(names) + 2)
     if n_flights > MAX_FLIGHTS:
         largest = 1 << ((MAX_FLIGHTS // (len(names) + 2)).bit_length() - 1)  # a power of two
-        raise ValueError(
-            f"n_base: {n_base} is not allowed; with {len(names)} uncertain parameters the study flies "
+        raise InputError(
+            "n_base",
+            f"{n_base} is not allowed; with {len(names)} uncertain parameters the study flies "
             f"n_base x {len(names) + 2} = {n_flights} flights, at most {MAX_FLIGHTS}: "
             f"n_base at most {largest}"
         )

@@ -17,6 +17,7 @@ import dataclasses
 import numpy as np
 
 from ..bodies import Ring
+from ..errors import InputError
 from ..launch import Launch
 from .batch import MAX_FLIGHTS, BatchResult, part_of, simulate_many
 from .parameters import PARAMETERS, paper_uncertainties, parameter
@@ -152,8 +153,9 @@ def sweep(
         check_uncertainties(local, uncertainties, sigmas=sigmas, known=known)
     if band == "montecarlo":
         if isinstance(n, bool) or not isinstance(n, int) or n < 2 or (n + 1) * points > MAX_FLIGHTS:
-            raise ValueError(
-                f"n: {n!r} is not allowed; need a whole number >= 2 draws per point and at most "
+            raise InputError(
+                "n",
+                f"{n!r} is not allowed; need a whole number >= 2 draws per point and at most "
                 f"{MAX_FLIGHTS} flights in all ({points} points)"
             )
         offsets = (

@@ -24,6 +24,7 @@ import math
 import numpy as np
 
 from ..core import summary as cs
+from ..errors import InputError
 from ..launch import Environment
 from .batch import MAX_FLIGHTS, MAX_GRID_POINTS, BatchResult, part_of, simulate_many
 from .outcome import FlightsDidNotLand
@@ -562,10 +563,12 @@ def monte_carlo(
     import pandas as pd
 
     if isinstance(n, bool) or not isinstance(n, int) or not 2 <= n <= MAX_FLIGHTS:
-        raise ValueError(f"n: {n!r} is not allowed; Monte Carlo needs a whole number from 2 to {MAX_FLIGHTS}")
+        raise InputError(
+            "n", f"{n!r} is not allowed; Monte Carlo needs a whole number from 2 to {MAX_FLIGHTS}"
+        )
     _check_output_dt(output_dt)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise ValueError(f"seed: {seed!r} is not allowed; it must be a whole number >= 0")
+        raise InputError("seed", f"{seed!r} is not allowed; it must be a whole number >= 0")
     if isinstance(confidence, bool) or not isinstance(confidence, int | float) or not 0 < confidence < 1:
         raise ValueError(
             f"confidence: {confidence!r} is not allowed; it must be a number in (0, 1), e.g. 0.95"

@@ -14,11 +14,11 @@ from __future__ import annotations
 
 import collections
 import hashlib
-import re
 import threading
 import warnings
 from pathlib import Path
 
+from ..errors import InputError
 from .fields import FieldError
 from .uploads import as_file, in_upload_words
 
@@ -55,9 +55,10 @@ def read_table(text: str, filename: str, clamp: bool = False):
             table = AeroTable.load(path, extrapolate="clamp" if clamp else "error")
             table.kernel()  # a table that does not cover 0-90 deg is refused here, not at the first flight
         except (ValueError, KeyError, IndexError) as exc:
-            message = in_upload_words(str(exc) or type(exc).__name__, path, filename)
-            # the library's advice in the page's words
-            message = re.sub(r"load it with extrapolate=.clamp.", f"tick '{CLAMP_LABEL}'", message)
+            # the library's advice in the page's words (the error's structure, not its text)
+            page_words = {"clamp": f"tick '{CLAMP_LABEL}'"}
+            text = exc.words(remedies=page_words) if isinstance(exc, InputError) else str(exc)
+            message = in_upload_words(text or type(exc).__name__, path, filename)
             raise FieldError("aero", message if name in message else f"{name}: {message}") from None
     # named by the upload, so that the summary and the legend say which table flew
     table.name = f"{name} ({table.name})"

@@ -13,7 +13,8 @@ none of the others imports it, so there is no cycle.
 Units on the command line: m/s, degrees, Hz, metres, seconds.  Exit codes:
 0 done; 1 a flight or a study's flights did not land (the reason on
 standard error); 2 bad input, in one line on standard error, never a
-traceback; 130 interrupted.
+traceback; 3 an internal fault (a bug in ringwing: one line, the traceback with
+``RINGWING_TRACEBACK=1``); 130 interrupted.
 """
 
 from __future__ import annotations
@@ -21,10 +22,12 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import traceback
 import warnings
 
+from ..errors import FieldWarning, InputError, MissingExtra, NotConverged, TaskError
 from . import aero, app, experiment, figures, flights, studies, video
-from ._messages import cli_words
+from ._messages import cli_words, input_words
 from ._outcome import NoLanding
 from ._parser import OverviewFormatter, Parser, UsageError
 
@@ -77,7 +80,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _show_warning(message, category, filename, lineno, file=None, line=None):
     """A warning as one line, in the command line's words (not ``file:line: Category: ...`` and source)."""
-    print(f"ringwing: warning: {cli_words(str(message))}", file=sys.stderr if file is None else file)
+    text = input_words(message) if isinstance(message, FieldWarning) else cli_words(str(message))
+    print(f"ringwing: warning: {text}", file=sys.stderr if file is None else file)
 
 
 def main(argv=None) -> int:
@@ -107,12 +111,17 @@ def main(argv=None) -> int:
             devnull = os.open(os.devnull, os.O_WRONLY)
             os.dup2(devnull, sys.stdout.fileno())
             return 141  # 128 + SIGPIPE
-        except (UsageError, ValueError, RuntimeError) as exc:
+        except InputError as exc:
+            print(f"ringwing: error: {input_words(exc)}", file=sys.stderr)
+            return 2
+        except (UsageError, ValueError, MissingExtra, NotConverged, TaskError) as exc:
             message = cli_words(str(exc)) if str(exc) else type(exc).__name__
             print(f"ringwing: error: {message}", file=sys.stderr)
             return 2
         except OSError as exc:
-            if exc.filename:  # "x.csv: Permission denied", not "[Errno 13] Permission denied: 'x.csv'"
+            if hasattr(exc, "words"):  # an unreachable scheduler names its flag
+                message = input_words(exc)
+            elif exc.filename:  # "x.csv: Permission denied", not "[Errno 13] Permission denied: 'x.csv'"
                 message = f"{exc.filename}: {exc.strerror or exc}"
             else:
                 message = cli_words(str(exc)) if str(exc) else type(exc).__name__
@@ -127,6 +136,26 @@ def main(argv=None) -> int:
             detail = getattr(exc, "message", None) or "interrupted"
             print(f"ringwing: {detail}", file=sys.stderr)
             return 130
+        except Exception as exc:
+            return _internal_fault(exc)
+
+
+#: Set to 1 to see the traceback of an internal fault.
+TRACEBACK_VARIABLE = "RINGWING_TRACEBACK"
+
+
+def _internal_fault(exc: BaseException) -> int:
+    """Report a fault of ringwing itself (a bug): one line, exit code 3, the traceback on request."""
+    if os.environ.get(TRACEBACK_VARIABLE):
+        traceback.print_exception(exc, file=sys.stderr)
+    detail = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
+    print(
+        f"ringwing: internal error (a bug in ringwing, not in your input): {type(exc).__name__}"
+        f"{': ' + detail if detail else ''}; please report it with the command line "
+        f"({TRACEBACK_VARIABLE}=1 shows the traceback)",
+        file=sys.stderr,
+    )
+    return 3
 
 
 __all__ = ["COMMANDS", "UsageError", "build_parser", "main"]

@@ -2,9 +2,10 @@
 
 The Python API names its fields (``angle_deg: 95.0 deg is outside...``,
 ``load it with extrapolate='clamp'``); a user of the command line typed
-flags (``--angle``, ``--extrapolate clamp``).  :func:`cli_words` rewrites an
-API message into the flags, and :func:`plain` writes numbers as a person
-would type them (never ``np.float64(-5.0)``).
+flags (``--angle``, ``--extrapolate clamp``).  An error that names an input
+carries it (:class:`ringwing.errors.InputError`): :func:`input_words` words it with
+the flag that sets the field and the command line's remedies, from its structure.
+:func:`plain` writes numbers as a person would type them (never ``np.float64(-5.0)``).
 """
 
 from __future__ import annotations
@@ -37,14 +38,10 @@ FIELD_FLAGS = {
     "checkpoint": "--checkpoint",
 }
 
-#: API spellings inside a message -> the command line's.
-_PHRASES = (
-    (re.compile(r"extrapolate\s*=\s*['\"]clamp['\"]"), "--extrapolate clamp"),
-    (re.compile(r"extrapolate\s*=\s*['\"]error['\"]"), "--extrapolate error"),
-)
+#: Remedies (:mod:`ringwing.errors`) in the command line's words.
+REMEDIES = {"clamp": "--extrapolate clamp", "error": "--extrapolate error"}
 #: ``np.float64(-5.0)``, ``np.int64(3)``: numpy scalars as their repr shows them.
 _NUMPY_REPR = re.compile(r"\bnp\.(?:float|int|uint|complex)\d*\(([^()]*)\)")
-_LEADING_FIELD = re.compile(r"^([a-z_]+):(\s)")
 
 
 def plain(value) -> str:
@@ -60,27 +57,27 @@ def plain(value) -> str:
     return f"{number:.10g}"
 
 
+def input_words(error) -> str:
+    """An :class:`~ringwing.errors.InputError` or a field warning in the command line's words.
+
+    The field is named by the flag that sets it (:data:`FIELD_FLAGS`; a field without a flag
+    keeps its name) and remedies are spelled for the command line (``--extrapolate clamp``),
+    from the error's structure, not from its text.
+    """
+    line = error.words(FIELD_FLAGS.get(error.field), REMEDIES)
+    line = line.strip().splitlines()[0] if line.strip() else type(error).__name__
+    return _NUMPY_REPR.sub(lambda m: m.group(1), line)
+
+
 def cli_words(message: str) -> str:
-    """One line of ``message`` with numpy reprs made plain and API field names made flags.
+    """One line of a message that carries no structure (not an :class:`~ringwing.errors.InputError`).
 
-    Parameters
-    ----------
-    message : str
-        An error message of the Python API or of the command line.
-
-    Returns
-    -------
-    str
-        Its first line, rewritten.
+    Only its first line is kept, with numpy scalars written as numbers (``np.float64(-5.0)`` ->
+    ``-5.0``; a value shown without :func:`ringwing._validation.show`).  Field names and
+    remedies are not rewritten here: errors that name an input carry it (:func:`input_words`).
     """
     line = message.strip().splitlines()[0] if message.strip() else ""
-    line = _NUMPY_REPR.sub(lambda m: m.group(1), line)
-    for pattern, words in _PHRASES:
-        line = pattern.sub(words, line)
-    match = _LEADING_FIELD.match(line)
-    if match and match.group(1) in FIELD_FLAGS:
-        line = FIELD_FLAGS[match.group(1)] + ":" + line[match.end(1) + 1 :]
-    return line
+    return _NUMPY_REPR.sub(lambda m: m.group(1), line)
 
 
-__all__ = ["FIELD_FLAGS", "cli_words", "plain"]
+__all__ = ["FIELD_FLAGS", "cli_words", "input_words", "plain"]

@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..errors import NotConverged
 from ..parameters import PARAMETERS
 
 #: Relative forward-difference step of the Jacobian (times max(|value|, typical scale)).
@@ -246,9 +247,9 @@ class FitResult:
         return sorted(pairs, key=lambda p: -abs(p[2]))
 
     def require_converged(self) -> FitResult:
-        """This result, or a RuntimeError saying why the fit did not converge."""
+        """This result, or a :class:`~ringwing.errors.NotConverged` (a RuntimeError) saying why not."""
         if not self.converged:
-            raise RuntimeError(f"fit: not converged: {self.message}")
+            raise NotConverged(f"fit: not converged: {self.message}")
         return self
 
     def report(self) -> str:

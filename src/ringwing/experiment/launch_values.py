@@ -24,6 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import InputError
+
 #: One sigma.
 ONE_SIGMA = 0.6826894921370859
 
@@ -63,7 +65,7 @@ def first_frames_value(values, *, n: int = 5, systematic: float = 0.0, confidenc
         If fewer than ``n`` values are given, ``n < 2``, or a value is not finite.
     """
     if isinstance(n, bool) or not isinstance(n, int) or n < 2:
-        raise ValueError(f"n: {n!r} is not allowed; it must be an integer >= 2 (frames)")
+        raise InputError("n", f"{n!r} is not allowed; it must be an integer >= 2 (frames)")
     values = np.asarray(values, dtype=float)
     if values.size < n:
         raise ValueError(f"{source or 'values'}: {values.size} values for the first n={n} frames")

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import importlib
 
+from ...errors import MissingExtra
+
 #: Module -> the distribution that provides it (what the message tells the user to install).
 PROVIDERS = {"cv2": "opencv-python-headless", "av": "av (PyAV)"}
 
@@ -19,6 +21,6 @@ def require(module: str):
     try:
         return importlib.import_module(module)
     except ImportError:
-        raise RuntimeError(
+        raise MissingExtra(
             f'video tracking needs {PROVIDERS[module]}: pip install "ringwing[video]"'
         ) from None

@@ -1,0 +1,119 @@
+"""Errors that carry their structure: which field, what value, what is allowed, what to do.
+
+A bad input is an :class:`InputError` (a ValueError, so ``except ValueError`` keeps working):
+besides its message it keeps the ``field`` it is about (the API's name, ``"angle_deg"``), the
+``value`` it got and what is ``allowed``.  Each interface words it in its own terms from that
+structure, never by rewriting the text: the command line names the flag that sets the field
+(``--angle``), the explorer the control.
+
+A remedy that differs between interfaces (``load it with extrapolate='clamp'`` in Python,
+``--extrapolate clamp`` on the command line) is written in the message as a token
+``{remedy:NAME}``, spelled by :data:`API_REMEDIES` in ``str(error)`` and by each interface's
+own spellings in :meth:`InputError.words`.
+
+:class:`MissingExtra` is an optional dependency that is not installed (the message names the
+extra to install); :class:`NotConverged` a fit that was required to converge and did not.
+Anything else that escapes the library is a fault of ringwing itself, a bug: the command line
+reports it as such (exit code 3), never as bad input.
+"""
+
+from __future__ import annotations
+
+#: How the Python API spells each remedy token ``{remedy:NAME}``; another interface passes its
+#: own spellings to :meth:`InputError.words` (the command line: ``--extrapolate clamp``).
+API_REMEDIES = {"clamp": "extrapolate='clamp'", "error": "extrapolate='error'"}
+_MISSING = object()
+
+
+def spell(text: str, remedies: dict | None = None) -> str:
+    """``text`` with every ``{remedy:NAME}`` token spelled by ``remedies`` (default :data:`API_REMEDIES`)."""
+    words = {**API_REMEDIES, **(remedies or {})}
+    for name, spelled in words.items():
+        text = text.replace("{remedy:" + name + "}", spelled)
+    return text
+
+
+class InputError(ValueError):
+    """A bad input, with the field it is about, the value it got and what is allowed.
+
+    Parameters
+    ----------
+    field : str
+        The API's name of the input (``"angle_deg"``, ``"scales['cl']"``, ``"dt"``).
+    detail : str
+        The message after ``"field: "``; may hold ``{remedy:NAME}`` tokens.
+    value : object, optional
+        The value refused.
+    allowed : str, optional
+        What is allowed, in words (``"a finite number > 0 m/s"``).
+    where : str, optional
+        Which of several it is about, written before the field (``"flight 3 of 10: "``).
+
+    ``str(error)`` is ``"where field: detail"`` in the API's words; :meth:`words` gives it for
+    another audience and with another name for the field.
+    """
+
+    def __init__(
+        self, field: str, detail: str, *, value=_MISSING, allowed: str | None = None, where: str = ""
+    ):
+        self.field = field
+        self.detail = detail
+        self.value = None if value is _MISSING else value
+        self.allowed = allowed
+        self.where = where
+        super().__init__(self.words())
+
+    def words(self, field: str | None = None, remedies: dict | None = None) -> str:
+        """The message with the field named ``field`` and remedies spelled by ``remedies``.
+
+        Without arguments it is ``str(error)``, the API's words.
+        """
+        return f"{self.where}{field or self.field}: {spell(self.detail, remedies)}"
+
+    def __reduce__(self):  # pickles across processes (a dask worker's error) with its structure
+        return (_rebuild, (self.field, self.detail, self.value, self.allowed, self.where))
+
+
+def _rebuild(field, detail, value, allowed, where):
+    return InputError(field, detail, value=value, allowed=allowed, where=where)
+
+
+class FieldWarning(UserWarning):
+    """A warning about one input, with its field (the CLI names the flag, as for an :class:`InputError`)."""
+
+    def __init__(self, field: str, detail: str, *, where: str = ""):
+        self.field = field
+        self.detail = detail
+        self.where = where
+        super().__init__(f"{where}{field}: {detail}")
+
+    def words(self, field: str | None = None, remedies: dict | None = None) -> str:
+        """The message with the field named ``field`` and remedies spelled by ``remedies``."""
+        return f"{self.where}{field or self.field}: {spell(self.detail, remedies)}"
+
+
+class MissingExtra(RuntimeError):
+    """An optional dependency is not installed; the message says which extra brings it."""
+
+
+class NotConverged(RuntimeError):
+    """A fit that was required to converge did not."""
+
+
+class TaskError(RuntimeError):
+    """A task of a study failed permanently (after its retries); ``index`` is its position in ``tasks``."""
+
+    def __init__(self, index, n_tasks, cause):
+        self.index = index
+        super().__init__(f"task {index} of {n_tasks} failed: {type(cause).__name__}: {cause}")
+
+
+__all__ = [
+    "API_REMEDIES",
+    "FieldWarning",
+    "InputError",
+    "MissingExtra",
+    "NotConverged",
+    "TaskError",
+    "spell",
+]
