@@ -18,10 +18,21 @@ from ._version import __version__
 from .bodies import Body, Ring
 from .flight import Flight, simulate
 from .launch import Environment, Launch
+from .scenario import Scenario
 
 _LAZY_MODULES = ("aero", "analysis", "experiment", "plotting", "results", "core")
 
-__all__ = ["Body", "Environment", "Flight", "Launch", "Ring", "__version__", "simulate", *_LAZY_MODULES]
+__all__ = [
+    "Body",
+    "Environment",
+    "Flight",
+    "Launch",
+    "Ring",
+    "Scenario",
+    "__version__",
+    "simulate",
+    *_LAZY_MODULES,
+]
 
 
 def __getattr__(name):
