@@ -53,6 +53,7 @@ def parameter_vectors(
     spin_sign,
     scales: dict,
     aero_on: bool,
+    wind=(0.0, 0.0, 0.0),
 ) -> np.ndarray:
     """The per-flight parameter vectors of :mod:`ringwing.core.layout`, one row per flight.
 
@@ -83,6 +84,10 @@ def parameter_vectors(
         others are 1.
     aero_on : bool
         False for the reference parabola.
+    wind : sequence of 3 (scalar or array), optional
+        Velocity of the air over the ground, m/s (x downrange, y left, z up); still air by
+        default.  The extension point of the wind (:data:`ringwing.core.layout.WIND_X`): the
+        core reads it where the air velocity is formed; no public input sets it yet.
 
     Returns
     -------
@@ -100,6 +105,9 @@ def parameter_vectors(
         lay.GRAVITY: gravity,
         lay.SPIN_SIGN: spin_sign,
         lay.AERO_ON: 1.0 if aero_on else 0.0,
+        lay.WIND_X: wind[0],
+        lay.WIND_Y: wind[1],
+        lay.WIND_Z: wind[2],
     }
     for name in SCALE_NAMES:
         columns[PARAMETERS[name].slot] = scales.get(name, 1.0)

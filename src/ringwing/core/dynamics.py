@@ -25,6 +25,9 @@ Equations (labels of the paper)
   never states its spin direction, so no trajectory of the paper depends on
   the choice; we use the physically correct sign and define the default spin
   direction from the observed drift instead (see :class:`ringwing.Launch`).
+* the air velocity: forces, torques and the spin decay see the velocity relative to the air,
+  ``v - wind`` (the per-flight wind of :mod:`ringwing.core.layout`, zero in still air: the
+  paper's case); the position moves with the ground velocity ``v``.
 * spin decay  (eq:RotDecreaseEquation).  As printed the equation subtracts a
   torque from an angular momentum without a time step and is not
   dimensionally consistent; we integrate
@@ -111,15 +114,26 @@ def rhs(y, p, kernel, dydt, diag):
         ``layout.OK``, or a termination code (angle of attack outside the
         model, vanished spin, non-finite state).
     """
-    breaks, cl_coef, cd_coef, cop_coef, spin_poly, scalars = kernel
-    vx = y[lay.VX]
-    vy = y[lay.VY]
-    vz = y[lay.VZ]
+    breaks = kernel.breaks
+    cl_coef = kernel.cl_coef
+    cd_coef = kernel.cd_coef
+    cop_coef = kernel.cop_coef
+    spin_poly = kernel.spin_poly
+    scalars = kernel.scalars
+    # the ground velocity moves the body; the air velocity (ground velocity minus the wind) makes
+    # the aerodynamic forces, torques and the spin decay (with no wind: the same numbers, v - 0 = v)
+    gx = y[lay.VX]
+    gy = y[lay.VY]
+    gz = y[lay.VZ]
+    vx = gx - p[lay.WIND_X]
+    vy = gy - p[lay.WIND_Y]
+    vz = gz - p[lay.WIND_Z]
     lx = y[lay.LX]
     ly = y[lay.LY]
     lz = y[lay.LZ]
     lmag = math.sqrt(lx * lx + ly * ly + lz * lz)
-    speed = math.sqrt(vx * vx + vy * vy + vz * vz)
+    ground_speed = math.sqrt(gx * gx + gy * gy + gz * gz)
+    speed = math.sqrt(vx * vx + vy * vy + vz * vz)  # the airspeed
     if not (math.isfinite(lmag) and math.isfinite(speed) and math.isfinite(y[lay.Z])):
         return lay.NON_FINITE
     if lmag <= 1e-300:
@@ -132,12 +146,12 @@ def rhs(y, p, kernel, dydt, diag):
     mass = p[lay.MASS]
     gravity = p[lay.GRAVITY]
 
-    dydt[lay.X] = vx
-    dydt[lay.Y] = vy
-    dydt[lay.Z] = vz
+    dydt[lay.X] = gx
+    dydt[lay.Y] = gy
+    dydt[lay.Z] = gz
 
     diag[lay.D_OMEGA] = omega
-    diag[lay.D_SPEED] = speed
+    diag[lay.D_SPEED] = ground_speed
     diag[lay.D_AXIS_X] = axx
     diag[lay.D_AXIS_Y] = axy
     diag[lay.D_AXIS_Z] = axz

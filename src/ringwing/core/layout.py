@@ -31,7 +31,11 @@ CD_SCALE = 10  #: multiplies the drag coefficient
 COP_SCALE = 11  #: multiplies the centre-of-pressure distance from the leading edge
 SHEAR_SCALE = 12  #: multiplies the wall shear stress
 AERO_ON = 13  #: 1.0 with aerodynamics, 0.0 for the reference parabola (gravity only)
-N_PARAMS = 14
+#: Velocity of the air relative to the ground, m/s (x downrange, y to the left, z up): the
+#: aerodynamics see ``v - wind`` (:func:`ringwing.core.dynamics.rhs`); zero for every shipped
+#: study so far (still air, as in the paper's gym)
+WIND_X, WIND_Y, WIND_Z = 14, 15, 16
+N_PARAMS = 17
 
 # --- diagnostics, filled by the right-hand side ---------------------------------
 D_AOA = 0  #: angle of attack, rad (eq:angleOfAttack)
