@@ -36,6 +36,14 @@ Conventions (SI throughout)
     sqrt(L)`` (Blasius mean skin friction ``1.328 / sqrt(Re_L)``);
   - the spin corrections are evaluated at ``min(omega, spin_max)``: a fitted
     polynomial is not extrapolated beyond the spin rates it was made for.
+* ``cm_coef`` is a pitching moment about the centre of mass, as a length: the moment
+  coefficient times the reference length, in metres, in the layout of the other curves, so that
+  the moment is ``q S cm(alpha)`` (N m) about the pitch axis ``v_hat x e_hat`` (``e_hat`` the
+  lift direction of eq:liftDirection): positive pitches the nose up, away from the velocity.
+  The ring's torque is the COP-COM offset of eq:TorqueChange, so a ring's kernel has no moment
+  curve: :data:`NO_MOMENT`, a ``(4, 1)`` array of zeros whose one column does not match the
+  pieces, which the core recognises and skips (:func:`has_moment`).  The extension point of the
+  bodies that carry a pitching moment of their own (a flying disc's ``CM``).
 """
 
 from __future__ import annotations
@@ -61,6 +69,10 @@ N_SCALARS = 5
 SPIN_CL, SPIN_CD, SPIN_COP = 0, 1, 2
 
 NO_SPIN_CORRECTION = np.array([[1.0, 0.0, 0.0, 0.0]] * 3)
+#: The moment curve of a kernel without one (every ring's): see the module docstring.
+#: (Writeable, like every kernel array, so that single flights and the batch loop share one
+#: compiled type; never written.)
+NO_MOMENT = np.zeros((4, 1))
 
 
 class AeroKernel(NamedTuple):
@@ -80,6 +92,9 @@ class AeroKernel(NamedTuple):
     scalars : ndarray, shape (5,)
         ``[reference_area_m2, cd_viscous_coef, shear_coef, aoa_max_rad,
         spin_max_rad_s]``.
+    cm_coef : ndarray, shape (4, m), or (4, 1) without a moment
+        Pitching moment about the centre of mass as a length, m (the module docstring);
+        default :data:`NO_MOMENT`.
     """
 
     breaks: np.ndarray
@@ -88,6 +103,7 @@ class AeroKernel(NamedTuple):
     cop_coef: np.ndarray
     spin_poly: np.ndarray
     scalars: np.ndarray
+    cm_coef: np.ndarray = NO_MOMENT
 
 
 def make_kernel(
@@ -102,6 +118,7 @@ def make_kernel(
     aoa_max: float | None = None,
     spin_poly=None,
     spin_max: float = math.inf,
+    cm_coef=None,
     copy: bool = True,
 ) -> AeroKernel:
     """Build and check an :class:`AeroKernel` from its parts.
@@ -127,6 +144,9 @@ def make_kernel(
     spin_max : float, optional
         Spin rate (rad/s) above which the corrections are held constant;
         default no limit.
+    cm_coef : array_like, shape (k, m) with k <= 4, optional
+        Pitching moment about the centre of mass as a length (CM times the reference length,
+        m), in the layout of the other curves; default none (:data:`NO_MOMENT`).
     copy : bool, optional
         Copy ``breaks`` and 4-row coefficient arrays (default), so that the
         kernel owns its arrays; ``False`` keeps float64 C-contiguous arrays
@@ -145,7 +165,10 @@ def make_kernel(
         raise ValueError("breaks: angles of attack must be finite")
     pieces = breaks.size - 1
     coefs = []
-    for name, coef in (("cl_coef", cl_coef), ("cd_coef", cd_coef), ("cop_coef", cop_coef)):
+    curves = [("cl_coef", cl_coef), ("cd_coef", cd_coef), ("cop_coef", cop_coef)]
+    if cm_coef is not None:
+        curves.append(("cm_coef", cm_coef))
+    for name, coef in curves:
         coef = np.atleast_2d(np.asarray(coef, dtype=np.float64))
         if coef.ndim != 2 or coef.shape[1] != pieces or coef.shape[0] > 4:
             raise ValueError(f"{name}: shape {coef.shape} does not match (<=4, {pieces})")
@@ -179,7 +202,13 @@ def make_kernel(
     if math.isnan(spin_max) or spin_max <= 0:
         raise ValueError(f"spin_max: {spin_max!r} rad/s must be > 0 (inf for no limit)")
     scalars = np.array([reference_area, cd_viscous_coef, shear_coef, aoa_max, spin_max], dtype=np.float64)
-    return AeroKernel(breaks, coefs[0], coefs[1], coefs[2], spin_poly, scalars)
+    moment = coefs[3] if cm_coef is not None else NO_MOMENT
+    return AeroKernel(breaks, coefs[0], coefs[1], coefs[2], spin_poly, scalars, moment)
+
+
+def has_moment(kernel) -> bool:
+    """True when the kernel carries a moment curve of its own (not :data:`NO_MOMENT`)."""
+    return kernel.cm_coef.shape[-1] == kernel.breaks.size - 1 and kernel.cm_coef is not NO_MOMENT
 
 
 def gravity_only_kernel() -> AeroKernel:
@@ -198,6 +227,7 @@ def kernel_options(kernel: AeroKernel) -> dict:
         "aoa_max": float(scalars[AOA_MAX]),
         "spin_poly": kernel.spin_poly,
         "spin_max": float(scalars[SPIN_MAX]),
+        "cm_coef": kernel.cm_coef if has_moment(kernel) else None,
     }
 
 
@@ -338,10 +368,13 @@ def mirror_beyond_90(kernel: AeroKernel, reference_length: float) -> AeroKernel:
     half = math.pi / 2
     if abs(kernel.breaks[-1] - half) > 1e-12 or abs(kernel.scalars[AOA_MAX] - half) > 1e-12:
         raise ValueError("mirror_beyond_90: the kernel must end exactly at 90 deg")
+    if has_moment(kernel):
+        raise ValueError("mirror_beyond_90: a moment curve is not mirrored; give the curves up to 180 deg")
     breaks, cl, cd, cop = mirrored_pieces(
         kernel.breaks, kernel.cl_coef, kernel.cd_coef, kernel.cop_coef, reference_length
     )
-    return make_kernel(breaks, cl, cd, cop, **{**kernel_options(kernel), "aoa_max": math.pi}, copy=False)
+    options = {**kernel_options(kernel), "aoa_max": math.pi}
+    return make_kernel(breaks, cl, cd, cop, **options, copy=False)
 
 
 def mirrored_pieces(breaks, cl_coef, cd_coef, cop_coef, reference_length: float):

@@ -94,7 +94,13 @@ def fly_batch(
     summaries : ndarray, shape (n, N_SUMMARY)
     grid : ndarray, shape (n, m, k)
     """
-    breaks, cl_coef, cd_coef, cop_coef, spin_poly, scalars = stacked
+    breaks = stacked.breaks
+    cl_coef = stacked.cl_coef
+    cd_coef = stacked.cd_coef
+    cop_coef = stacked.cop_coef
+    spin_poly = stacked.spin_poly
+    scalars = stacked.scalars
+    cm_coef = stacked.cm_coef
     n = y0s.shape[0]
     summaries = np.empty((n, N_SUMMARY))
     # the grid row of each flight: its own, or the common row 0 (an index array, typed as int64
@@ -107,7 +113,7 @@ def fly_batch(
         k = members[i]
         # The member's slices of C-contiguous stacks are C-contiguous arrays, so this kernel has
         # the numba type of a single flight's: integrate, rhs and summarize compile once for both.
-        kernel = AeroKernel(breaks, cl_coef[k], cd_coef[k], cop_coef[k], spin_poly[k], scalars[k])
+        kernel = AeroKernel(breaks, cl_coef[k], cd_coef[k], cop_coef[k], spin_poly[k], scalars[k], cm_coef[k])
         t, y, f, status = integrate(method, y0s[i], params[i], kernel, dt, rtol, max_step, t_max, max_steps)
         summarize(t, y, f, status, params[i], kernel, headings[i], summaries[i])
         if codes.shape[0] > 0 and t_grid.shape[1] > 0:

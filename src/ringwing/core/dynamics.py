@@ -120,6 +120,7 @@ def rhs(y, p, kernel, dydt, diag):
     cop_coef = kernel.cop_coef
     spin_poly = kernel.spin_poly
     scalars = kernel.scalars
+    cm_coef = kernel.cm_coef
     # the ground velocity moves the body; the air velocity (ground velocity minus the wind) makes
     # the aerodynamic forces, torques and the spin decay (with no wind: the same numbers, v - 0 = v)
     gx = y[lay.VX]
@@ -232,6 +233,14 @@ def rhs(y, p, kernel, dydt, diag):
     mx = -arm * (axy * fz - axz * fy)
     my = -arm * (axz * fx - axx * fz)
     mz = -arm * (axx * fy - axy * fx)
+    # a pitching moment of the body's own (core.aerokernel, cm_coef: CM times the reference length):
+    # q S cm about v_hat x e_hat, nose up; a ring's kernel has none and skips this
+    if cm_coef.shape[1] == breaks.shape[0] - 1 and enorm > 1e-14:
+        moment = qs * piece_value(cm_coef, piece, dx)
+        scale = moment / (speed * enorm)
+        mx += scale * (vy * ez - vz * ey)
+        my += scale * (vz * ex - vx * ez)
+        mz += scale * (vx * ey - vy * ex)
 
     # eq:RotDecreaseEquation as a torque along -L
     r_a = p[lay.SPIN_RADIUS]

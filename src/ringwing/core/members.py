@@ -25,6 +25,8 @@ from .aerokernel import AeroKernel
 # The fields of AeroKernel, in its order: the batch loop unpacks both the same way, and a
 # member's slices, taken field by field, make its AeroKernel.
 _StackedFields = NamedTuple("_StackedFields", [(name, np.ndarray) for name in AeroKernel._fields])
+# the moment curve is optional, as in AeroKernel: a family of rings gives none (check_stacked fills it)
+_StackedFields.__new__.__defaults__ = (None,)
 
 
 class StackedKernel(_StackedFields):
@@ -46,6 +48,9 @@ class StackedKernel(_StackedFields):
         Member spin corrections.
     scalars : ndarray, shape (K, 5)
         Member scalars (:data:`~ringwing.core.aerokernel.N_SCALARS`).
+    cm_coef : ndarray, shape (K, 4, m) or (K, 4, 1), optional
+        Member moment curves (:data:`~ringwing.core.aerokernel.NO_MOMENT` for each when not
+        given: a family of rings has none).
     """
 
     __slots__ = ()
@@ -145,10 +150,15 @@ def check_stacked(stacked, n_members: int | None = None) -> StackedKernel:
     ValueError
         Naming the array (and member) that is wrong and what is required.
     """
-    if len(stacked) != len(StackedKernel._fields):
-        raise ValueError(f"stacked: {len(stacked)} arrays; a StackedKernel has {len(StackedKernel._fields)}")
+    n_fields = len(StackedKernel._fields)
+    if len(stacked) not in (n_fields - 1, n_fields):
+        raise ValueError(f"stacked: {len(stacked)} arrays; a StackedKernel has {n_fields}, the last optional")
+    stacked = StackedKernel(*stacked)
+    k_given = np.shape(stacked.scalars)[0] if np.ndim(stacked.scalars) == 2 else 0
+    if stacked.cm_coef is None:  # no moment curves: each member without one
+        stacked = stacked._replace(cm_coef=np.zeros((k_given, *ak.NO_MOMENT.shape)))
     arrays = [np.ascontiguousarray(a, dtype=np.float64) for a in stacked]
-    breaks, scalars = arrays[0], arrays[-1]
+    breaks, scalars = arrays[0], arrays[StackedKernel._fields.index("scalars")]
     if breaks.ndim != 1 or breaks.size < 2 or not np.all(np.isfinite(breaks)) or np.any(np.diff(breaks) <= 0):
         raise ValueError("breaks: need at least two finite, strictly increasing angles of attack")
     if breaks[0] > 0.0:
@@ -161,6 +171,7 @@ def check_stacked(stacked, n_members: int | None = None) -> StackedKernel:
         "cop_coef": (k, 4, pieces),
         "spin_poly": (k, 3, 4),
         "scalars": (k, ak.N_SCALARS),
+        "cm_coef": (k, 4, pieces if np.shape(stacked.cm_coef)[-1] == pieces else 1),
     }
     for (name, shape), array in zip(shapes.items(), arrays[1:], strict=True):
         if array.shape != shape or k < 0:
