@@ -390,27 +390,6 @@ def _curves_chunk(model, a, v):
     return cl, cd, cop
 
 
-def separated_lift_kept(model: str = "k-omega-sst", shape: dict | None = None) -> np.ndarray:
-    """``R`` of the separated branch (the lift it keeps) for members, shape (K,)."""
-    values = _member_values(shape)
-    a = np.deg2rad(GRID_DEG)
-    onset = np.radians(values["sep_onset_deg"])[:, None]
-    a0 = A0_K
-    if model == "transition-sst":
-        onset = onset + math.radians(TRANSITION_SEP_DELAY_DEG)
-        a0 = A0_T
-    _, _, kept = _lift_drag(
-        a,
-        onset,
-        np.radians(values["sep_width_deg"])[:, None],
-        values["drag_exponent"][:, None],
-        values["cn90"][:, None],
-        a0,
-        CD0_K,
-    )
-    return kept[:, 0]
-
-
 def spin_poly() -> np.ndarray:
     """The (3, 4) spin corrections (rows CL, CD, COP) of both tables."""
     poly = np.zeros((3, 4))

@@ -67,16 +67,6 @@ def piece_value(coef, i, dx):
 
 
 @njit(cache=True)
-def ppoly_value(breaks, coef, x):
-    """Evaluate a piecewise cubic (scipy ``PPoly`` layout) at a scalar ``x``.
-
-    ``x`` outside ``breaks`` uses the end pieces; callers check the range.
-    """
-    i = piece_index(breaks, x)
-    return piece_value(coef, i, x - breaks[i])
-
-
-@njit(cache=True)
 def spin_factor(spin_poly, row, omega):
     """Multiplicative spin correction ``c0 + c1 w + c2 w^2 + c3 w^3`` (rad/s)."""
     return ((spin_poly[row, 3] * omega + spin_poly[row, 2]) * omega + spin_poly[row, 1]) * omega + spin_poly[

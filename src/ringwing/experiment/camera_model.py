@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .corrections import close_up_depth_offset, intercept_projection
-from .observation import AXIS_INDEX, Calibration, Camera, Observation
+from .observation import Calibration, Camera, Observation
 from .track import build_track
 
 
@@ -178,9 +178,3 @@ def write_csv(footage: Footage, path):
 
     return write_track_csv(footage.observation.track, path)
 
-
-def truth_at(footage: Footage, axis: str):
-    """The true coordinate ``axis`` at the footage's samples (a shortcut for tests)."""
-    if axis not in AXIS_INDEX:
-        raise ValueError(f"axis {axis!r} must be 'x', 'y' or 'z'")
-    return footage.truth[f"{axis}_m"].to_numpy()

@@ -9,7 +9,6 @@ import numpy as np
 
 from .forces import TrigQuadratic
 from .geometry import RingGeometry
-from .viscous import friction_drag
 
 #: Angle (rad) at which the small-angle limits are evaluated (the coefficients are exact closed
 #: forms in the angle, so the limit is reached to ~1e-8 relative).
@@ -195,11 +194,6 @@ class RingSolution:
             "panels": list(self.panels),
             "seconds": self.seconds,
         }
-
-    def with_viscous(self, speed: float, nu: float, friction: str) -> RingSolution:
-        """The same potential flow with another viscous part."""
-        cd0 = friction_drag(self.geometry, speed, nu, friction)
-        return RingSolution(self.potential, float(speed), float(nu), friction, cd0)
 
     # -- the table ------------------------------------------------------------------------------
     def table(self, *, separation_model: bool = True, name: str | None = None, **separation_options):
