@@ -40,28 +40,39 @@ from ..errors import InputError
 from ..flight import resolve_aero, resolve_ring
 from ..launch import Environment, Launch
 from ..validity import check_batch
-from .parameters import BODY_COLUMNS, BODY_RULES, PARAMETERS, batch_inputs, member_routing, value_arrays
 
-#: Flights per task (a chunk flown in one compiled call; one dask task each).
-DEFAULT_CHUNK = 2000
+# The result and the budget live in modules of their own; their names stay importable from here,
+# where studies and tests have found them.
+from .batch_result import (
+    ALL_CODES,
+    ALOFT,
+    CONVERTED_COLUMNS,
+    GRID_COLUMNS,
+    REFUSED,
+    SUMMARY_COLUMNS,
+    TOUCHDOWN_COLUMNS,
+    BatchResult,
+)
+from .budget import (
+    BYTES_PER_FLIGHT,
+    BYTES_PER_MEMBER,
+    BYTES_PER_MEMBER_BUILT,
+    BYTES_PER_SAMPLE,
+    DEFAULT_CHUNK,
+    FLIGHTS_PER_SECOND,
+    MEMBERS_PER_SECOND,
+    SAMPLES_PER_SECOND,
+    available_memory,
+    estimate,
+)
+from .budget import check_fits as _refuse_beyond
+from .parameters import BODY_COLUMNS, BODY_RULES, PARAMETERS, batch_inputs, member_routing, value_arrays
+from .sampling import MAX_GRID_POINTS, sampling, time_offsets
+
 #: Most flights one call flies (their summaries alone take 192 bytes each).
 MAX_FLIGHTS = 5_000_000
-#: Most samples of a common time grid.
-MAX_GRID_POINTS = 1_000_000
-#: Status of a flight that ``invalid="nan"`` refused (not flown): below every termination code
-#: of :mod:`ringwing.core.layout`.
-REFUSED = -1
 #: Values ``invalid`` takes: refuse the batch, or give NaN for the refused flights.
 INVALID_CHOICES = ("raise", "nan")
-#: Summary columns that describe the touchdown: missing (NaN) for a flight that did not land.
-TOUCHDOWN_COLUMNS = (
-    "time_aloft_s",
-    "landing_x_m",
-    "landing_y_m",
-    "landing_speed_m_s",
-    "landing_spin_hz",
-    "landing_aoa_deg",
-)
 
 
 def part_of(batch_kwargs: dict, name: str) -> dict:
@@ -75,61 +86,6 @@ def part_of(batch_kwargs: dict, name: str) -> dict:
     if batch_kwargs.get("checkpoint") is None:
         return dict(batch_kwargs)
     return {**batch_kwargs, "checkpoint": Path(batch_kwargs["checkpoint"]) / name}
-
-
-#: Summary columns of a batch table: name -> index in the compiled summary.
-SUMMARY_COLUMNS = {
-    "distance_m": cs.S_DISTANCE,
-    "time_aloft_s": cs.S_END_T,
-    "drift_m": cs.S_DRIFT,  # signed: positive to the left of the launch line
-    "max_drift_left_m": cs.S_MAX_DRIFT_LEFT,
-    "max_drift_right_m": cs.S_MAX_DRIFT_RIGHT,
-    "max_abs_drift_m": cs.S_MAX_ABS_DRIFT,
-    "max_height_m": cs.S_MAX_HEIGHT,
-    "landing_x_m": cs.S_END_X,
-    "landing_y_m": cs.S_END_Y,
-    "end_z_m": cs.S_END_Z,
-    "landing_speed_m_s": cs.S_END_SPEED,
-    "torque_flips": cs.S_FLIPS,
-    "first_flip_t_s": cs.S_FLIP_T,
-    "first_flip_x_m": cs.S_FLIP_X,
-    "first_drop_end_s": cs.S_FIRST_PHASE_END,
-    "second_drop_start_s": cs.S_SECOND_DROP,
-    "steps": cs.S_STEPS,
-}
-#: Summary columns converted at the edge (rad -> deg, rad/s -> Hz).
-CONVERTED_COLUMNS = {
-    "landing_spin_hz": (cs.S_END_SPIN, 1 / (2 * math.pi)),
-    "landing_aoa_deg": (cs.S_END_AOA, 180 / math.pi),
-    "first_flip_aoa_deg": (cs.S_FLIP_AOA, 180 / math.pi),
-    "equilibrium_aoa_deg": (cs.S_EQUILIBRIUM_AOA, 180 / math.pi),
-}
-
-#: Codes of every state component and diagnostic, for full trajectories.
-ALL_CODES = np.arange(lay.N_STATE + lay.N_DIAG, dtype=np.int64)
-#: Flight-table columns that one sampled code gives directly: name -> (code, factor).
-GRID_COLUMNS = {
-    "x_m": (lay.X, 1.0),
-    "y_m": (lay.Y, 1.0),
-    "z_m": (lay.Z, 1.0),
-    "vx_m_s": (lay.VX, 1.0),
-    "vy_m_s": (lay.VY, 1.0),
-    "vz_m_s": (lay.VZ, 1.0),
-    "speed_m_s": (lay.N_STATE + lay.D_SPEED, 1.0),
-    "aoa_deg": (lay.N_STATE + lay.D_AOA, 180 / math.pi),
-    "spin_hz": (lay.N_STATE + lay.D_OMEGA, 1 / (2 * math.pi)),
-    "cop_m": (lay.N_STATE + lay.D_COP, 1.0),
-    "arm_m": (lay.N_STATE + lay.D_ARM, 1.0),
-    "lift_n": (lay.N_STATE + lay.D_LIFT, 1.0),
-    "drag_n": (lay.N_STATE + lay.D_DRAG, 1.0),
-    "tip_z_m": (lay.N_STATE + lay.D_TIP_Z, 1.0),
-    "axis_x": (lay.N_STATE + lay.D_AXIS_X, 1.0),
-    "axis_y": (lay.N_STATE + lay.D_AXIS_Y, 1.0),
-    "axis_z": (lay.N_STATE + lay.D_AXIS_Z, 1.0),
-}
-#: Name of the aloft mask among the ``trajectories`` of :func:`simulate_many` (code
-#: :data:`ringwing.core.batch.GRID_ALOFT`): 1.0 inside the flight, 0.0 where a value is frozen.
-ALOFT = "aloft"
 
 
 def task_kernels(task: dict) -> StackedKernel:
@@ -200,323 +156,6 @@ def _digest(*arrays, text: str = "") -> str:
         sha.update(str(a.dtype).encode() + str(a.shape).encode())
         sha.update(a.data)  # the buffer itself: no copy of 13 KB per member kernel
     return sha.hexdigest()
-
-
-@dataclasses.dataclass
-class BatchResult:
-    """Flights of :func:`simulate_many`.
-
-    Attributes
-    ----------
-    values : dict
-        The varied parameters (name -> array of length n, units of
-        :data:`.parameters.PARAMETERS`).
-    summaries : ndarray, shape (n, N_SUMMARY)
-        The compiled summaries (:mod:`ringwing.core.summary`).
-    t_grid : ndarray, shape (m,) or (n, m)
-        Sampling times as given (s): one grid common to all flights, or one
-        row per flight; empty if no trajectories were asked for.  Flight
-        ``i`` was sampled at ``t_grid - time_offset[i]`` s after its release
-        (:attr:`times`).
-    grid : ndarray, shape (n, m, k)
-        Sampled quantities: ``grid_codes`` (state components, then
-        diagnostics); before its release a flight keeps its release values,
-        after its end (touchdown) its last values (:attr:`aloft` tells them
-        apart); NaN for a refused flight.
-    study : dict
-        The definition of the batch (for saving and re-running).
-    time_offset : ndarray, shape (n,), optional
-        Each flight's release time on the clock of ``t_grid`` (s); zeros by default.
-    refused : dict
-        Flight index -> why it was not flown (``invalid="nan"`` only): its
-        summary and samples are NaN and its status :data:`REFUSED`.
-    """
-
-    values: dict
-    summaries: np.ndarray
-    t_grid: np.ndarray
-    grid: np.ndarray
-    grid_codes: np.ndarray
-    study: dict
-    #: the aero-family parameters among ``values`` (name -> Parameter), for their table columns
-    aero_parameters: dict = dataclasses.field(default_factory=dict)
-    time_offset: np.ndarray | None = None
-    refused: dict = dataclasses.field(default_factory=dict)
-    #: the body each flight flew when it follows a geometry the aerodynamic family varies
-    #: (:data:`.parameters.BODY_COLUMNS` -> array of length n; NaN for a refused flight), else empty
-    body: dict = dataclasses.field(default_factory=dict)
-
-    @property
-    def n(self) -> int:
-        """Number of flights."""
-        return self.summaries.shape[0]
-
-    @property
-    def landed(self) -> np.ndarray:
-        """True where the flight ended on the ground."""
-        return self.summaries[:, cs.S_STATUS] == lay.LANDED
-
-    @property
-    def flown(self) -> np.ndarray:
-        """True where the flight was flown (False where ``invalid="nan"`` refused it)."""
-        return self.summaries[:, cs.S_STATUS] != REFUSED
-
-    @property
-    def times(self) -> np.ndarray:
-        """Sampling times of each flight since its release, s, shape ``(n, m)``."""
-        offset = np.zeros(self.n) if self.time_offset is None else np.asarray(self.time_offset, float)
-        grid = np.asarray(self.t_grid, float)
-        return np.broadcast_to(grid, (self.n, grid.shape[-1])) - offset[:, None]
-
-    @property
-    def aloft(self) -> np.ndarray:
-        """True where a sample lies inside its flight, shape ``(n, m)``.
-
-        From the release to the flight's end (its touchdown, or where it
-        stopped in the air); False before the release, after the end (where
-        the grid holds frozen values) and for a refused flight.  The same
-        mask the compiled sampler gives for the code
-        :data:`ringwing.core.batch.GRID_ALOFT` (``trajectories=[..., "aloft"]``).
-        """
-        from ..core.batch import GRID_ALOFT
-
-        where = np.flatnonzero(self.grid_codes == GRID_ALOFT)
-        if where.size:
-            return self.grid[:, :, where[0]] == 1.0
-        times = self.times
-        end = self.summaries[:, cs.S_END_T]
-        with np.errstate(invalid="ignore"):  # NaN end of a refused flight: not aloft
-            return (times >= 0.0) & (times <= end[:, None])
-
-    def column(self, name: str) -> np.ndarray:
-        """One summary column (see :data:`SUMMARY_COLUMNS`) as an array."""
-        if name in SUMMARY_COLUMNS:
-            values = self.summaries[:, SUMMARY_COLUMNS[name]].copy()
-        elif name in CONVERTED_COLUMNS:
-            index, factor = CONVERTED_COLUMNS[name]
-            values = self.summaries[:, index] * factor
-        else:
-            values = None
-        if values is not None:
-            if name in TOUCHDOWN_COLUMNS:
-                values[~self.landed] = np.nan  # a flight stopped in the air has no touchdown
-            return values
-        raise ValueError(f"column: {name!r} is not a summary column; allowed: {', '.join(self.columns())}")
-
-    @staticmethod
-    def columns() -> list[str]:
-        """Names of the summary columns."""
-        return [*SUMMARY_COLUMNS, *CONVERTED_COLUMNS]
-
-    def table(self):
-        """One row per flight: the varied parameters, the body flown, then the summary (pandas DataFrame).
-
-        The body's columns (:data:`.parameters.BODY_COLUMNS`) are there when
-        it follows a geometry the aerodynamic family varies (:attr:`body`).
-
-        Touchdown quantities of a flight that did not land are NaN (missing),
-        and ``termination`` says why; ``first_flip_*`` and the phase times
-        are NaN where the flight has no such event.
-        """
-        import pandas as pd
-
-        known = {**PARAMETERS, **self.aero_parameters}
-        columns = {known[name].column: np.asarray(v) for name, v in self.values.items()}
-        columns.update({name: np.asarray(v) for name, v in self.body.items()})
-        for name in self.columns():
-            columns[name] = self.column(name)
-        status = self.summaries[:, cs.S_STATUS].astype(int)
-        columns["termination"] = [lay.TERMINATION.get(s, "refused") for s in status]
-        rise = self.summaries[:, cs.S_FIRST_PHASE_RISE]
-        columns["first_phase"] = np.where(np.isnan(rise), None, np.where(rise > 0, "rise", "drop"))
-        return pd.DataFrame(columns)
-
-    def trajectories(self, columns=None):
-        """Long table of the sampled trajectories: one row per flight and time.
-
-        Parameters
-        ----------
-        columns : list of str, optional
-            Columns of :data:`ringwing.results.COLUMNS` (default all that the
-            sampled codes give).
-
-        Returns
-        -------
-        pandas.DataFrame
-            ``flight``, ``aloft`` (:attr:`aloft`: False before the release and
-            once landed) and the columns; ``t_s`` is each flight's time since release.
-        """
-        import pandas as pd
-
-        if self.grid.shape[1] == 0:
-            raise ValueError("trajectories: none were sampled; pass trajectories=True to simulate_many")
-        frames = []
-        aloft = self.aloft
-        for i, table in enumerate(self.flight_tables()):
-            table.insert(0, "aloft", aloft[i])
-            table.insert(0, "flight", i)
-            frames.append(table if columns is None else table[["flight", "aloft", "t_s", *columns]])
-        return pd.concat(frames, ignore_index=True)
-
-    def sampled(self, column: str) -> np.ndarray:
-        """One quantity of :data:`GRID_COLUMNS` on the grid, shape ``(n, m)``, in the column's unit."""
-        if column not in GRID_COLUMNS:
-            raise ValueError(f"column: {column!r} cannot be sampled; allowed: {', '.join(GRID_COLUMNS)}")
-        code, factor = GRID_COLUMNS[column]
-        where = np.flatnonzero(self.grid_codes == code)
-        if where.size == 0:
-            raise ValueError(f"column: {column!r} was not sampled in this batch")
-        return self.grid[:, :, where[0]] * factor
-
-    def flight_tables(self) -> list:
-        """The flight table (:func:`ringwing.results.flight_table`) of every flight on the grid."""
-        from ..results import flight_table
-
-        if not np.array_equal(self.grid_codes, ALL_CODES):
-            raise ValueError("flight_tables: needs every quantity sampled (trajectories=True)")
-        states = self.grid[:, :, : lay.N_STATE]
-        diag = self.grid[:, :, lay.N_STATE :]
-        times = self.times
-        return [flight_table(times[i], states[i], diag[i]) for i in range(self.n)]
-
-
-#: What one flight costs :func:`simulate_many`, for :func:`estimate` (measured with tracemalloc
-#: and on this project's 2-core machine, 2026-12-14).  Memory: the inputs (initial state,
-#: parameters, heading, member: 200 B), the summary held twice (the chunks' results, then the
-#: concatenated array: 2 x 176 B), a dozen varied values and the table a study makes of it; a
-#: batch of 200,000 flights peaked at 585 B a flight, a Monte Carlo with its samples table at
-#: 1,118 B, so 1,500 B leaves room.
-BYTES_PER_FLIGHT = 1_500
-#: Each sampled value of a trajectory grid: float64, held twice (chunks, then the whole grid).
-BYTES_PER_SAMPLE = 16
-#: A member of a family of tables: its values in the parent (64 B) and, for the members of one
-#: chunk at a time, the member kernel while it is built (13,192 B kept, 23,427 B at the peak of
-#: building 2,000 members: 32,000 B leaves room).
-BYTES_PER_MEMBER = 64
-BYTES_PER_MEMBER_BUILT = 32_000
-#: Time: conservative rates, so that the estimate is an upper bound on a machine like this one.
-#: 9,549 flights/s were measured for launch 1 on both cores (README), 4,300/s with the machine
-#: busy with other work, and flights at steep angles take more steps: 2,000/s.  Trajectory
-#: samples: 3e7/s measured, 1e7/s taken.  Members: 4,000 built per second measured, 1,000/s taken
-#: (a checkpointed study builds them twice, for its key and for the chunks).
-FLIGHTS_PER_SECOND = 2_000
-SAMPLES_PER_SECOND = 1e7
-MEMBERS_PER_SECOND = 1_000
-
-
-def estimate(n_flights, n_grid_points=0, n_codes=0, n_members=1, *, chunk_size=DEFAULT_CHUNK) -> dict:
-    """Memory and time a batch of flights will take, before it starts.
-
-    Parameters
-    ----------
-    n_flights : int
-        Flights of the batch.
-    n_grid_points, n_codes : int
-        Samples of the common time grid and quantities sampled on it (0 without
-        trajectories).
-    n_members : int
-        Member tables of an aerodynamic family the flights fly (1 without one).
-    chunk_size : int
-        Flights per task: the members of one chunk are built at a time.
-
-    Returns
-    -------
-    dict
-        ``bytes``: the peak memory :func:`simulate_many` needs in this process
-        (from :data:`BYTES_PER_FLIGHT`, :data:`BYTES_PER_SAMPLE`,
-        :data:`BYTES_PER_MEMBER` and :data:`BYTES_PER_MEMBER_BUILT`; what the
-        caller then does with the result comes on top), ``seconds``: an upper
-        bound on the time on a 2-core machine (:data:`FLIGHTS_PER_SECOND`,
-        :data:`SAMPLES_PER_SECOND`, :data:`MEMBERS_PER_SECOND`; a cluster or
-        more cores go faster); ``bytes_per_flight`` and ``bytes_fixed`` (the
-        members), from which follows how many flights would fit.
-    """
-    counts = {"n_flights": n_flights, "n_grid_points": n_grid_points, "n_codes": n_codes,
-              "n_members": n_members, "chunk_size": chunk_size}  # fmt: skip
-    for name, value in counts.items():
-        if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 0:
-            raise ValueError(f"{name}: {value!r} is not allowed; it must be a whole number >= 0")
-    # Python ints: no overflow however absurd the request (that is when the estimate matters)
-    n, m, k, members = int(n_flights), int(n_grid_points), int(n_codes), int(n_members)
-    per_flight = BYTES_PER_FLIGHT + m * k * BYTES_PER_SAMPLE
-    member_bytes = members * BYTES_PER_MEMBER + min(members, int(chunk_size)) * BYTES_PER_MEMBER_BUILT
-    seconds = n / FLIGHTS_PER_SECOND + n * m * k / SAMPLES_PER_SECOND
-    if members > 1:  # a single model's kernel is built once, in no time
-        seconds += members / MEMBERS_PER_SECOND
-    return {
-        "bytes": n * per_flight + member_bytes,
-        "seconds": seconds,
-        "bytes_per_flight": per_flight,
-        "bytes_fixed": member_bytes,
-    }
-
-
-def available_memory() -> int | None:
-    """Bytes of memory this machine can still give without swapping, or None if unknown.
-
-    psutil's figure where psutil is installed (it comes with dask; it is not a
-    dependency of ringwing), else Linux's ``MemAvailable``, else the free pages
-    of ``os.sysconf`` (which leaves out the page cache, so it errs low).
-    """
-    try:
-        import psutil
-    except ImportError:
-        pass
-    else:
-        return int(psutil.virtual_memory().available)
-    try:
-        with open("/proc/meminfo") as fh:
-            for line in fh:
-                if line.startswith("MemAvailable:"):
-                    return int(line.split()[1]) * 1024
-    except (OSError, ValueError, IndexError):
-        pass
-    import os
-
-    try:
-        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
-    except (AttributeError, ValueError, OSError):
-        return None
-
-
-def _gib(n_bytes) -> str:
-    return f"{n_bytes / 2**30:.1f} GiB" if n_bytes >= 2**30 else f"{n_bytes / 2**20:.0f} MiB"
-
-
-def check_fits(need: dict, what: str) -> None:
-    """Refuse a batch whose :func:`estimate` exceeds the available memory, saying what would fit.
-
-    Parameters
-    ----------
-    need : dict
-        :func:`estimate` of the batch.
-    what : str
-        The batch in words (``"200000 flights with 12001 samples of 30 quantities"``).
-
-    Raises
-    ------
-    ValueError
-        The estimate exceeds :func:`available_memory` (a study refused before
-        it takes the memory, instead of a ``MemoryError`` or the system's
-        out-of-memory killer hours later).
-    """
-    available = available_memory()
-    if available is None or need["bytes"] <= available:
-        return
-    fit = max(0, (available - need["bytes_fixed"]) // need["bytes_per_flight"])
-    raise ValueError(
-        f"memory: {what} need about {_gib(need['bytes'])} and "
-        f"{_format_duration(need['seconds'])}, but {_gib(available)} are available; at most {fit} "
-        "such flights fit (fly fewer, split the study, or sample fewer trajectory points)"
-    )
-
-
-def _format_duration(seconds) -> str:
-    if seconds < 120:
-        return f"{seconds:.0f} s"
-    if seconds < 7200:
-        return f"{seconds / 60:.0f} min"
-    return f"{seconds / 3600:.1f} h"
 
 
 def _aero_source(model):
@@ -650,8 +289,8 @@ def simulate_many(
     )
     # refusals and ValidityWarnings before any flight (docs/validity.md)
     check_batch(y0s, params, model, settings, body_length=flown["length"], values=values)
-    grid_t, codes = _sampling(trajectories, output_dt, t_grid, t_max, n)
-    offsets = _time_offsets(time_offset, n)
+    grid_t, codes = sampling(trajectories, output_dt, t_grid, t_max, n)
+    offsets = time_offsets(time_offset, n)
     # the rows the compiled sampler takes: one common row, or each flight's own times since release
     if grid_t.ndim == 2 or np.any(offsets != 0.0):
         grid_rows = np.ascontiguousarray(np.broadcast_to(grid_t, (n, grid_t.shape[-1])) - offsets[:, None])
@@ -670,7 +309,7 @@ def simulate_many(
     m = grid_t.shape[-1]
     sampled = f" with {m} samples of {codes.size} quantities" if m * codes.size else ""
     need = estimate(n, grid_t.shape[-1], codes.size, n_members, chunk_size=chunk_size)
-    check_fits(need, f"{n} flights{sampled}")
+    _refuse_beyond(need, f"{n} flights{sampled}", available_memory())
     tasks = []
     for start in range(0, n, chunk_size):
         part = slice(start, min(n, start + chunk_size))
@@ -807,63 +446,6 @@ def _body_table(flown: dict, geometry) -> dict:
     return {column: np.array(flown[key], dtype=float) for column, key in BODY_COLUMNS.items()}
 
 
-def _sampling(trajectories, output_dt, t_grid, t_max, n):
-    """The sampling times as given (1-D common or 2-D per flight) and the codes to sample."""
-    from ..core.batch import GRID_ALOFT
-
-    if trajectories is False:
-        return np.empty(0), np.empty(0, dtype=np.int64)
-    if t_grid is None and t_max / output_dt > MAX_GRID_POINTS:
-        raise ValueError(
-            f"output_dt: {output_dt!r} s over t_max {t_max!r} s makes more than {MAX_GRID_POINTS} samples"
-        )
-    if t_grid is None:
-        grid_t = np.arange(0.0, t_max + 0.5 * output_dt, output_dt)
-    else:
-        try:
-            grid_t = np.array(t_grid, dtype=float)
-        except (TypeError, ValueError):
-            raise ValueError("t_grid: the sampling times must be numbers (s)") from None
-    if trajectories is True:
-        codes = ALL_CODES
-    else:
-        known = (*GRID_COLUMNS, ALOFT)
-        unknown = [c for c in trajectories if c not in known]
-        if unknown:
-            raise ValueError(f"trajectories: cannot sample {unknown}; allowed: {', '.join(known)}")
-        codes = np.array(
-            sorted({GRID_ALOFT if c == ALOFT else GRID_COLUMNS[c][0] for c in trajectories}), dtype=np.int64
-        )
-    if grid_t.ndim not in (1, 2) or (grid_t.ndim == 2 and grid_t.shape[0] != n):
-        raise ValueError(
-            f"t_grid: shape {grid_t.shape} is not allowed; one grid (m,) or one row per flight ({n}, m)"
-        )
-    if grid_t.shape[-1] > MAX_GRID_POINTS or not np.all(np.isfinite(grid_t)):
-        raise ValueError(f"t_grid: {grid_t.shape[-1]} samples; at most {MAX_GRID_POINTS} finite times")
-    if np.any(np.diff(grid_t, axis=-1) < 0):
-        row, j = np.argwhere(np.diff(np.atleast_2d(grid_t), axis=-1) < 0)[0]
-        where = f"t_grid[{row}]" if grid_t.ndim == 2 else "t_grid"
-        rows = grid_t.reshape(-1, grid_t.shape[-1])
-        later, earlier = float(rows[row, j + 1]), float(rows[row, j])
-        raise ValueError(f"{where}: {later!r} s after {earlier!r} s; the times must not decrease")
-    return grid_t, codes
-
-
-def _time_offsets(time_offset, n) -> np.ndarray:
-    """Each flight's release time on the grid's clock, as an array of length n."""
-    if time_offset is None:
-        return np.zeros(n)
-    try:
-        offsets = np.array(time_offset, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"time_offset: {time_offset!r} is not a number or an array of numbers (s)") from None
-    if offsets.ndim > 1 or offsets.size not in (1, n) or not np.all(np.isfinite(offsets)):
-        raise ValueError(
-            f"time_offset: {offsets.size} values; one finite number or one per flight ({n}) is required (s)"
-        )
-    return np.broadcast_to(offsets.reshape(-1), (n,)).copy()
-
-
 def _refusals(ring, launch, env, model, settings, values, rule) -> dict:
     """Flight index -> the refusal of that flight, for ``invalid="nan"`` (empty if every flight is valid).
 
@@ -930,8 +512,8 @@ def _without_refused(refused: dict, values: dict, t_grid, time_offset, kwargs: d
     """The batch with the refused flights unflown (NaN, :data:`REFUSED`), the others flown as usual."""
     n = max((np.size(v) for v in values.values()), default=1)
     keep = np.array([i for i in range(n) if i not in refused], dtype=np.int64)
-    grid_t, codes = _sampling(kwargs["trajectories"], kwargs["output_dt"], t_grid, kwargs["t_max"], n)
-    offsets = _time_offsets(time_offset, n)
+    grid_t, codes = sampling(kwargs["trajectories"], kwargs["output_dt"], t_grid, kwargs["t_max"], n)
+    offsets = time_offsets(time_offset, n)
     summaries = np.full((n, cs.N_SUMMARY), np.nan)
     summaries[:, cs.S_STATUS] = REFUSED
     grid = np.full((n, grid_t.shape[-1], codes.size), np.nan)
@@ -952,3 +534,32 @@ def _without_refused(refused: dict, values: dict, t_grid, time_offset, kwargs: d
     study["refused"] = len(refused)
     shown = {name: np.broadcast_to(np.asarray(v, float), (n,)).copy() for name, v in values.items()}
     return BatchResult(shown, summaries, grid_t, grid, codes, study, family, offsets, dict(refused), body)
+
+
+__all__ = [
+    "ALL_CODES",
+    "ALOFT",
+    "BYTES_PER_FLIGHT",
+    "BYTES_PER_MEMBER",
+    "BYTES_PER_MEMBER_BUILT",
+    "BYTES_PER_SAMPLE",
+    "CONVERTED_COLUMNS",
+    "DEFAULT_CHUNK",
+    "FLIGHTS_PER_SECOND",
+    "GRID_COLUMNS",
+    "INVALID_CHOICES",
+    "MAX_FLIGHTS",
+    "MAX_GRID_POINTS",
+    "MEMBERS_PER_SECOND",
+    "REFUSED",
+    "SAMPLES_PER_SECOND",
+    "SUMMARY_COLUMNS",
+    "TOUCHDOWN_COLUMNS",
+    "BatchResult",
+    "available_memory",
+    "estimate",
+    "fly_task",
+    "part_of",
+    "simulate_many",
+    "task_kernels",
+]
