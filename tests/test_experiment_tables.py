@@ -170,3 +170,64 @@ def test_a_bad_cell_is_reported_at_its_line(tmp_path_factory, n, data):
     with pytest.raises(ValueError, match=rf"bad\.csv: line {row + 2}"):
         read_csv_track(path)
     assert read_csv_track(path, drop_invalid=True).dropped_rows >= 1
+
+
+# -- whitespace-delimited exports (issue 15, item 6) --------------------------------------------------
+#: The issue's row: tabs and a space mixed, as numpy.loadtxt reads it (delimiter=None).
+MIXED_ROWS = ["0.400\t-0.128\t0.09238 0.0", "0.433\t-0.101 0.10417\t0.0", "0.467 -0.075\t0.11512\t1.5E-3"]
+
+
+def test_a_tracker_table_mixing_tabs_and_spaces_is_read_as_numpy_loadtxt_reads_it(tmp_path):
+    path = _write(tmp_path, "mixed.txt", ["ball", TAB.join(["t", "x", "y", "v_{x}"]), *MIXED_ROWS])
+    (track,) = read_tracker_table(path, length_unit="m")
+    expected = np.loadtxt(path, skiprows=2)  # the tool that published such files reads them so
+    # rows stay exact: the same doubles as numpy's parser, not merely close
+    np.testing.assert_array_equal(track.data["t_s"], expected[:, 0])
+    np.testing.assert_array_equal(track.data["x_m"], expected[:, 1])
+    np.testing.assert_array_equal(track.data["y_m"], expected[:, 2])
+    assert track.provenance["rows_split_on_whitespace"] == 3
+    assert track.provenance["ignored_columns"] == ["v_{x}"]
+    # units are still never guessed
+    with pytest.raises(ValueError, match="do not record the length unit"):
+        read_tracker_table(path)
+    (in_cm,) = read_tracks(path, length_unit="cm")
+    np.testing.assert_array_equal(in_cm.data["x_m"], expected[:, 1] * 0.01)
+
+
+def test_a_whitespace_column_line_and_a_whitespace_plain_csv(tmp_path):
+    table = _write(tmp_path, "loose.txt", ["ball", "t  x\ty", "0.0 1.0\t2.0", "0.1\t 1.5  2.5"])
+    (track,) = read_tracker_table(table, length_unit="mm")
+    np.testing.assert_array_equal(track.data["y_m"], np.loadtxt(table, skiprows=2)[:, 2] * 0.001)
+    plain = _write(tmp_path, "plain.txt", ["frame t_s\tx_m  y_m", "3 0.05\t0.1 0.2", "4\t0.1 0.15\t0.25"])
+    (csv_track,) = read_tracks(plain)
+    np.testing.assert_array_equal(csv_track.data["x_m"], np.loadtxt(plain, skiprows=1)[:, 2])
+    assert csv_track.data["frame"].tolist() == [3, 4]
+    bare = _write(tmp_path, "bare.txt", ["t x y", "0 1 2"])
+    with pytest.raises(ValueError, match="column 't' has no time unit"):
+        read_tracks(bare)
+
+
+def test_a_row_that_fits_neither_split_is_an_error_at_its_line(tmp_path):
+    # an empty cell (two tabs) and a space inside a cell: a whitespace split would shift the values
+    path = _write(tmp_path, "shift.txt", ["ball", TAB.join(["t", "x", "y", "frame"]), "0.0\t1.0\t2.0\t0",
+                                          "0.1\t\t2.5 1"])
+    message = r"shift\.txt: line 4: 3 cells for 4 columns \(split on the delimiter and on runs of white"
+    with pytest.raises(ValueError, match=message):
+        read_tracker_table(path, length_unit="m")
+    inner = _write(tmp_path, "inner.txt", ["ball", TAB.join(["t", "x", "y", "frame"]), "0.1\t1 .5\t2.5\t1"])
+    with pytest.raises(ValueError, match=r"inner\.txt: line 3: column 'x_m': '1 \.5' is not a finite number"):
+        read_tracker_table(inner, length_unit="m")
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.tuples(st.floats(-1e3, 1e3), st.floats(-1e3, 1e3)), min_size=1, max_size=20),
+       st.lists(st.sampled_from(["\t", " ", "  ", "\t ", " \t"]), min_size=60, max_size=60))
+def test_any_mix_of_tabs_and_spaces_reads_as_numpy_loadtxt(tmp_path_factory, points, separators):
+    seps = iter(separators)
+    rows = [f"{0.1 * i!r}{next(seps)}{x!r}{next(seps)}{y!r}" for i, (x, y) in enumerate(points)]
+    path = tmp_path_factory.mktemp("ws") / "ws.txt"
+    path.write_text("\n".join(["ring", "t\tx\ty", *rows]) + "\n")
+    (track,) = read_tracker_table(path, length_unit="m")
+    expected = np.loadtxt(path, skiprows=2, ndmin=2)
+    for i, column in enumerate(("t_s", "x_m", "y_m")):
+        np.testing.assert_array_equal(track.data[column], expected[:, i])

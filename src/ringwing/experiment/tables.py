@@ -10,6 +10,14 @@ Tables with several tracks side by side have a track-name line naming each track
 column; each name's columns run up to the next name.  Tracker writes times in seconds and
 lengths in the project's unit, which the table does not record: ``length_unit`` must be given.
 
+Whitespace-delimited exports (tabs and spaces mixed, as in ``0.400<TAB>-0.128<TAB>0.09238 0.0``,
+which files edited by hand or written by other tools hold) are read as ``numpy.loadtxt`` reads
+them with its default ``delimiter=None``: a row whose tab or space cells do not match the column
+line is split on runs of whitespace, and taken if that gives one cell per column.  A whitespace
+split cannot hold an empty cell, so it never shifts a value into another column silently: a row
+that fits neither way is an error naming its line.  ``delimiter="whitespace"`` splits every line
+so.
+
 A plain CSV track has a header of named columns: ``frame``, a time (``t_s``, ``t_ms``, or
 ``t``/``time`` with ``time_unit=``) and the coordinates ``x``, ``y`` with a unit suffix
 (``x_m``, ``x_cm``, ``x_mm``) or bare with ``length_unit=``.
@@ -35,8 +43,11 @@ TRACKER_COLUMNS = frozenset(
      "pixel_{x}", "pixel_{y}", "L", "K", "m", "theta_{r}", "theta_{v}", "theta_{a}", "theta", "omega",
      "alpha", "theta_{p}"]
 )
-#: Delimiters Tracker offers (``TrackerIO.delimiters``), tried in this order when none is given.
+#: Delimiters Tracker offers (``TrackerIO.delimiters``), tried in this order when none is given;
+#: then :data:`WHITESPACE`.
 DELIMITERS = ("\t", ",", ";", " ")
+#: Any run of spaces and tabs separates cells (``numpy.loadtxt``'s default ``delimiter=None``).
+WHITESPACE = "whitespace"
 
 
 def _number(text: str, decimal: str) -> float | None:
@@ -59,7 +70,23 @@ def _read_lines(path) -> tuple[str, list[str]]:
 
 
 def _split(line: str, delimiter: str) -> list[str]:
+    if delimiter == WHITESPACE:
+        return line.split()
     return line.rstrip("\r\n").split(delimiter)
+
+
+def _cells(line: str, delimiter: str, width: int) -> tuple[list[str], bool]:
+    """A row's cells, and whether they came from a whitespace split (see the module docstring).
+
+    A tab- or space-delimited row that does not split into ``width`` cells is split on runs of
+    whitespace as ``numpy.loadtxt`` splits it; that is kept only if it gives ``width`` cells.
+    """
+    cells = _split(line, delimiter)
+    if len(cells) != width and delimiter in ("\t", " "):
+        loose = line.split()
+        if len(loose) == width:
+            return loose, True
+    return cells, False
 
 
 def read_tracker_table(
@@ -83,8 +110,9 @@ def read_tracker_table(
     time_unit : str
         Unit of ``t``: Tracker writes seconds (``s``); ``ms`` or ``frames`` (with ``frame_rate_hz``).
     delimiter : str, optional
-        The cell delimiter; by default the first of tab, comma, semicolon and space that splits the
-        column line into Tracker column names.
+        The cell delimiter; by default the first of tab, comma, semicolon, space and
+        :data:`WHITESPACE` (runs of spaces and tabs) that splits the column line into Tracker column
+        names.  Tab- and space-delimited rows may mix tabs and spaces (module docstring).
     decimal : str
         The decimal separator (``","`` for tables written in a German or French locale).
     drop_invalid : bool
@@ -131,13 +159,13 @@ def read_tracker_table(
 
 
 def _detect_delimiter(line: str, source: str) -> str:
-    for candidate in DELIMITERS:
+    for candidate in (*DELIMITERS, WHITESPACE):
         cells = [c.strip() for c in _split(line, candidate)]
         if len(cells) >= 2 and all(c in TRACKER_COLUMNS for c in cells):
             return candidate
     raise ValueError(
-        f"{source}: line 2: no delimiter (tab, comma, semicolon, space) splits {line[:60]!r} into Tracker "
-        "column names; pass delimiter="
+        f"{source}: line 2: no delimiter (tab, comma, semicolon, space, whitespace) splits {line[:60]!r} "
+        "into Tracker column names; pass delimiter="
     )
 
 
@@ -170,10 +198,13 @@ def _table_track(name, header, first, last, lines, delimiter, decimal, factor, t
     rows = {"frame": [], "t_s": [], "x_m": [], "y_m": []}
     locations, problems, empty = [], {}, 0
     scale = {"t": ("t_s", seconds), "x": ("x_m", factor), "y": ("y_m", factor)}
+    loose_rows = 0
     for number, line in enumerate(lines[2:], start=3):
-        cells = _split(line, delimiter)
+        cells, loose = _cells(line, delimiter, len(header))
         if len(cells) != len(header):
-            raise ValueError(f"{source}: line {number}: {len(cells)} cells for {len(header)} columns")
+            raise ValueError(f"{source}: line {number}: {len(cells)} cells for {len(header)} columns"
+                             f"{_split_hint(delimiter)}")
+        loose_rows += loose
         own = [cells[index[c]].strip() for c in ("t", "x", "y")]
         if not any(own):
             empty += 1  # a shorter track beside a longer one: no point of this track on this line
@@ -209,6 +240,7 @@ def _table_track(name, header, first, last, lines, delimiter, decimal, factor, t
             "time_unit": time_unit,
             "ignored_columns": ignored,
             "lines_without_this_track": empty,
+            "rows_split_on_whitespace": loose_rows,
         },
     )
 
@@ -242,6 +274,9 @@ def read_csv_track(
         ``frame`` column (or a ``t`` column counted in frames) with ``frame_rate_hz``.
     extra_columns : {"error", "ignore"}
         Whether a column other than frame, time, x and y is an error or is skipped (and listed).
+    delimiter : str
+        The cell delimiter (``","``), or :data:`WHITESPACE` for runs of spaces and tabs as
+        ``numpy.loadtxt`` splits them; tab- and space-delimited rows may mix the two.
     drop_invalid : bool
         Drop bad rows (counted in the track's provenance) instead of raising.
 
@@ -311,10 +346,13 @@ def read_csv_track(
             raise ValueError(f"{source}: line 1: no {axis[0]!r} column in {header}")
     rows = {"frame": [], "t_s": [], "x_m": [], "y_m": []}
     locations, problems = [], {}
+    loose_rows = 0
     for number, line in enumerate(lines[1:], start=2):
-        cells = _split(line, delimiter)
+        cells, loose = _cells(line, delimiter, len(header))
         if len(cells) != len(header):
-            raise ValueError(f"{source}: line {number}: {len(cells)} cells for {len(header)} columns")
+            raise ValueError(f"{source}: line {number}: {len(cells)} cells for {len(header)} columns"
+                             f"{_split_hint(delimiter)}")
+        loose_rows += loose
         row = len(locations)
         locations.append(f"line {number}")
         for role in ("t_s", "x_m", "y_m"):
@@ -346,8 +384,17 @@ def read_csv_track(
         locations=locations,
         problems=problems,
         drop_invalid=drop_invalid,
-        provenance={"format": "csv", "columns": header, "ignored_columns": ignored},
+        provenance={"format": "csv", "columns": header, "ignored_columns": ignored,
+                    "rows_split_on_whitespace": loose_rows},
     )
+
+
+def _split_hint(delimiter: str) -> str:
+    if delimiter in ("\t", " "):
+        return " (split on the delimiter and on runs of whitespace)"
+    if delimiter == WHITESPACE:
+        return " (split on runs of whitespace)"
+    return ""
 
 
 def write_track_csv(track: Track, path) -> Path:
@@ -368,8 +415,9 @@ def read_tracks(path, **options) -> list[Track]:
 
     ``options`` go to :func:`~ringwing.experiment.tracker.read_trk`,
     :func:`~ringwing.experiment.tracker.read_trz`, :func:`read_tracker_table` or
-    :func:`read_csv_track`.  A text file whose first line is a header of track columns is a
-    plain CSV; otherwise it is read as a Tracker table (track-name line first).
+    :func:`read_csv_track`.  A text file whose first line is a header of track columns (split on
+    commas, or else on runs of whitespace) is a plain CSV; otherwise it is read as a Tracker table
+    (track-name line first).
     """
     from .tracker import read_trk, read_trz
 
@@ -380,8 +428,8 @@ def read_tracks(path, **options) -> list[Track]:
     if suffix in (".trz", ".zip"):
         return list(read_trz(path, **options).tracks)
     first = path.read_text(encoding="utf-8-sig").split("\n", 1)[0]
-    delimiter = options.get("delimiter", ",")
-    cells = [c.strip() for c in first.rstrip("\r").split(delimiter)]
-    if len(cells) >= 2 and all(_PLAIN.match(c) for c in cells):
-        return [read_csv_track(path, **options)]
+    for delimiter in (options["delimiter"],) if "delimiter" in options else (",", WHITESPACE):
+        cells = [c.strip() for c in _split(first.rstrip("\r"), delimiter)]
+        if len(cells) >= 2 and all(_PLAIN.match(c) for c in cells):
+            return [read_csv_track(path, **{**options, "delimiter": delimiter})]
     return read_tracker_table(path, **options)
