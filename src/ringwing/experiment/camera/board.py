@@ -46,9 +46,15 @@ class Board:
         for name in ("columns", "rows"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int) or value < 2:
-                raise ValueError(f"board: {name} {value!r} is not allowed; a whole number of inner corners >= 2")
-        if (isinstance(self.square_m, bool) or not isinstance(self.square_m, (int, float))
-                or not math.isfinite(self.square_m) or self.square_m <= 0):
+                raise ValueError(
+                    f"board: {name} {value!r} is not allowed; a whole number of inner corners >= 2"
+                )
+        if (
+            isinstance(self.square_m, bool)
+            or not isinstance(self.square_m, (int, float))
+            or not math.isfinite(self.square_m)
+            or self.square_m <= 0
+        ):
             raise ValueError(f"board: square {self.square_m!r} m is not allowed; a finite side > 0 m")
 
     @classmethod
@@ -98,6 +104,7 @@ def find_corners(gray: np.ndarray, board: Board) -> np.ndarray | None:
         return None
     half = SUBPIX_HALF_WINDOW_PX
     criteria = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_COUNT, SUBPIX_ITERATIONS, SUBPIX_EPS_PX)
-    corners = cv2.cornerSubPix(gray, corners.reshape(-1, 1, 2).astype(np.float32), (half, half), (-1, -1),
-                               criteria)
+    corners = cv2.cornerSubPix(
+        gray, corners.reshape(-1, 1, 2).astype(np.float32), (half, half), (-1, -1), criteria
+    )
     return np.asarray(corners, dtype=float).reshape(-1, 2)

@@ -75,8 +75,10 @@ class CameraModel:
         if k.shape != (3, 3) or not np.all(np.isfinite(k)) or not (k[0, 0] > 0 and k[1, 1] > 0):
             raise ValueError(f"camera_matrix: {k.tolist()} is not a 3x3 camera matrix with fx, fy > 0")
         if d.size not in (4, 5, 8, 12, 14) or not np.all(np.isfinite(d)):
-            raise ValueError(f"distortion: {d.size} coefficients {d.tolist()}; OpenCV takes 4, 5, 8, 12 or 14 "
-                             "finite numbers")
+            raise ValueError(
+                f"distortion: {d.size} coefficients {d.tolist()}; OpenCV takes 4, 5, 8, 12 or 14 "
+                "finite numbers"
+            )
         width, height = (int(v) for v in self.image_size)
         if width < 1 or height < 1:
             raise ValueError(f"image_size: {self.image_size!r} must be (width, height) > 0 px")
@@ -111,8 +113,9 @@ def _sizes_agree(views) -> tuple[int, int]:
         sizes.setdefault(tuple(view.image_size), view.name)
     if len(sizes) > 1:
         listed = ", ".join(f"{name} is {w}x{h} px" for (w, h), name in sizes.items())
-        raise ValueError(f"views: images of different sizes are mixed ({listed}); one calibration holds for "
-                         "one image size")
+        raise ValueError(
+            f"views: images of different sizes are mixed ({listed}); one calibration holds for one image size"
+        )
     return next(iter(sizes))
 
 
@@ -130,16 +133,16 @@ def usable_views(views, board: Board, what: str = "views") -> tuple[list, list]:
             continue
         if view.corners_px.shape != (n, 2):
             raise ValueError(
-                f"{view.name}: {view.corners_px.shape[0]} corners for a {board.label} board of {n}: boards of "
-                "different sizes are mixed"
+                f"{view.name}: {view.corners_px.shape[0]} corners for a {board.label} board of {n}: "
+                "boards of different sizes are mixed"
             )
         used.append(view)
     if len(used) < MIN_VIEWS:
         names = ", ".join(name for name, _ in rejected) or "none"
         raise ValueError(
-            f"{what}: the {board.label} board is found in {len(used)} of {len(views)} images (not in: {names}); "
-            f"a calibration needs it in at least {MIN_VIEWS} views at different angles (is --board the "
-            "count of inner corners, COLSxROWS?)"
+            f"{what}: the {board.label} board is found in {len(used)} of {len(views)} images "
+            f"(not in: {names}); a calibration needs it in at least {MIN_VIEWS} views at different angles "
+            "(is --board the count of inner corners, COLSxROWS?)"
         )
     return used, rejected
 
@@ -172,19 +175,32 @@ def calibrate(views, board: Board, *, flags: int = 0) -> CameraModel:
         reprojection_rms_px(board.object_points(), v.corners_px, r, t, k, d)
         for v, r, t in zip(used, rvecs, tvecs, strict=True)
     ]
-    extra = {"extrinsic_parameters": np.hstack([np.reshape(rvecs, (-1, 3)), np.reshape(tvecs, (-1, 3))]),
-             "flags": int(flags)}
-    return CameraModel(k, np.asarray(d).reshape(-1), size, float(rms),
-                       tuple((v.name, e) for v, e in zip(used, errors, strict=True)), tuple(rejected), board,
-                       extra)
+    extra = {
+        "extrinsic_parameters": np.hstack([np.reshape(rvecs, (-1, 3)), np.reshape(tvecs, (-1, 3))]),
+        "flags": int(flags),
+    }
+    return CameraModel(
+        k,
+        np.asarray(d).reshape(-1),
+        size,
+        float(rms),
+        tuple((v.name, e) for v, e in zip(used, errors, strict=True)),
+        tuple(rejected),
+        board,
+        extra,
+    )
 
 
 def reprojection_rms_px(object_points, image_points, rvec, tvec, camera_matrix, distortion) -> float:
     """RMS distance (px) between image points and the object points projected (``projectPoints``)."""
     cv2 = require("cv2")
-    projected, _ = cv2.projectPoints(np.asarray(object_points, dtype=float).reshape(-1, 1, 3),
-                                     np.asarray(rvec, dtype=float), np.asarray(tvec, dtype=float),
-                                     np.asarray(camera_matrix, dtype=float), np.asarray(distortion, dtype=float))
+    projected, _ = cv2.projectPoints(
+        np.asarray(object_points, dtype=float).reshape(-1, 1, 3),
+        np.asarray(rvec, dtype=float),
+        np.asarray(tvec, dtype=float),
+        np.asarray(camera_matrix, dtype=float),
+        np.asarray(distortion, dtype=float),
+    )
     residual = projected.reshape(-1, 2) - np.asarray(image_points, dtype=float).reshape(-1, 2)
     return float(math.sqrt(np.mean(np.sum(residual**2, axis=1))))
 
@@ -249,14 +265,16 @@ def solve_pose(model: CameraModel, world_m, image_px) -> Pose:
     world = np.asarray(world_m, dtype=float)
     image = np.asarray(image_px, dtype=float)
     if world.ndim != 2 or world.shape[1] != 3 or image.shape != (world.shape[0], 2):
-        raise ValueError(f"pose: world points {world.shape} and image points {image.shape} must be (n, 3) "
-                         "and (n, 2)")
+        raise ValueError(
+            f"pose: world points {world.shape} and image points {image.shape} must be (n, 3) and (n, 2)"
+        )
     if world.shape[0] < 4:
         raise ValueError(f"pose: {world.shape[0]} points; solvePnP needs at least 4 known points")
     if not (np.all(np.isfinite(world)) and np.all(np.isfinite(image))):
         raise ValueError("pose: the points must be finite numbers")
-    ok, rvec, tvec = cv2.solvePnP(world, image, model.camera_matrix, model.distortion,
-                                  flags=cv2.SOLVEPNP_ITERATIVE)
+    ok, rvec, tvec = cv2.solvePnP(
+        world, image, model.camera_matrix, model.distortion, flags=cv2.SOLVEPNP_ITERATIVE
+    )
     if not ok:
         raise ValueError("pose: solvePnP found no pose for these points")
     rvec, tvec = cv2.solvePnPRefineLM(world, image, model.camera_matrix, model.distortion, rvec, tvec)

@@ -57,14 +57,19 @@ def read_views(path, board: Board, *, max_frames: int = MAX_VIDEO_FRAMES) -> lis
         raise ValueError(f"{error} (neither an image nor a video)") from None
     count = reader.info.frame_count
     if count < 2:
-        raise ValueError(f"{path}: the video holds a single frame; give it as an image, or a video of the board "
-                         "moved through several positions")
-    wanted = sorted({int(round(v)) for v in np.linspace(0, count - 1, min(count, max_frames))})
+        raise ValueError(
+            f"{path}: the video holds a single frame; give it as an image, or a video of the board "
+            "moved through several positions"
+        )
+    wanted = sorted({round(v) for v in np.linspace(0, count - 1, min(count, max_frames))})
     views = []
     for frame in reader.frames(only=set(wanted)):
         gray = np.array(frame.luma)
-        views.append(ViewCorners(f"{path.name} frame {frame.index}", (gray.shape[1], gray.shape[0]),
-                                 find_corners(gray, board)))
+        views.append(
+            ViewCorners(
+                f"{path.name} frame {frame.index}", (gray.shape[1], gray.shape[0]), find_corners(gray, board)
+            )
+        )
     if not views:
         raise ValueError(f"{path}: no frame could be decoded")
     return views

@@ -121,7 +121,9 @@ def stereo_calibrate(left_views, right_views, board: Board) -> StereoModel:
     for lv, rv in zip(left_views, right_views, strict=True):
         missing = [side for side, view in (("left", lv), ("right", rv)) if view.corners_px is None]
         if missing:
-            rejected.append((f"{lv.name} + {rv.name}", f"no {board.label} board in the {' and '.join(missing)} image"))
+            rejected.append(
+                (f"{lv.name} + {rv.name}", f"no {board.label} board in the {' and '.join(missing)} image")
+            )
         else:
             pairs.append((lv, rv))
     if len(pairs) < MIN_VIEWS:
@@ -134,17 +136,35 @@ def stereo_calibrate(left_views, right_views, board: Board) -> StereoModel:
     image_r = [rv.corners_px.astype(np.float32).reshape(-1, 1, 2) for _, rv in pairs]
     criteria = (cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, 100, 1e-6)
     rms, _, _, _, _, r, t, e, f = cv2.stereoCalibrate(
-        objects, image_l, image_r, left.camera_matrix, left.distortion, right.camera_matrix, right.distortion,
-        left.image_size, flags=cv2.CALIB_FIX_INTRINSIC, criteria=criteria,
+        objects,
+        image_l,
+        image_r,
+        left.camera_matrix,
+        left.distortion,
+        right.camera_matrix,
+        right.distortion,
+        left.image_size,
+        flags=cv2.CALIB_FIX_INTRINSIC,
+        criteria=criteria,
     )
-    return StereoModel(left, right, r, np.asarray(t).reshape(3), float(rms),
-                       tuple((lv.name, rv.name) for lv, rv in pairs), tuple(rejected), e, f)
+    return StereoModel(
+        left,
+        right,
+        r,
+        np.asarray(t).reshape(3),
+        float(rms),
+        tuple((lv.name, rv.name) for lv, rv in pairs),
+        tuple(rejected),
+        e,
+        f,
+    )
 
 
 def _ideal(model: CameraModel, points: np.ndarray) -> np.ndarray:
     cv2 = require("cv2")
-    ideal = cv2.undistortPoints(points.reshape(-1, 1, 2), model.camera_matrix, model.distortion,
-                                P=model.camera_matrix)
+    ideal = cv2.undistortPoints(
+        points.reshape(-1, 1, 2), model.camera_matrix, model.distortion, P=model.camera_matrix
+    )
     return ideal.reshape(-1, 2)
 
 

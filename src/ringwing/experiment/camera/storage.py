@@ -85,8 +85,10 @@ def _image_size(storage, path, *, required: bool):
     width, height = _number(storage, "image_width"), _number(storage, "image_height")
     if width is None or height is None:
         if required:
-            raise ValueError(f"{path}: no image_width and image_height: the file does not say which image size "
-                             "it calibrates")
+            raise ValueError(
+                f"{path}: no image_width and image_height: the file does not say which image size "
+                "it calibrates"
+            )
         return None
     return (int(width), int(height))
 
@@ -108,10 +110,13 @@ def read_camera(path) -> CameraModel:
         size = _image_size(storage, path, required=True)
         per_view = _matrix(storage, "per_view_reprojection_errors", path, cv2, required=False)
         names = _strings(storage, "view_names")
-        rejected = list(zip(_strings(storage, "rejected_views"), _strings(storage, "rejected_reasons"),
-                            strict=False))
+        rejected = list(
+            zip(_strings(storage, "rejected_views"), _strings(storage, "rejected_reasons"), strict=False)
+        )
         board = None
-        width, height, square = (_number(storage, k_) for k_ in ("board_width", "board_height", "square_size"))
+        width, height, square = (
+            _number(storage, k_) for k_ in ("board_width", "board_height", "square_size")
+        )
         if width and height and square:
             board = Board(int(width), int(height), square)
         extra = {"flags": _number(storage, "flags"), "generator": storage.getNode("generator").string()}
@@ -155,9 +160,13 @@ def write_camera(path, model: CameraModel) -> Path:
             if model.rms_px is not None:
                 storage.write("avg_reprojection_error", float(model.rms_px))
             if model.views:
-                storage.write("per_view_reprojection_errors", np.array([e for _, e in model.views]).reshape(-1, 1))
+                storage.write(
+                    "per_view_reprojection_errors", np.array([e for _, e in model.views]).reshape(-1, 1)
+                )
             if model.extra.get("extrinsic_parameters") is not None:
-                storage.write("extrinsic_parameters", np.asarray(model.extra["extrinsic_parameters"], dtype=float))
+                storage.write(
+                    "extrinsic_parameters", np.asarray(model.extra["extrinsic_parameters"], dtype=float)
+                )
             _write_strings(storage, cv2, "view_names", [name for name, _ in model.views])
             _write_strings(storage, cv2, "rejected_views", [name for name, _ in model.rejected])
             _write_strings(storage, cv2, "rejected_reasons", [reason for _, reason in model.rejected])
