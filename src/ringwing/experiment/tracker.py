@@ -169,6 +169,8 @@ class TrackerProject:
         Tracks that are not point masses (axes, tapes, models): not read.
     video_path : str or None
         The video the project refers to.
+    extra : dict
+        ``image_size_px``: the panel's ``width`` and ``height`` (the image's size), where given.
     """
 
     source: str
@@ -253,6 +255,10 @@ def read_trk(path, *, length_unit: str | None = None, drop_invalid: bool = False
             continue
         tracks.append(_point_mass(item, i, clip, coords, factor, unit, source, drop_invalid))
     video = (root.get("videoclip").get("video") if root.get("videoclip") else None)
+    extra = {}
+    width, height = root.get("width"), root.get("height")
+    if isinstance(width, (int, float)) and isinstance(height, (int, float)) and width > 0 and height > 0:
+        extra["image_size_px"] = (int(width), int(height))  # TrackerPanel: the image's size, pixels
     return TrackerProject(
         source=source,
         tracks=tuple(tracks),
@@ -262,6 +268,7 @@ def read_trk(path, *, length_unit: str | None = None, drop_invalid: bool = False
         other_tracks=tuple(others),
         video_path=video.get("path") if video is not None else None,
         description=root.get("description") or "",
+        extra=extra,
     )
 
 

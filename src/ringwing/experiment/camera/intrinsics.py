@@ -26,6 +26,9 @@ from .board import Board
 #: point and the distortion need the board seen in several orientations; OpenCV's sample warns
 #: below 3 as well).
 MIN_VIEWS = 3
+#: Undistortion iterated until a step moves a point less than this (px), at most this many times.
+UNDISTORT_EPS_PX = 1e-12
+UNDISTORT_ITERATIONS = 200
 
 
 @dataclass(frozen=True)
@@ -218,10 +221,27 @@ def undistort_points(model: CameraModel, x_px, y_px) -> tuple[np.ndarray, np.nda
     out_x, out_y = np.full(x.shape, np.nan), np.full(y.shape, np.nan)
     known = np.isfinite(x) & np.isfinite(y)
     if known.any():
-        points = np.stack([x[known], y[known]], axis=1).reshape(-1, 1, 2)
-        ideal = cv2.undistortPoints(points, model.camera_matrix, model.distortion, P=model.camera_matrix)
-        out_x[known], out_y[known] = ideal.reshape(-1, 2).T
+        ideal = ideal_pixels(model, np.stack([x[known], y[known]], axis=1))
+        out_x[known], out_y[known] = ideal.T
     return out_x, out_y
+
+
+def ideal_pixels(model: CameraModel, pixels_px: np.ndarray) -> np.ndarray:
+    """(n, 2) measured pixels to ideal ones: ``undistortPoints`` with P = K, iterated to convergence.
+
+    OpenCV's default runs a fixed 5 iterations, which leaves errors of microns towards the corners
+    of a distorted image (its documentation says so); here it iterates until a step moves less than
+    :data:`UNDISTORT_EPS_PX`.
+    """
+    cv2 = require("cv2")
+    points = np.asarray(pixels_px, dtype=float).reshape(-1, 1, 2)
+    criteria = (cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, UNDISTORT_ITERATIONS, UNDISTORT_EPS_PX)
+    k, d = model.camera_matrix, model.distortion
+    if hasattr(cv2, "undistortPointsIter"):  # OpenCV 4: the iterated form has its own name
+        ideal = cv2.undistortPointsIter(points, k, d, None, k, criteria)
+    else:
+        ideal = cv2.undistortPoints(points, k, d, P=k, criteria=criteria)
+    return ideal.reshape(-1, 2)
 
 
 @dataclass(frozen=True)

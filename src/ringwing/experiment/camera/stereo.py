@@ -23,7 +23,7 @@ import numpy as np
 
 from ..video._deps import require
 from .board import Board
-from .intrinsics import MIN_VIEWS, CameraModel, calibrate
+from .intrinsics import MIN_VIEWS, CameraModel, calibrate, ideal_pixels
 
 #: Step of the central differences of the triangulation, px (the map is smooth on the scale of a
 #: pixel; the truncation error goes with the step squared).
@@ -160,18 +160,10 @@ def stereo_calibrate(left_views, right_views, board: Board) -> StereoModel:
     )
 
 
-def _ideal(model: CameraModel, points: np.ndarray) -> np.ndarray:
-    cv2 = require("cv2")
-    ideal = cv2.undistortPoints(
-        points.reshape(-1, 1, 2), model.camera_matrix, model.distortion, P=model.camera_matrix
-    )
-    return ideal.reshape(-1, 2)
-
-
 def _points(stereo: StereoModel, left_px: np.ndarray, right_px: np.ndarray):
     cv2 = require("cv2")
     p1, p2 = stereo.projections()
-    u1, u2 = _ideal(stereo.left, left_px), _ideal(stereo.right, right_px)
+    u1, u2 = ideal_pixels(stereo.left, left_px), ideal_pixels(stereo.right, right_px)
     homogeneous = cv2.triangulatePoints(p1, p2, u1.T.copy(), u2.T.copy())
     return (homogeneous[:3] / homogeneous[3]).T, u1, u2
 

@@ -1,0 +1,164 @@
+"""Pixel tracks: one camera's measured image positions, read from the files the tracker writes.
+
+Two sources, both in pixels (origin top left, x right, y down, as OpenCV and Tracker count them):
+
+* a ``ringwing track-video --csv`` file (``frame, t_s, x_px, y_px, status, ...``): the rows whose
+  ``status`` is ``found`` (bridged frames are the tracker's estimates, not measurements);
+* a Tracker project (``.trk``/``.trz``): a point-mass track's marks, turned back into the pixels
+  Tracker stored (``CoordSystem.to_image`` of its world positions in the project's unit), at the
+  times Tracker shows; the panel's ``width``/``height`` give the image size.
+
+:func:`undistort` maps a track through a camera's calibration (``undistortPoints`` with P = K).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from .intrinsics import CameraModel, undistort_points
+
+
+@dataclass(frozen=True)
+class PixelTrack:
+    """One camera's measured pixels over time.
+
+    Attributes
+    ----------
+    name, source : str
+    frame : ndarray of int
+        Video frame numbers (-1 where the file has none).
+    t_s : ndarray
+        The camera's own clock, s, increasing.
+    x_px, y_px : ndarray
+    image_size : (int, int) or None
+        Where the file records it.
+    """
+
+    name: str
+    source: str
+    frame: np.ndarray
+    t_s: np.ndarray
+    x_px: np.ndarray
+    y_px: np.ndarray
+    image_size: tuple | None = None
+
+    def __post_init__(self):
+        n = len(self.t_s)
+        for column in ("frame", "x_px", "y_px"):
+            if len(getattr(self, column)) != n:
+                raise ValueError(
+                    f"{self.source}: {column} has {len(getattr(self, column))} values for {n} times"
+                )
+        t = np.asarray(self.t_s, dtype=float)
+        if n and (not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0)):
+            raise ValueError(f"{self.source}: the times t_s must be finite and increase")
+        for column in ("x_px", "y_px"):
+            values = np.asarray(getattr(self, column), dtype=float)
+            if not np.all(np.isfinite(values)):
+                raise ValueError(f"{self.source}: {column} must be finite on every measured row")
+
+    @property
+    def pixels(self) -> np.ndarray:
+        """(n, 2) pixel positions."""
+        return np.stack([np.asarray(self.x_px, dtype=float), np.asarray(self.y_px, dtype=float)], axis=1)
+
+    def check_calibration(self, model: CameraModel, what: str) -> None:
+        """Refuse a calibration for another image size (the file's size, or pixels outside the image)."""
+        if self.image_size is not None:
+            model.check_image_size(self.image_size, f"{self.source}")
+            return
+        width, height = model.image_size
+        outside = (self.x_px < 0) | (self.x_px > width) | (self.y_px < 0) | (self.y_px > height)
+        if np.any(outside):
+            i = int(np.argmax(outside))
+            raise ValueError(
+                f"{self.source}: the pixel ({self.x_px[i]:.1f}, {self.y_px[i]:.1f}) at t = {self.t_s[i]:.4f} s "
+                f"lies outside the {width}x{height} px image of the {what} calibration: a calibration for "
+                "another image size?"
+            )
+
+
+def _from_csv(path: Path) -> PixelTrack:
+    import pandas as pd
+
+    try:
+        table = pd.read_csv(path)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as error:
+        raise ValueError(f"{path}: not a CSV track ({str(error).splitlines()[0]})") from None
+    missing = [c for c in ("t_s", "x_px", "y_px") if c not in table.columns]
+    if missing:
+        raise ValueError(
+            f"{path}: no {', '.join(missing)} column; a pixel track is the CSV of ringwing track-video "
+            f"(frame, t_s, x_px, y_px, status) or a Tracker .trk (columns: {', '.join(map(str, table.columns))})"
+        )
+    if "status" in table.columns:
+        table = table[table["status"] == "found"]
+    else:
+        table = table[np.isfinite(table["x_px"]) & np.isfinite(table["y_px"])]
+    frame = table["frame"].to_numpy(dtype=float) if "frame" in table.columns else np.full(len(table), -1.0)
+    return PixelTrack(
+        path.stem,
+        str(path),
+        np.where(np.isfinite(frame), frame, -1).astype(int),
+        table["t_s"].to_numpy(dtype=float),
+        table["x_px"].to_numpy(dtype=float),
+        table["y_px"].to_numpy(dtype=float),
+    )
+
+
+def _from_tracker(path: Path, name: str | None) -> PixelTrack:
+    from ..tracker import read_trk, read_trz
+    from ..units import length_factor
+
+    project = read_trz(path) if path.suffix.lower() in (".trz", ".zip") else read_trk(path)
+    track = project.track(name)
+    data = track.data
+    if data["frame"].isna().any():
+        raise ValueError(f"{project.source}: track {track.name!r} has marks without a frame number")
+    frames = data["frame"].to_numpy(dtype=int)
+    factor = length_factor(project.length_unit)
+    x_px, y_px = project.coords.to_image(
+        frames, data["x_m"].to_numpy() / factor, data["y_m"].to_numpy() / factor
+    )
+    return PixelTrack(
+        track.name,
+        project.source,
+        frames,
+        data["t_s"].to_numpy(dtype=float),
+        np.asarray(x_px, dtype=float),
+        np.asarray(y_px, dtype=float),
+        project.extra.get("image_size_px"),
+    )
+
+
+def read_pixel_track(path, *, track: str | None = None) -> PixelTrack:
+    """A pixel track from a ``track-video`` CSV or a Tracker ``.trk``/``.trz`` (module docstring).
+
+    Raises
+    ------
+    ValueError
+        A missing file, a CSV without ``t_s``, ``x_px``, ``y_px``, a project with several tracks and
+        none named, or fewer than 2 measured rows.
+    """
+    path = Path(path)
+    if not path.exists():
+        raise ValueError(f"{path}: no such file")
+    if path.is_dir():
+        raise ValueError(f"{path}: is a folder; give a track file")
+    if path.suffix.lower() in (".trk", ".trz", ".zip"):
+        result = _from_tracker(path, track)
+    else:
+        result = _from_csv(path)
+    if len(result.t_s) < 2:
+        raise ValueError(f"{path}: {len(result.t_s)} measured position(s); a track needs at least 2")
+    return result
+
+
+def undistort(track: PixelTrack, model: CameraModel) -> PixelTrack:
+    """The track as an ideal pinhole camera with the same camera matrix sees it (image size checked)."""
+    track.check_calibration(model, "camera")
+    x, y = undistort_points(model, track.x_px, track.y_px)
+    return replace(track, x_px=x, y_px=y)
