@@ -23,7 +23,7 @@ import os
 import sys
 import warnings
 
-from . import aero, app, experiment, figures, flights, studies, video
+from . import aero, app, camera, experiment, figures, flights, studies, video
 from ._messages import cli_words
 from ._outcome import NoLanding
 from ._parser import OverviewFormatter, Parser, UsageError
@@ -35,11 +35,12 @@ GROUPS = {
     "figures": figures.DESCRIPTIONS,
     "explorer": app.DESCRIPTIONS,
     "video": video.DESCRIPTIONS,
+    "cameras (calibration, stereo, 3-D)": camera.DESCRIPTIONS,
     "aerodynamics": aero.DESCRIPTIONS,
     "experiment (tracked footage, comparison, calibration)": experiment.DESCRIPTIONS,
 }
 COMMANDS = {**flights.COMMANDS, **studies.COMMANDS, **figures.COMMANDS, **app.COMMANDS, **video.COMMANDS,
-            **aero.COMMANDS, **experiment.COMMANDS}
+            **camera.COMMANDS, **aero.COMMANDS, **experiment.COMMANDS}
 
 
 def _overview() -> str:
@@ -70,6 +71,7 @@ def build_parser() -> argparse.ArgumentParser:
     figures.build(sub)
     app.build(sub)
     video.build(sub)
+    camera.build(sub)
     aero.build(sub)
     experiment.build(sub)
     return parser

@@ -213,7 +213,6 @@ def undistort_points(model: CameraModel, x_px, y_px) -> tuple[np.ndarray, np.nda
 
     NaN positions (frames without a measurement) stay NaN; nothing else changes length.
     """
-    cv2 = require("cv2")
     x = np.asarray(x_px, dtype=float).reshape(-1)
     y = np.asarray(y_px, dtype=float).reshape(-1)
     if x.shape != y.shape:

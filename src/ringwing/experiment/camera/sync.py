@@ -118,7 +118,7 @@ def _span(a: PixelTrack, b: PixelTrack) -> tuple[float, float]:
 
 
 def check_common_time(a: PixelTrack, b: PixelTrack, offset_s: float, min_common: int = MIN_COMMON) -> None:
-    """Raise if B's track interpolated at A's times plus ``offset_s`` leaves fewer than ``min_common`` samples."""
+    """Raise if B interpolated at A's times plus ``offset_s`` leaves fewer than ``min_common`` samples."""
     index, _ = common_samples(a, b, offset_s)
     if index.size < min_common:
         raise ValueError(
@@ -168,7 +168,8 @@ def find_time_offset(
         raise ValueError(
             f"tracks: {a.source} ({a.t_s[0]:.4f} to {a.t_s[-1]:.4f} s) and {b.source} ({b.t_s[0]:.4f} to "
             f"{b.t_s[-1]:.4f} s) have no common time: no offset in [{low:.4f}, {high:.4f}] s leaves "
-            f"{min_common} samples both cameras saw (offsets with any overlap: [{full[0]:.4f}, {full[1]:.4f}] s)"
+            f"{min_common} samples both cameras saw (offsets with any overlap: [{full[0]:.4f}, "
+            f"{full[1]:.4f}] s)"
         )
     best = int(np.nanargmin(costs))
     refined = minimize_scalar(

@@ -75,9 +75,9 @@ class PixelTrack:
         if np.any(outside):
             i = int(np.argmax(outside))
             raise ValueError(
-                f"{self.source}: the pixel ({self.x_px[i]:.1f}, {self.y_px[i]:.1f}) at t = {self.t_s[i]:.4f} s "
-                f"lies outside the {width}x{height} px image of the {what} calibration: a calibration for "
-                "another image size?"
+                f"{self.source}: the pixel ({self.x_px[i]:.1f}, {self.y_px[i]:.1f}) at t = "
+                f"{self.t_s[i]:.4f} s lies outside the {width}x{height} px image of the {what} calibration: "
+                "a calibration for another image size?"
             )
 
 
@@ -92,7 +92,8 @@ def _from_csv(path: Path) -> PixelTrack:
     if missing:
         raise ValueError(
             f"{path}: no {', '.join(missing)} column; a pixel track is the CSV of ringwing track-video "
-            f"(frame, t_s, x_px, y_px, status) or a Tracker .trk (columns: {', '.join(map(str, table.columns))})"
+            f"(frame, t_s, x_px, y_px, status) or a Tracker .trk (its columns: "
+            f"{', '.join(map(str, table.columns))})"
         )
     if "status" in table.columns:
         table = table[table["status"] == "found"]
