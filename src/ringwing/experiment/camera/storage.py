@@ -54,15 +54,20 @@ def _matrix(storage, key: str, path, cv2, *, required: bool = True):
         if required:
             raise ValueError(f"{path}: no {key!r} in the file (keys: {', '.join(storage.root().keys())})")
         return None
-    value = node.mat()
-    if value is None and node.isMap():  # rows/cols/data without the !!opencv-matrix tag (ROS)
+    value = None
+    if node.isMap() and not node.getNode("dt").empty():  # !!opencv-matrix: rows, cols, dt, data
+        try:
+            value = node.mat()
+        except cv2.error:
+            value = None
+    elif node.isMap():  # rows/cols/data without the !!opencv-matrix tag (ROS)
         rows, cols, data = (node.getNode(k) for k in ("rows", "cols", "data"))
         if not (rows.empty() or cols.empty() or data.empty()) and data.isSeq():
             values = [data.at(i).real() for i in range(data.size())]
             shape = (int(rows.real()), int(cols.real()))
             if len(values) == shape[0] * shape[1]:
                 value = np.array(values, dtype=float).reshape(shape)
-    if value is None and node.isSeq():
+    elif node.isSeq():
         value = np.array([node.at(i).real() for i in range(node.size())], dtype=float)
     if value is None:
         raise ValueError(f"{path}: {key!r} is not a matrix")
