@@ -40,8 +40,10 @@ def _open(path, cv2):
         raise ValueError(f"{path}: is a folder, not a calibration file")
     try:
         storage = cv2.FileStorage(str(path), cv2.FILE_STORAGE_READ)
-    except cv2.error as error:
-        reason = str(error).strip().splitlines()[-1] if str(error).strip() else "unreadable"
+    except (cv2.error, SystemError) as error:  # the binding's constructor wraps a parse error in SystemError
+        cause = error.__cause__ or error.__context__ or error
+        lines = [line.strip() for line in str(cause).splitlines() if line.strip()]
+        reason = lines[-1] if lines else "unreadable"
         raise ValueError(f"{path}: not an OpenCV FileStorage file (YAML, XML or JSON): {reason}") from None
     if not storage.isOpened():
         raise ValueError(f"{path}: not an OpenCV FileStorage file (YAML, XML or JSON)")

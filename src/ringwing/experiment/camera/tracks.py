@@ -95,6 +95,16 @@ def _from_csv(path: Path) -> PixelTrack:
             f"(frame, t_s, x_px, y_px, status) or a Tracker .trk (its columns: "
             f"{', '.join(map(str, table.columns))})"
         )
+    for column in ("frame", "t_s", "x_px", "y_px"):
+        if column in table.columns:
+            values = pd.to_numeric(table[column], errors="coerce")
+            bad = values.isna() & table[column].notna()
+            if bad.any():
+                row = int(np.argmax(bad.to_numpy()))
+                raise ValueError(
+                    f"{path}: line {row + 2}, column {column!r}: {table[column].iloc[row]!r} is not a number"
+                )
+            table[column] = values
     if "status" in table.columns:
         table = table[table["status"] == "found"]
     else:
