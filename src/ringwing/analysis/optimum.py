@@ -21,14 +21,15 @@ import numpy as np
 
 from .batch import part_of, simulate_many
 from .parameters import PARAMETERS, parameter
-from .uncertainty import _perturbed_values, check_uncertainties, rss_bounds, study_inputs
+from .uncertainty import check_uncertainties, perturbed_values, rss_bounds, study_inputs
 
 OBJECTIVES = ("distance_m", "time_aloft_s")
 #: Golden-section iterations: the bracket shrinks by 0.618 each (40: by 4e-9).
 GOLDEN_ITERATIONS = 40
 _INVPHI = (math.sqrt(5.0) - 1.0) / 2.0
-#: Default search bounds per parameter (its units).
-DEFAULT_BOUNDS = {"angle": (0.0, 45.0), "aoa": (-10.0, 20.0), "speed": (5.0, 30.0), "spin": (5.0, 100.0)}
+#: Default search intervals (in each parameter's unit): the registry's ``search``
+#: (:mod:`ringwing.parameters`).
+DEFAULT_BOUNDS = {name: p.search for name, p in PARAMETERS.items() if p.search is not None}
 
 
 @dataclasses.dataclass
@@ -155,8 +156,8 @@ def optimize(
     def evaluate(points: np.ndarray) -> np.ndarray:
         """Objective for ``points`` of shape (variants, m): variant v uses the v-th +-delta run."""
         m = points.shape[1]
-        values, _, runs = _perturbed_values(nominal, uncertainties, base={param: np.zeros(m)}, points=m)
-        values[param] = points.ravel()  # run-major, as _perturbed_values lays out
+        values, _, runs = perturbed_values(nominal, uncertainties, base={param: np.zeros(m)}, points=m)
+        values[param] = points.ravel()  # run-major, as perturbed_values lays out
         calls.append(m)  # one checkpoint sub-folder per evaluation, in the order they happen
         part = part_of(batch_kwargs, f"evaluation-{len(calls):03d}")
         batch = simulate_many(ring, launch, aero, env, method, values=values, **part)

@@ -17,18 +17,10 @@ from __future__ import annotations
 
 import numpy as np
 
+# LAUNCH_FIELDS: launch parameters a throw carries in its Launch (name -> Launch attribute)
+from ..parameters import LAUNCH_FIELDS, SCALE_NAMES
 from .fit import TIME_OFFSET, FitResult, parameter_specs, solve
 from .throws import Throw, project
-
-#: Launch parameters a throw carries in its Launch (name -> Launch attribute).
-LAUNCH_FIELDS = {
-    "speed": "speed",
-    "angle": "angle_deg",
-    "spin": "spin_hz",
-    "height": "height",
-    "aoa": "aoa_deg",
-    "heading": "heading_deg",
-}
 
 
 class TrajectoryProblem:
@@ -156,11 +148,11 @@ class TrajectoryFit(FitResult):
         ``com``...) is not a :func:`ringwing.simulate` argument: fly those with
         :func:`ringwing.analysis.simulate_many` and :meth:`parameter_values`.
         """
-        import ringwing as rw
+        from ..flight import simulate
 
         values = self.problem.parameter_values([self.values[n] for n in self.names])
         other = sorted(
-            {n for v in values for n in v} - {*LAUNCH_FIELDS, "cl", "cd", "cop", "shear", TIME_OFFSET}
+            {n for v in values for n in v} - {*LAUNCH_FIELDS, *SCALE_NAMES, TIME_OFFSET}
         )
         if other:
             raise ValueError(
@@ -171,7 +163,7 @@ class TrajectoryFit(FitResult):
         for launch, v in zip(self.launches(), values, strict=True):
             scales = {k: v[k] for k in ("cl", "cd", "cop", "shear") if k in v}
             out.append(
-                rw.simulate(
+                simulate(
                     m["ring"],
                     launch,
                     aero=m["aero"],
