@@ -238,7 +238,7 @@ def cmd_stereo(args) -> int:
 
 
 def _csv_rows(path, header, rows) -> None:
-    from ..analysis.io import atomic_path
+    from .._io import atomic_path
 
     with atomic_path(path) as tmp:
         lines = [",".join(header)] + [

@@ -160,7 +160,8 @@ def stereo_calibrate(left_views, right_views, board: Board) -> StereoModel:
     )
 
 
-def _points(stereo: StereoModel, left_px: np.ndarray, right_px: np.ndarray):
+def triangulate_points(stereo: StereoModel, left_px: np.ndarray, right_px: np.ndarray):
+    """(n, 3) points from measured pixels (``triangulatePoints`` on the undistorted ones), and those."""
     cv2 = require("cv2")
     p1, p2 = stereo.projections()
     u1, u2 = ideal_pixels(stereo.left, left_px), ideal_pixels(stereo.right, right_px)
@@ -168,7 +169,8 @@ def _points(stereo: StereoModel, left_px: np.ndarray, right_px: np.ndarray):
     return (homogeneous[:3] / homogeneous[3]).T, u1, u2
 
 
-def _reproject(p: np.ndarray, points: np.ndarray) -> np.ndarray:
+def reproject(p: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """(n, 2) pixels of (n, 3) points through a 3 x 4 projection matrix."""
     image = np.hstack([points, np.ones((points.shape[0], 1))]) @ p.T
     return image[:, :2] / image[:, 2:3]
 
@@ -222,10 +224,10 @@ def triangulate(stereo: StereoModel, left_px, right_px, sigma_px=(0.5, 0.5)) -> 
     sigmas = np.broadcast_to(np.asarray(sigma_px, dtype=float), (2,))
     if not np.all(np.isfinite(sigmas)) or np.any(sigmas <= 0):
         raise ValueError(f"sigma_px: {sigmas.tolist()} must be finite and > 0 px")
-    points, u1, u2 = _points(stereo, left, right)
+    points, u1, u2 = triangulate_points(stereo, left, right)
     p1, p2 = stereo.projections()
-    e1 = np.sum((_reproject(p1, points) - u1) ** 2, axis=1)
-    e2 = np.sum((_reproject(p2, points) - u2) ** 2, axis=1)
+    e1 = np.sum((reproject(p1, points) - u1) ** 2, axis=1)
+    e2 = np.sum((reproject(p2, points) - u2) ** 2, axis=1)
     residual = np.sqrt((e1 + e2) / 2)
     n = left.shape[0]
     jacobian = np.empty((n, 3, 4))
@@ -235,8 +237,8 @@ def triangulate(stereo: StereoModel, left_px, right_px, sigma_px=(0.5, 0.5)) -> 
         step[:, k] = h
         plus = np.hstack([left, right]) + step
         minus = np.hstack([left, right]) - step
-        forward, _, _ = _points(stereo, plus[:, :2], plus[:, 2:])
-        backward, _, _ = _points(stereo, minus[:, :2], minus[:, 2:])
+        forward, _, _ = triangulate_points(stereo, plus[:, :2], plus[:, 2:])
+        backward, _, _ = triangulate_points(stereo, minus[:, :2], minus[:, 2:])
         jacobian[:, :, k] = (forward - backward) / (2 * h)
     weights = np.repeat(sigmas**2, 2)
     covariance = np.einsum("nik,k,njk->nij", jacobian, weights, jacobian)

@@ -142,7 +142,7 @@ def read_camera(path) -> CameraModel:
 
 
 def _atomic(path):
-    from ...analysis.io import atomic_path
+    from ..._io import atomic_path
 
     return atomic_path(path)
 

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .stereo import StereoModel, _points, _reproject
+from .stereo import StereoModel, reproject, triangulate_points
 from .tracks import PixelTrack
 
 #: Fewest common samples an offset must leave to be scanned.
@@ -69,10 +69,10 @@ def common_samples(a: PixelTrack, b: PixelTrack, offset_s: float):
 
 
 def _squared_residuals(stereo: StereoModel, left: np.ndarray, right: np.ndarray) -> np.ndarray:
-    points, u1, u2 = _points(stereo, left, right)
+    points, u1, u2 = triangulate_points(stereo, left, right)
     p1, p2 = stereo.projections()
-    return np.sum((_reproject(p1, points) - u1) ** 2, axis=1) + np.sum(
-        (_reproject(p2, points) - u2) ** 2, axis=1
+    return np.sum((reproject(p1, points) - u1) ** 2, axis=1) + np.sum(
+        (reproject(p2, points) - u2) ** 2, axis=1
     )
 
 
