@@ -11,6 +11,8 @@ fit starts from.  A channel is either
   correction is needed; its sigma is eq:ErrorPosition without the drift term, which is the
   uncertainty of a depth correction that the projection makes exactly (given the camera's
   position and distance); or
+* triangulated by two cameras (:class:`PointChannel`: 3-D points with a full covariance each,
+  :mod:`ringwing.experiment.camera`), compared with the model in 3-D; or
 * corrected into the launch frame (:func:`channels_from_table`: a coupled correction, or any
   table of ``t_s``, ``x_m``... with ``sigma_x_m``...), compared with the model directly.
 
@@ -91,6 +93,87 @@ class Channel:
 
 
 @dataclass(frozen=True)
+class PointChannel:
+    """Observed 3-D points with a full covariance each (two cameras triangulated), launch frame.
+
+    The fit weighs a point's residual r = model - observed by its covariance: the whitened residual
+    ``L^-1 r`` with ``Sigma = L L^T`` (Cholesky), whose squared norm is the point's chi^2
+    ``r^T Sigma^-1 r``.  For the problem's bookkeeping each point stands three times in ``t_s``
+    (one whitened component each), ``value_m`` holds ``L^-1 observed`` and ``sigma_m`` ones.
+
+    Attributes
+    ----------
+    times_s : ndarray (n,)
+        Times since launch on the observation's clock, s, non-decreasing.
+    points_m : ndarray (n, 3)
+        x, y, z in the launch frame, m.
+    covariance_m2 : ndarray (n, 3, 3)
+        Symmetric positive definite.
+    label : str
+    """
+
+    times_s: np.ndarray
+    points_m: np.ndarray
+    covariance_m2: np.ndarray
+    label: str = "points"
+    axis: str = "xyz"
+    camera: object = None
+
+    def __post_init__(self):
+        where = f"channel {self.label!r}"
+        t = np.array(self.times_s, dtype=float).reshape(-1)
+        points = np.array(self.points_m, dtype=float)
+        cov = np.array(self.covariance_m2, dtype=float)
+        if t.size == 0 or points.shape != (t.size, 3) or cov.shape != (t.size, 3, 3):
+            raise ValueError(f"{where}: times (n,), points (n, 3) and covariances (n, 3, 3) are required, got "
+                             f"{t.shape}, {points.shape}, {cov.shape}")
+        if not (np.all(np.isfinite(t)) and np.all(np.isfinite(points)) and np.all(np.isfinite(cov))):
+            raise ValueError(f"{where}: times, points and covariances must be finite")
+        if np.any(np.diff(t) < 0):
+            raise ValueError(f"{where}: times_s must not decrease")
+        try:
+            chol = np.linalg.cholesky(cov)
+        except np.linalg.LinAlgError:
+            raise ValueError(f"{where}: every covariance must be symmetric positive definite") from None
+        object.__setattr__(self, "times_s", t)
+        object.__setattr__(self, "points_m", points)
+        object.__setattr__(self, "covariance_m2", cov)
+        object.__setattr__(self, "whitening", np.linalg.inv(chol))
+
+    @property
+    def t_s(self) -> np.ndarray:
+        """Each point's time three times (one per whitened component)."""
+        return np.repeat(self.times_s, 3)
+
+    @property
+    def value_m(self) -> np.ndarray:
+        """The whitened observations ``L^-1 p``, flattened (3n,)."""
+        return self.whiten(self.points_m)
+
+    @property
+    def sigma_m(self) -> np.ndarray:
+        """Ones: the whitened values have unit variance."""
+        return np.ones(3 * self.times_s.size)
+
+    def whiten(self, points) -> np.ndarray:
+        """``L^-1 p`` of each point, flattened (3n,)."""
+        return np.einsum("nij,nj->ni", self.whitening, np.asarray(points, dtype=float)).reshape(-1)
+
+    def table(self):
+        """``t_s``, ``x_m``, ``y_m``, ``z_m`` and ``sigma_x_m``... (the covariance's diagonal): what
+        :func:`~ringwing.experiment.compare.compare` takes (it compares axis by axis, with marginal sigmas)."""
+        import pandas as pd
+
+        sigma = np.sqrt(np.diagonal(self.covariance_m2, axis1=1, axis2=2))
+        columns = {"t_s": self.times_s}
+        for k, axis in enumerate(AXES):
+            columns[f"{axis}_m"] = self.points_m[:, k]
+        for k, axis in enumerate(AXES):
+            columns[f"sigma_{axis}_m"] = sigma[:, k]
+        return pd.DataFrame(columns)
+
+
+@dataclass(frozen=True)
 class Throw:
     """One observed flight: its channels and the launch a fit starts from (and holds fixed parts of).
 
@@ -111,8 +194,8 @@ class Throw:
         from ..launch import Launch
 
         channels = tuple(self.channels)
-        if not channels or not all(isinstance(c, Channel) for c in channels):
-            raise ValueError(f"throw {self.name!r}: channels must be a non-empty list of Channel")
+        if not channels or not all(isinstance(c, Channel | PointChannel) for c in channels):
+            raise ValueError(f"throw {self.name!r}: channels must be a non-empty list of Channel or PointChannel")
         if not isinstance(self.launch, Launch):
             raise ValueError(f"throw {self.name!r}: launch must be a Launch")
         if not isinstance(self.name, str) or not self.name or "." in self.name:
@@ -212,14 +295,17 @@ def channels_from_table(table, *, axes=None, sigma=None, label: str = "observed"
     return channels
 
 
-def project(channel: Channel, x, y, z) -> np.ndarray:
-    """The model's coordinate as the channel sees it: through its camera, or as is.
+def project(channel, x, y, z) -> np.ndarray:
+    """The model's coordinate as the channel sees it: through its camera, as is, or whitened (3-D points).
 
     A model position at or behind the camera (a trial point that swerves that far) has no image:
     NaN, which the fit treats as a refused trial point.
     """
     from .corrections import intercept_projection
 
+    if isinstance(channel, PointChannel):  # each point's x, y, z stand three times (see PointChannel)
+        model = np.stack([np.asarray(x)[::3], np.asarray(y)[::3], np.asarray(z)[::3]], axis=1)
+        return channel.whiten(model)
     position = {"x": x, "y": y, "z": z}
     if channel.camera is None:
         return position[channel.axis]

@@ -1,0 +1,54 @@
+"""Identifiability with two cameras (issue 15, item 5): the study of test_fit_identifiability rerun in 3-D.
+
+The paper's launch 1 simulated and filmed by a synthetic stereo pair beside the launch plane
+(ringwing.experiment.camera.synthetic: two 4K cameras 22 m from the plane, as the synthetic GoPro8,
+8 m apart, 60 fps, lens distortion, 1 px tracking noise), triangulated with a covariance per point
+and fitted with the full covariances (PointChannel); the same six parameters and start as the
+one-camera study.
+
+Measured (5 seeds): every fit converges; the truth lies within 3 sigma; the launch angle and the
+initial AoA are each determined to 0.08 deg (one camera: 0.55 and 0.57 deg) but their correlation
+stays at -0.9988 to -0.9989: the issue's target |rho| < 0.9 is NOT met.  Adding the paper's S9
+close-up (960 fps, 3.3 m, the first 0.25 s, 3 mm per coordinate) gives 0.023 deg and -0.997; the
+pair at 240 fps and 0.3 px still -0.9988.  The trajectory depends on the two through nearly one
+combination in the model, whatever the cameras; the test records the correlation rather than
+requiring the target.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+pytest.importorskip("cv2")
+
+import ringwing as rw  # noqa: E402
+from ringwing.experiment import synthetic  # noqa: E402
+from ringwing.experiment.camera.synthetic import synthetic_stereo_throw  # noqa: E402
+from ringwing.experiment.trajectory_fit import fit_throws  # noqa: E402
+
+TRIALS = 3
+TRUE = {"speed": 15.94, "angle": 11.77, "spin": 18.5, "aoa": 0.0, "height": 1.4, "cd": 1.0}
+START = {"speed": 15.2, "angle": 10.3, "spin": 23.0, "aoa": 2.0, "height": 1.32, "cd": 1.08}
+
+
+@pytest.fixture(scope="module")
+def trials():
+    launch = rw.Launch(**synthetic.LAUNCH1)
+    return [fit_throws(synthetic_stereo_throw(launch, seed=seed)[0], dict(START)) for seed in range(TRIALS)]
+
+
+def test_a_stereo_pair_determines_every_parameter(trials):
+    for r in trials:
+        assert r.converged
+        for name, true in TRUE.items():
+            assert abs(r.values[name] - true) <= 3 * r.errors[name], (name, r.values[name], r.errors[name])
+        # one camera (test_fit_identifiability, seed 0): 0.55 deg and 0.57 deg
+        assert r.errors["angle"] < 0.15 and r.errors["aoa"] < 0.15  # deg
+
+
+def test_the_launch_angle_and_aoa_correlation_measured(trials):
+    names = trials[0].names
+    rho = np.mean([r.correlation[names.index("angle"), names.index("aoa")] for r in trials])
+    # the issue's target is |rho| < 0.9; measured -0.9988 (module docstring): recorded, not met
+    assert -0.9995 < rho < -0.99
