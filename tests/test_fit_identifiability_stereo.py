@@ -22,10 +22,10 @@ import pytest
 
 pytest.importorskip("cv2")
 
-import ringwing as rw  # noqa: E402
-from ringwing.experiment import synthetic  # noqa: E402
-from ringwing.experiment.camera.synthetic import synthetic_stereo_throw  # noqa: E402
-from ringwing.experiment.trajectory_fit import fit_throws  # noqa: E402
+import ringwing as rw
+from ringwing.experiment import synthetic
+from ringwing.experiment.camera.synthetic import synthetic_stereo_throw
+from ringwing.experiment.trajectory_fit import fit_throws
 
 TRIALS = 3
 TRUE = {"speed": 15.94, "angle": 11.77, "spin": 18.5, "aoa": 0.0, "height": 1.4, "cd": 1.0}
@@ -52,3 +52,17 @@ def test_the_launch_angle_and_aoa_correlation_measured(trials):
     rho = np.mean([r.correlation[names.index("angle"), names.index("aoa")] for r in trials])
     # the target is |rho| < 0.9; measured -0.9988 (module docstring): recorded, not met
     assert -0.9995 < rho < -0.99
+
+
+def test_3d_observations_go_into_compare():
+    from ringwing.experiment.compare import compare
+
+    launch = rw.Launch(**synthetic.LAUNCH1)
+    throw, flight = synthetic_stereo_throw(launch, seed=7)
+    (channel,) = throw.channels
+    result = compare(flight, channel.table(), quantities=["x_m", "y_m", "z_m"])
+    for name in ("x_m", "y_m", "z_m"):
+        metric = result.metrics[name]
+        assert metric["n"] > 200
+        # the noise is the triangulation's own: chi^2 per point near 1 with the marginal sigmas
+        assert 0.7 < metric["chi2_per_point"] < 1.3, (name, metric["chi2_per_point"])

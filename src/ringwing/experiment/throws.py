@@ -125,8 +125,8 @@ class PointChannel:
         points = np.array(self.points_m, dtype=float)
         cov = np.array(self.covariance_m2, dtype=float)
         if t.size == 0 or points.shape != (t.size, 3) or cov.shape != (t.size, 3, 3):
-            raise ValueError(f"{where}: times (n,), points (n, 3) and covariances (n, 3, 3) are required, got "
-                             f"{t.shape}, {points.shape}, {cov.shape}")
+            raise ValueError(f"{where}: times (n,), points (n, 3) and covariances (n, 3, 3) are required, "
+                             f"got {t.shape}, {points.shape}, {cov.shape}")
         if not (np.all(np.isfinite(t)) and np.all(np.isfinite(points)) and np.all(np.isfinite(cov))):
             raise ValueError(f"{where}: times, points and covariances must be finite")
         if np.any(np.diff(t) < 0):
@@ -161,7 +161,7 @@ class PointChannel:
 
     def table(self):
         """``t_s``, ``x_m``, ``y_m``, ``z_m`` and ``sigma_x_m``... (the covariance's diagonal): what
-        :func:`~ringwing.experiment.compare.compare` takes (it compares axis by axis, with marginal sigmas)."""
+        :func:`~ringwing.experiment.compare.compare` takes (axis by axis, with marginal sigmas)."""
         import pandas as pd
 
         sigma = np.sqrt(np.diagonal(self.covariance_m2, axis1=1, axis2=2))
@@ -195,7 +195,9 @@ class Throw:
 
         channels = tuple(self.channels)
         if not channels or not all(isinstance(c, Channel | PointChannel) for c in channels):
-            raise ValueError(f"throw {self.name!r}: channels must be a non-empty list of Channel or PointChannel")
+            raise ValueError(
+                f"throw {self.name!r}: channels must be a non-empty list of Channel or PointChannel"
+            )
         if not isinstance(self.launch, Launch):
             raise ValueError(f"throw {self.name!r}: launch must be a Launch")
         if not isinstance(self.name, str) or not self.name or "." in self.name:
