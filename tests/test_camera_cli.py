@@ -89,7 +89,11 @@ def test_stereo_and_triangulate(capsys, tmp_path):
     assert points["time_offset_s"] == 0.0 and points["frame"] == list(range(9))
     xyz = np.array([points["x_m"], points["y_m"], points["z_m"]]).T
     assert np.mean(np.linalg.norm(np.diff(xyz, axis=0), axis=1)) == pytest.approx(0.025, rel=0.01)
-    assert csv.read_text().splitlines()[0].startswith("frame,t_s,x_m,y_m,z_m,sigma_m,cov_xx_m2")
+    assert (
+        csv.read_text()
+        .splitlines()[0]
+        .startswith("frame,t_s,x_m,y_m,z_m,sigma_m,sigma_x_m,sigma_y_m,sigma_z_m,cov_xx_m2")
+    )
 
 
 def test_undistort_a_tracker_project_and_refuse_another_image_size(capsys, tmp_path):
@@ -203,3 +207,53 @@ def test_two_tracks_with_no_common_time(capsys, tmp_path):
         ["triangulate", str(outside), str(tmp_path / "b.csv"), "--stereo", str(stereo_file)],
         "lies outside the 640x480 px image of the left calibration",
     )
+
+
+def test_triangulate_into_the_launch_frame_and_compare(capsys, tmp_path):
+    """A flight filmed by a synthetic pair: tracks (track-video CSVs, with the lens distortion), the pose
+    from six known points (solvePnP), 3-D in the launch frame, and ringwing compare on the result."""
+    import ringwing as rw
+    from ringwing.experiment import synthetic
+    from ringwing.experiment.camera import CameraModel, StereoModel
+    from ringwing.experiment.camera.storage import write_stereo
+    from ringwing.experiment.camera.synthetic import pose_looking_along_y
+
+    k = np.array([[1408.0, 0, 1920], [0, 1408, 1080], [0, 0, 1]])
+    camera = CameraModel(k, np.array([-0.05, 0.01, 0, 0, 0]), (3840, 2160), rms_px=0.5)
+    (r_l, t_l), (r_r, t_r) = pose_looking_along_y((16, -22, 2)), pose_looking_along_y((24, -22, 2))
+    rotation = r_r @ r_l.T
+    write_stereo(tmp_path / "pair.yaml", StereoModel(camera, camera, rotation, t_r - rotation @ t_l, 0.5))
+    flight = rw.simulate("xzylo-painted", rw.Launch(**synthetic.LAUNCH1))
+    t = np.arange(0, 1.5, 1 / 60)
+    truth = flight.at(t)[["x_m", "y_m", "z_m"]].to_numpy()
+    for name, (r, tvec) in (("a.csv", (r_l, t_l)), ("b.csv", (r_r, t_r))):
+        pixels, _ = cv2.projectPoints(
+            truth.reshape(-1, 1, 3), cv2.Rodrigues(r)[0], tvec, k, camera.distortion
+        )
+        rows = ["frame,t_s,x_px,y_px,status"] + [
+            f"{i},{float(ti) + 0.5!r},{float(x)!r},{float(y)!r},found"
+            for i, (ti, (x, y)) in enumerate(zip(t, pixels.reshape(-1, 2), strict=True))
+        ]  # the camera's clock: the launch at 0.5 s
+        (tmp_path / name).write_text("\n".join(rows) + "\n")
+    marks = np.array([[0, 0, 0], [10, 0, 0], [20, 0, 0], [30, 0, 0], [0, 2, 0], [0, 0, 1.4]], dtype=float)
+    seen, _ = cv2.projectPoints(marks.reshape(-1, 1, 3), cv2.Rodrigues(r_l)[0], t_l, k, camera.distortion)
+    lines = ["x_m,y_m,z_m,x_px,y_px"] + [
+        f"{float(a)!r},{float(b)!r},{float(c)!r},{float(u)!r},{float(v)!r}"
+        for (a, b, c), (u, v) in zip(marks, seen.reshape(-1, 2), strict=True)
+    ]
+    (tmp_path / "marks.csv").write_text("\n".join(lines) + "\n")
+    out = tmp_path / "flight3d.csv"
+    files = [str(tmp_path / name) for name in ("a.csv", "b.csv", "pair.yaml", "marks.csv")]
+    argv = ["triangulate", *files[:2], "--stereo", files[2], "--time-offset", "0", "--world-points", files[3]]
+    code, text, err = _run(capsys, [*argv, "--t0", "0.5", "--csv", str(out), "--json"])
+    assert code == 0, err
+    result = json.loads(text)
+    assert result["coordinates"] == "world"
+    np.testing.assert_allclose(result["left_camera_position_m"], [16, -22, 2], atol=1e-6)
+    xyz = np.array([result["x_m"], result["y_m"], result["z_m"]]).T
+    np.testing.assert_allclose(result["t_s"], t, atol=1e-12)
+    assert np.max(np.abs(xyz - truth)) < 1e-6  # m: exact pixels, exact pose from the marks
+    code, text, _ = _run(capsys, ["compare", str(out), "--no-corridor", "--json"])
+    assert code == 0
+    metrics = json.loads(text)["observed"][0]["metrics"]
+    assert {"x_m", "y_m", "z_m"} <= set(metrics) and metrics["z_m"]["rmse"] < 1e-5

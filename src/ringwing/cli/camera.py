@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import replace
 
 from ._outputs import CSV_FORMATS, check_file, note_replaced
 from ._parser import UsageError, number
@@ -131,9 +132,23 @@ def build(sub) -> None:
         "error from the stereo file, else 0.5 px)",
     )
     tri.add_argument(
+        "--world-points",
+        metavar="POINTS.csv",
+        help="known points (the launcher, floor marks): x_m,y_m,z_m in the world frame and x_px,y_px where "
+        "the left camera sees them; the output is then in that frame (solvePnP)",
+    )
+    tri.add_argument(
+        "--t0",
+        type=number("s"),
+        default=0.0,
+        metavar="S",
+        help="the launch's time on TRACK_A's clock: t_s is then time since launch (default: 0)",
+    )
+    tri.add_argument(
         "--csv",
         metavar="OUT.csv",
-        help="write frame,t_s,x_m,y_m,z_m,sigma_m and the covariance (replaced if it exists)",
+        help="write frame,t_s,x_m,y_m,z_m,sigma_m, sigma_x_m,sigma_y_m,sigma_z_m (ringwing compare reads "
+        "them), the covariance and the residual (replaced if it exists)",
     )
     tri.add_argument(
         "--json",
@@ -302,36 +317,24 @@ def cmd_triangulate(args) -> int:
     else:
         offset = args.time_offset
     result = triangulate_tracks(stereo, a, b, offset, sigma)
+    pose = None
+    if args.world_points is not None:
+        from ..experiment.camera import solve_pose
+        from ..experiment.camera.tracks import read_world_points
+
+        pose = _opencv_errors(solve_pose, stereo.left, *read_world_points(args.world_points))
+        result = result.in_world(pose, args.t0)
+    elif args.t0:
+        result = replace(result, t_s=result.t_s - args.t0)
     if out is not None:
         replaced = [out] if out.exists() else []
-        names = ("xx", "xy", "xz", "yy", "yz", "zz")
-        header = (
-            "frame",
-            "t_s",
-            "x_m",
-            "y_m",
-            "z_m",
-            "sigma_m",
-            *(f"cov_{n}_m2" for n in names),
-            "residual_px",
-        )
-        index = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
-        rows = (
-            (int(f), t, *p, s, *(c[i, j] for i, j in index), r)
-            for f, t, p, s, c, r in zip(
-                result.frame,
-                result.t_s,
-                result.points_m,
-                result.sigma_m,
-                result.covariance_m2,
-                result.residual_px,
-                strict=True,
-            )
-        )
-        _csv_rows(out, header, rows)
+        _csv_rows(out, *result.rows())
         note_replaced(replaced)
     payload = result.to_dict()
     payload["sigma_px"] = list(sigma)
+    if pose is not None:
+        payload["pose_rms_px"] = pose.rms_px
+        payload["left_camera_position_m"] = pose.position_m.tolist()
     if found is not None:
         payload["time_offset_sigma_s"] = None if math.isnan(found.sigma_s) else found.sigma_s
         payload["time_offset_frames"] = found.frames
@@ -350,7 +353,7 @@ def cmd_triangulate(args) -> int:
     print(f"time offset (B - A): {offset:+.6f} s, {how}")
     print(
         f"{len(result.t_s)} points triangulated, median sigma {float(_median(result.sigma_m)) * 1e3:.2f} mm, "
-        f"median residual {float(_median(result.residual_px)):.3f} px (left camera's frame, m)"
+        f"median residual {float(_median(result.residual_px)):.3f} px ({result.coordinates} frame, m)"
     )
     return 0
 

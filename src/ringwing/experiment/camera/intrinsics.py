@@ -261,7 +261,15 @@ class Pose:
     rotation: np.ndarray
     translation_m: np.ndarray
     position_m: np.ndarray
-    rms_px: float
+    rms_px: float = 0.0
+
+    def to_world(self, points_m, covariance_m2=None):
+        """Camera-frame points (n, 3) in the world frame, ``R^T (x - t)``, and covariances ``R^T S R``."""
+        points = (np.asarray(points_m, dtype=float) - self.translation_m) @ self.rotation
+        if covariance_m2 is None:
+            return points, None
+        r = self.rotation
+        return points, np.einsum("ji,njk,kl->nil", r, np.asarray(covariance_m2, dtype=float), r)
 
 
 def solve_pose(model: CameraModel, world_m, image_px) -> Pose:
@@ -291,8 +299,10 @@ def solve_pose(model: CameraModel, world_m, image_px) -> Pose:
         raise ValueError(f"pose: {world.shape[0]} points; solvePnP needs at least 4 known points")
     if not (np.all(np.isfinite(world)) and np.all(np.isfinite(image))):
         raise ValueError("pose: the points must be finite numbers")
+    # SQPnP (Terzakis & Lourakis 2020) finds the global minimum for any n >= 3 points, where the
+    # default (a DLT start for non-planar points) can settle in a wrong pose with few or collinear marks
     ok, rvec, tvec = cv2.solvePnP(
-        world, image, model.camera_matrix, model.distortion, flags=cv2.SOLVEPNP_ITERATIVE
+        world, image, model.camera_matrix, model.distortion, flags=cv2.SOLVEPNP_SQPNP
     )
     if not ok:
         raise ValueError("pose: solvePnP found no pose for these points")

@@ -222,6 +222,15 @@ class TriangulatedTrack:
     covariance_m2: np.ndarray
     residual_px: np.ndarray
     time_offset_s: float
+    coordinates: str = "left camera"
+
+    def in_world(self, pose, t0_s: float = 0.0) -> TriangulatedTrack:
+        """The points in the world frame of the left camera's ``pose`` (:func:`~.intrinsics.solve_pose`),
+        and the times since ``t0_s`` (the launch's time on A's clock)."""
+        points, covariance = pose.to_world(self.points_m, self.covariance_m2)
+        return TriangulatedTrack(
+            self.frame, self.t_s - t0_s, points, covariance, self.residual_px, self.time_offset_s, "world"
+        )
 
     @property
     def sigma_m(self) -> np.ndarray:
@@ -241,7 +250,49 @@ class TriangulatedTrack:
             "covariance_m2": [c.tolist() for c in self.covariance_m2],
             "residual_px": [float(v) for v in self.residual_px],
             "time_offset_s": float(self.time_offset_s),
+            "coordinates": self.coordinates,
         }
+
+    def rows(self):
+        """CSV header and rows: frame, t_s, x/y/z, sigma_m, sigma_x/y/z (the covariance's diagonal, as
+        ``ringwing compare`` reads launch-frame tables), the six covariance terms and the residual."""
+        pairs = {"xx": (0, 0), "xy": (0, 1), "xz": (0, 2), "yy": (1, 1), "yz": (1, 2), "zz": (2, 2)}
+        header = (
+            "frame",
+            "t_s",
+            "x_m",
+            "y_m",
+            "z_m",
+            "sigma_m",
+            "sigma_x_m",
+            "sigma_y_m",
+            "sigma_z_m",
+            *(f"cov_{name}_m2" for name in pairs),
+            "residual_px",
+        )
+        marginal = np.sqrt(np.diagonal(self.covariance_m2, axis1=1, axis2=2))
+        rows = [
+            (
+                int(f),
+                float(t),
+                *map(float, p),
+                float(s),
+                *map(float, m),
+                *(float(c[i, j]) for i, j in pairs.values()),
+                float(r),
+            )
+            for f, t, p, s, m, c, r in zip(
+                self.frame,
+                self.t_s,
+                self.points_m,
+                self.sigma_m,
+                marginal,
+                self.covariance_m2,
+                self.residual_px,
+                strict=True,
+            )
+        ]
+        return header, rows
 
 
 def triangulate_tracks(

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..video._deps import require
-from .intrinsics import CameraModel
+from .intrinsics import CameraModel, Pose
 from .stereo import StereoModel, triangulate
 
 #: OpenCV's camera axes (x right, y down, z forward) for a camera looking along the launch frame's
@@ -73,8 +73,8 @@ def film_pair(
     rotation = r_right @ r_left.T
     stereo = StereoModel(left, right, rotation, t_right - rotation @ t_left)
     result = triangulate(stereo, noisy[0], noisy[1], sigma_px)
-    points = (result.points_m - t_left) @ r_left  # R^T (x - t), row by row
-    covariance = np.einsum("ji,njk,kl->nil", r_left, result.covariance_m2, r_left)
+    pose = Pose(r_left, t_left, -r_left.T @ t_left)
+    points, covariance = pose.to_world(result.points_m, result.covariance_m2)
     return frames[inside], points, covariance, truth[inside]
 
 

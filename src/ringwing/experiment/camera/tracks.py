@@ -173,3 +173,38 @@ def undistort(track: PixelTrack, model: CameraModel) -> PixelTrack:
     track.check_calibration(model, "camera")
     x, y = undistort_points(model, track.x_px, track.y_px)
     return replace(track, x_px=x, y_px=y)
+
+
+def read_world_points(path) -> tuple[np.ndarray, np.ndarray]:
+    """Known world points and where one camera sees them: a CSV of ``x_m, y_m, z_m, x_px, y_px``.
+
+    For :func:`~.intrinsics.solve_pose` (the launcher, marks on the floor...).
+
+    Raises
+    ------
+    ValueError
+        A missing column, a non-numeric cell, or fewer than 4 points.
+    """
+    import pandas as pd
+
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"{path}: no such file")
+    try:
+        table = pd.read_csv(path)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as error:
+        raise ValueError(f"{path}: not a CSV table ({str(error).splitlines()[0]})") from None
+    columns = ("x_m", "y_m", "z_m", "x_px", "y_px")
+    missing = [c for c in columns if c not in table.columns]
+    if missing:
+        raise ValueError(
+            f"{path}: no {', '.join(missing)} column; known points need x_m, y_m, z_m (world) and "
+            "x_px, y_px (the left camera's pixels)"
+        )
+    values = table[list(columns)].apply(pd.to_numeric, errors="coerce").to_numpy(dtype=float)
+    if not np.all(np.isfinite(values)):
+        row, col = np.argwhere(~np.isfinite(values))[0]
+        raise ValueError(f"{path}: line {row + 2}, column {columns[col]!r}: not a finite number")
+    if values.shape[0] < 4:
+        raise ValueError(f"{path}: {values.shape[0]} known points; the camera's pose needs at least 4")
+    return values[:, :3], values[:, 3:]
