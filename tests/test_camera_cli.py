@@ -75,9 +75,13 @@ def test_stereo_and_triangulate(capsys, tmp_path):
     board = Board(9, 6, 0.025)
     lv, rv = read_views(DATA / "left01.jpg", board)[0], read_views(DATA / "right01.jpg", board)[0]
     for name, view in (("a.csv", lv), ("b.csv", rv)):
-        rows = ["frame,t_s,x_px,y_px,status"] + [
-            f"{i},{i / 30!r},{float(x)!r},{float(y)!r},found" for i, (x, y) in enumerate(view.corners_px[:9])
-        ]
+        rows = (
+            ["frame,t_s,x_px,y_px,status"]
+            + [
+                f"{i},{i / 30!r},{float(x) + 0.5!r},{float(y) + 0.5!r},found"  # Tracker: OpenCV + 0.5
+                for i, (x, y) in enumerate(view.corners_px[:9])
+            ]
+        )
         (tmp_path / name).write_text("\n".join(rows) + "\n")
     csv = tmp_path / "points.csv"
     a, b = str(tmp_path / "a.csv"), str(tmp_path / "b.csv")
@@ -231,14 +235,14 @@ def test_triangulate_into_the_launch_frame_and_compare(capsys, tmp_path):
             truth.reshape(-1, 1, 3), cv2.Rodrigues(r)[0], tvec, k, camera.distortion
         )
         rows = ["frame,t_s,x_px,y_px,status"] + [
-            f"{i},{float(ti) + 0.5!r},{float(x)!r},{float(y)!r},found"
+            f"{i},{float(ti) + 0.5!r},{float(x) + 0.5!r},{float(y) + 0.5!r},found"
             for i, (ti, (x, y)) in enumerate(zip(t, pixels.reshape(-1, 2), strict=True))
         ]  # the camera's clock: the launch at 0.5 s
         (tmp_path / name).write_text("\n".join(rows) + "\n")
     marks = np.array([[0, 0, 0], [10, 0, 0], [20, 0, 0], [30, 0, 0], [0, 2, 0], [0, 0, 1.4]], dtype=float)
     seen, _ = cv2.projectPoints(marks.reshape(-1, 1, 3), cv2.Rodrigues(r_l)[0], t_l, k, camera.distortion)
     lines = ["x_m,y_m,z_m,x_px,y_px"] + [
-        f"{float(a)!r},{float(b)!r},{float(c)!r},{float(u)!r},{float(v)!r}"
+        f"{float(a)!r},{float(b)!r},{float(c)!r},{float(u) + 0.5!r},{float(v) + 0.5!r}"
         for (a, b, c), (u, v) in zip(marks, seen.reshape(-1, 2), strict=True)
     ]
     (tmp_path / "marks.csv").write_text("\n".join(lines) + "\n")

@@ -74,7 +74,7 @@ def test_the_covariance_matches_a_monte_carlo_of_the_pixel_noise():
     noisy_left = left + rng.normal(0, sigma[0], (n, 2))
     noisy_right = right + rng.normal(0, sigma[1], (n, 2))
     spread = np.cov(triangulate(stereo, noisy_left, noisy_right, sigma).points_m.T)
-    # with 4000 draws a variance is known to sqrt(2/4000) = 2.2 %; the linearisation adds less here
+    # with 4000 draws a variance is known to sqrt(2/4000) = 2.2 %; measured ratios 1.016, 1.001, 1.021
     np.testing.assert_allclose(np.diag(spread), np.diag(first_order), rtol=0.08)
     assert np.linalg.eigvalsh(first_order).min() > 0
     assert first_order[2, 2] > 10 * first_order[0, 0]  # depth is the poorly seen direction
@@ -87,6 +87,7 @@ def _tracks(offset_s, noise_px, seed=2):
     t_b = np.arange(50) / 50.0 - 0.1  # camera B: 50 fps, started earlier, its own clock
     a = _seen(stereo.left, np.zeros(3), np.zeros(3), _flight(t_a)) + rng.normal(0, noise_px, (48, 2))
     b = _seen(stereo.right, ROTATION_VECTOR, T, _flight(t_b - offset_s)) + rng.normal(0, noise_px, (50, 2))
+    a, b = a + 0.5, b + 0.5  # tracks count pixels as Tracker does: OpenCV's + 0.5 px
     return (
         stereo,
         PixelTrack("a", "a.csv", np.arange(48), t_a, a[:, 0], a[:, 1]),
@@ -101,7 +102,7 @@ def test_the_time_offset_is_found_from_the_tracks_to_a_fraction_of_a_frame():
     assert abs(exact.offset_s - offset) < 1e-6  # s, noise-free: the spline's own error only
     stereo, a, b = _tracks(offset, 0.3)
     noisy = find_time_offset(stereo, a, b, sigma_px=0.3)
-    # measured: 0.01214 s (0.16 ms = 0.01 frame off), sigma 0.22 ms
+    # measured: 0.01204 s (0.26 ms = 0.016 of A's frames off, 1.1 sigma), sigma 0.24 ms
     assert abs(noisy.offset_s - offset) < 3 * noisy.sigma_s
     assert abs(noisy.offset_s - offset) * 60 < 0.05  # of A's frames
     assert noisy.residual_px == pytest.approx(0.3 * np.sqrt(0.5), rel=0.4)  # noise left after the fit

@@ -1,6 +1,9 @@
 """Pixel tracks: one camera's measured image positions, read from the files the tracker writes.
 
-Two sources, both in pixels (origin top left, x right, y down, as OpenCV and Tracker count them):
+Two sources, both in pixels (x right, y down) as Tracker counts them: the image's top-left corner
+is (0, 0), so the centre of the top-left pixel is (0.5, 0.5) (docs/video.md, 'Conventions').  OpenCV
+puts that centre at (0, 0) (its calibration's principal point and every function here count so):
+:attr:`PixelTrack.pixels` gives the positions in OpenCV's convention, the file's minus 0.5 px.
 
 * a ``ringwing track-video --csv`` file (``frame, t_s, x_px, y_px, status, ...``): the rows whose
   ``status`` is ``found`` (bridged frames are the tracker's estimates, not measurements);
@@ -19,6 +22,9 @@ from pathlib import Path
 import numpy as np
 
 from .intrinsics import CameraModel, undistort_points
+
+#: Tracker's (and ``track-video``'s) pixel coordinates minus OpenCV's: half a pixel.
+TRACKER_MINUS_OPENCV_PX = 0.5
 
 
 @dataclass(frozen=True)
@@ -62,8 +68,9 @@ class PixelTrack:
 
     @property
     def pixels(self) -> np.ndarray:
-        """(n, 2) pixel positions."""
-        return np.stack([np.asarray(self.x_px, dtype=float), np.asarray(self.y_px, dtype=float)], axis=1)
+        """(n, 2) positions in OpenCV's convention (pixel centres at whole numbers): the file's - 0.5."""
+        xy = np.stack([np.asarray(self.x_px, dtype=float), np.asarray(self.y_px, dtype=float)], axis=1)
+        return xy - TRACKER_MINUS_OPENCV_PX
 
     def check_calibration(self, model: CameraModel, what: str) -> None:
         """Refuse a calibration for another image size (the file's size, or pixels outside the image)."""
@@ -171,14 +178,16 @@ def read_pixel_track(path, *, track: str | None = None) -> PixelTrack:
 def undistort(track: PixelTrack, model: CameraModel) -> PixelTrack:
     """The track as an ideal pinhole camera with the same camera matrix sees it (image size checked)."""
     track.check_calibration(model, "camera")
-    x, y = undistort_points(model, track.x_px, track.y_px)
-    return replace(track, x_px=x, y_px=y)
+    shift = TRACKER_MINUS_OPENCV_PX
+    x, y = undistort_points(model, np.asarray(track.x_px) - shift, np.asarray(track.y_px) - shift)
+    return replace(track, x_px=x + shift, y_px=y + shift)
 
 
 def read_world_points(path) -> tuple[np.ndarray, np.ndarray]:
     """Known world points and where one camera sees them: a CSV of ``x_m, y_m, z_m, x_px, y_px``.
 
-    For :func:`~.intrinsics.solve_pose` (the launcher, marks on the floor...).
+    For :func:`~.intrinsics.solve_pose` (the launcher, marks on the floor...).  The pixels are
+    Tracker's, as the tracks' (module docstring); returned in OpenCV's convention (minus 0.5 px).
 
     Raises
     ------
@@ -207,4 +216,4 @@ def read_world_points(path) -> tuple[np.ndarray, np.ndarray]:
         raise ValueError(f"{path}: line {row + 2}, column {columns[col]!r}: not a finite number")
     if values.shape[0] < 4:
         raise ValueError(f"{path}: {values.shape[0]} known points; the camera's pose needs at least 4")
-    return values[:, :3], values[:, 3:]
+    return values[:, :3], values[:, 3:] - TRACKER_MINUS_OPENCV_PX
