@@ -223,3 +223,27 @@ def test_a_video_of_the_board_is_calibrated_frame_by_frame(tmp_path, left_views)
     broken.write_bytes(b"\xff\xd8 not really")
     with pytest.raises(ValueError, match=r"broken\.jpg: not an image that OpenCV can read"):
         read_views(broken, BOARD)
+
+
+def test_a_track_video_csv_is_undistorted_in_trackers_pixels(tmp_path, left_views):
+    from ringwing.experiment.camera.tracks import read_pixel_track, undistort
+
+    model = calibrate(left_views, BOARD)
+    path = tmp_path / "tracked.csv"
+    path.write_text(
+        "frame,t_s,x_px,y_px,status,confidence\n"
+        "0,0.0,20.5,30.5,found,0.9\n1,0.0333,,,missing,0\n2,0.0667,320.5,240.5,bridged,0\n3,0.1,600.0,450.0,found,0.8\n"
+    )
+    track = read_pixel_track(path)
+    assert track.frame.tolist() == [0, 3]  # measured frames only: bridged and missing are not measurements
+    moved = undistort(track, model)
+    # OpenCV counts the top-left pixel's centre as (0, 0), Tracker and track-video as (0.5, 0.5)
+    x, y = undistort_points(model, [20.0, 599.5], [30.0, 449.5])
+    np.testing.assert_allclose(moved.x_px, x + 0.5, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(moved.y_px, y + 0.5, rtol=0, atol=1e-12)
+    assert abs(moved.x_px[0] - 20.5) > 5  # a corner of this wide lens moves by pixels
+    wrong = CameraModel(model.camera_matrix, model.distortion, (320, 240))
+    with pytest.raises(
+        ValueError, match=r"the pixel \(600\.0, 450\.0\) at t = 0\.1000 s lies outside the 320x240"
+    ):
+        undistort(track, wrong)
