@@ -141,10 +141,10 @@ def test_the_pose_from_known_points(left_views):
     image, _ = cv2.projectPoints(world.reshape(-1, 1, 3), rvec, tvec, k, model.distortion)
     pose = solve_pose(model, world, image.reshape(-1, 2))
     rotation, _ = cv2.Rodrigues(rvec)
-    # solvePnP's Levenberg-Marquardt stops at its own tolerance: measured 2e-6 px, 1e-8 m
-    np.testing.assert_allclose(pose.translation_m, tvec, rtol=0, atol=1e-6)  # m
-    np.testing.assert_allclose(pose.position_m, -rotation.T @ tvec, rtol=0, atol=1e-6)  # m
-    assert pose.rms_px < 1e-4  # px
+    # SQPnP and Levenberg-Marquardt: measured 2e-11 m and 4e-10 px
+    np.testing.assert_allclose(pose.translation_m, tvec, rtol=0, atol=1e-9)  # m
+    np.testing.assert_allclose(pose.position_m, -rotation.T @ tvec, rtol=0, atol=1e-9)  # m
+    assert pose.rms_px < 1e-6  # px
     # real: the board's corners in left01.jpg give the pose calibrateCamera found for that view
     ours = calibrate(left_views, BOARD)
     real = solve_pose(ours, BOARD.object_points(), left_views[0].corners_px)

@@ -156,3 +156,11 @@ def test_stereo_views_that_are_not_pairs():
     right = read_all([DATA / f"right{n}.jpg" for n in NUMBERS[:3]], board)
     with pytest.raises(ValueError, match="4 left and 3 right images are not pairs"):
         stereo_calibrate(left, right, board)
+
+
+def test_a_pair_of_different_cameras_keeps_both_image_sizes(tmp_path):
+    stereo = _pair()
+    small = CameraModel(stereo.right.camera_matrix / [[2], [2], [1]], stereo.right.distortion, (960, 540))
+    mixed = StereoModel(stereo.left, small, stereo.rotation, stereo.translation_m, 0.4)
+    back = read_stereo(write_stereo(tmp_path / "mixed.yaml", mixed))
+    assert back.left.image_size == (1920, 1080) and back.right.image_size == (960, 540)

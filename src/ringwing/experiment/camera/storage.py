@@ -11,7 +11,7 @@ that read its files read ours:
 * a stereo pair, as ``samples/cpp/stereo_calib.cpp`` writes its ``intrinsics.yml`` (``M1``,
   ``D1``, ``M2``, ``D2``) and ``extrinsics.yml`` (``R``, ``T``), in one file, with
   ``image_width``, ``image_height``, ``rms``, ``E``, ``F`` and the cameras' own reprojection
-  errors.
+  errors (and ``image_width_2``, ``image_height_2`` when the right camera's size differs).
 
 Read back from files OpenCV wrote (the shipped ``left_intrinsics.yml`` of its samples), from
 ours, and from files whose matrices are plain ``rows``/``cols``/``data`` maps instead of
@@ -199,6 +199,9 @@ def write_stereo(path, stereo) -> Path:
         try:
             storage.write("image_width", int(stereo.left.image_size[0]))
             storage.write("image_height", int(stereo.left.image_size[1]))
+            if stereo.right.image_size != stereo.left.image_size:  # two different cameras
+                storage.write("image_width_2", int(stereo.right.image_size[0]))
+                storage.write("image_height_2", int(stereo.right.image_size[1]))
             for key, model in (("1", stereo.left), ("2", stereo.right)):
                 storage.write(f"M{key}", model.camera_matrix)
                 storage.write(f"D{key}", model.distortion.reshape(1, -1))
@@ -227,13 +230,15 @@ def read_stereo(path):
     try:
         matrices = {key: _matrix(storage, key, path, cv2) for key in ("M1", "D1", "M2", "D2", "R", "T")}
         size = _image_size(storage, path, required=True)
+        width_2, height_2 = _number(storage, "image_width_2"), _number(storage, "image_height_2")
+        size_2 = size if width_2 is None or height_2 is None else (int(width_2), int(height_2))
         rms = _number(storage, "rms")
         cams = [_number(storage, "rms1"), _number(storage, "rms2")]
     finally:
         storage.release()
     try:
         left = CameraModel(matrices["M1"], matrices["D1"], size, cams[0])
-        right = CameraModel(matrices["M2"], matrices["D2"], size, cams[1])
+        right = CameraModel(matrices["M2"], matrices["D2"], size_2, cams[1])
         return StereoModel(left, right, matrices["R"], matrices["T"].reshape(-1), rms)
     except ValueError as error:
         raise ValueError(f"{path}: {error}") from None
