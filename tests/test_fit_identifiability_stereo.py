@@ -52,6 +52,11 @@ def test_the_launch_angle_and_aoa_correlation_measured(trials):
     rho = np.mean([r.correlation[names.index("angle"), names.index("aoa")] for r in trials])
     # the target is |rho| < 0.9; measured -0.9988 (module docstring): recorded, not met
     assert -0.9995 < rho < -0.99
+    # the pairs one camera could not tell apart besides (angle/height -0.92, AoA/height +0.91) are
+    # separated: measured -0.73 and +0.70
+    mean = np.mean([r.correlation for r in trials], axis=0)
+    pairs = {(names[i], names[j]) for i in range(6) for j in range(i + 1, 6) if abs(mean[i, j]) > 0.9}
+    assert pairs == {("angle", "aoa")}
 
 
 def test_3d_observations_go_into_compare():
