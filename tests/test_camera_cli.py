@@ -133,7 +133,20 @@ def test_bad_input_is_one_line_and_exit_2(capsys, tmp_path):
     _refused(
         capsys, ["camera", "calibrate", str(empty), *BOARD, *out], "empty.mp4: the file is empty", tmp_path
     )
+    import av
+
     from tests._render import encode
+
+    container = av.open(str(tmp_path / "noframes.mkv"), "w")  # a video stream and no frame in it
+    stream = container.add_stream("mpeg4", rate=30)
+    stream.width, stream.height, stream.pix_fmt = 640, 480, "yuv420p"
+    container.close()
+    _refused(
+        capsys,
+        ["camera", "calibrate", str(tmp_path / "noframes.mkv"), *BOARD, *out],
+        "noframes.mkv: not a video",
+        tmp_path,
+    )
 
     one = encode([np.zeros((480, 640, 3), np.uint8)], tmp_path / "one.mp4", fps=30, crf=20)
     _refused(
@@ -142,7 +155,21 @@ def test_bad_input_is_one_line_and_exit_2(capsys, tmp_path):
     _refused(
         capsys,
         ["camera", "calibrate", *LEFT[:3], "--board", "7x5", "--square", "0.025", *out],
-        "the 7x5 board is found in 0 of 3 images",
+        "the 7x5 board is found in 0 of 3 images, and a 9x6 board in the others: is --board 9x6?",
+        tmp_path,
+    )
+    board = tmp_path / "other_board.png"  # a drawn board of 10x7 inner corners, seen at an angle
+    squares = np.kron((np.indices((8, 11)).sum(axis=0) % 2) * 255, np.ones((30, 30))).astype(np.uint8)
+    sheet = np.full((480, 640), 255, np.uint8)
+    sheet[120:360, 155:485] = squares
+    corners = np.float32([[0, 0], [640, 0], [640, 480], [0, 480]])
+    warp = cv2.getPerspectiveTransform(corners, np.float32([[20, 10], [610, 40], [630, 470], [5, 450]]))
+    seen = cv2.warpPerspective(sheet, warp, (640, 480), borderValue=255)
+    cv2.imwrite(str(board), cv2.GaussianBlur(seen, (3, 3), 0))
+    _refused(
+        capsys,
+        ["camera", "calibrate", *LEFT[:4], str(board), *BOARD, *out],
+        "boards of different sizes are mixed: other_board.png shows a 10x7 board, left01.jpg the 9x6 one",
         tmp_path,
     )
     _refused(capsys, ["camera", "calibrate", *LEFT[:2], *BOARD, *out], "found in 2 of 2 images", tmp_path)

@@ -108,3 +108,28 @@ def find_corners(gray: np.ndarray, board: Board) -> np.ndarray | None:
         gray, corners.reshape(-1, 1, 2).astype(np.float32), (half, half), (-1, -1), criteria
     )
     return np.asarray(corners, dtype=float).reshape(-1, 2)
+
+
+def other_board_size(gray: np.ndarray, board: Board) -> tuple[int, int] | None:
+    """The inner-corner size of a chessboard seen where ``board`` is not found, or None.
+
+    OpenCV's sector-based detector (``findChessboardCornersSBWithMeta`` with ``CALIB_CB_LARGER``,
+    from a 3x3 pattern up) reports the size of whatever board it finds; it is (larger, smaller),
+    since a board seen turned swaps the two.  A size within the given board's may be a part of it
+    (a board half out of the image); a larger one is another board.
+    """
+    from ..video._deps import require
+
+    cv2 = require("cv2")
+    gray = np.ascontiguousarray(gray, dtype=np.uint8)
+    found, _, meta = cv2.findChessboardCornersSBWithMeta(gray, (3, 3), cv2.CALIB_CB_LARGER)
+    if not found or meta is None or meta.ndim != 2:
+        return None
+    size = tuple(sorted((int(meta.shape[0]), int(meta.shape[1])), reverse=True))
+    return None if size == tuple(sorted(board.size, reverse=True)) else size
+
+
+def fits_inside(size: tuple[int, int], board: Board) -> bool:
+    """Whether a board of ``size`` inner corners can be a part of ``board`` (either way round)."""
+    larger, smaller = sorted(board.size, reverse=True)
+    return size[0] <= larger and size[1] <= smaller

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..video._deps import require
-from .board import Board
+from .board import Board, fits_inside
 
 #: Fewest views with the board found that a calibration accepts (the focal length, the principal
 #: point and the distortion need the board seen in several orientations; OpenCV's sample warns
@@ -33,11 +33,16 @@ UNDISTORT_ITERATIONS = 200
 
 @dataclass(frozen=True)
 class ViewCorners:
-    """One image of the board: its name, the image size and the corners found (None: not found)."""
+    """One image of the board: its name, the image size and the corners found (None: not found).
+
+    ``other_board`` is the (larger, smaller) inner-corner size of a board of another size seen in
+    an image without the board (:func:`.board.other_board_size`), or None.
+    """
 
     name: str
     image_size: tuple
     corners_px: np.ndarray | None
+    other_board: tuple | None = None
 
 
 @dataclass(frozen=True)
@@ -129,10 +134,15 @@ def usable_views(views, board: Board, what: str = "views") -> tuple[list, list]:
         raise ValueError(f"{what}: no image given")
     _sizes_agree(views)
     n = board.columns * board.rows
-    used, rejected = [], []
+    used, rejected, others = [], [], {}
     for view in views:
         if view.corners_px is None:
-            rejected.append((view.name, f"no {board.label} board found"))
+            reason = f"no {board.label} board found"
+            if view.other_board is not None:
+                others[view.name] = view.other_board
+                a, b = view.other_board
+                reason += f" (a {a}x{b} board is: a part of it, or another board)"
+            rejected.append((view.name, reason))
             continue
         if view.corners_px.shape != (n, 2):
             raise ValueError(
@@ -140,6 +150,21 @@ def usable_views(views, board: Board, what: str = "views") -> tuple[list, list]:
                 "boards of different sizes are mixed"
             )
         used.append(view)
+    larger = {name: size for name, size in others.items() if not fits_inside(size, board)}
+    if used and larger:
+        name, size = next(iter(larger.items()))
+        raise ValueError(
+            f"{what}: boards of different sizes are mixed: {name} shows a {size[0]}x{size[1]} board, "
+            f"{used[0].name} the {board.label} one; calibrate with one board"
+        )
+    sizes = set(others.values())
+    if len(used) < MIN_VIEWS and len(sizes) == 1 and len(others) == len(views) - len(used):
+        (size,) = sizes
+        raise ValueError(
+            f"{what}: the {board.label} board is found in {len(used)} of {len(views)} images, and a "
+            f"{size[0]}x{size[1]} board in the others: is --board {size[0]}x{size[1]}? (COLSxROWS counts "
+            "inner corners)"
+        )
     if len(used) < MIN_VIEWS:
         names = ", ".join(name for name, _ in rejected) or "none"
         raise ValueError(

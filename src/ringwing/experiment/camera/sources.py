@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from ..video._deps import require
-from .board import Board, find_corners
+from .board import Board, find_corners, other_board_size
 from .intrinsics import ViewCorners
 
 #: Frames of a video searched for the board (spread evenly through the clip).
@@ -46,7 +46,7 @@ def read_views(path, board: Board, *, max_frames: int = MAX_VIDEO_FRAMES) -> lis
         raise ValueError(f"{path}: is a folder; give image or video files")
     gray = _image(path, cv2)
     if gray is not None:
-        return [ViewCorners(path.name, (gray.shape[1], gray.shape[0]), find_corners(gray, board))]
+        return [_view(path.name, gray, board)]
     if path.suffix.lower() in IMAGE_SUFFIXES:
         raise ValueError(f"{path}: not an image that OpenCV can read")
     from ..video.reader import VideoReader
@@ -64,15 +64,16 @@ def read_views(path, board: Board, *, max_frames: int = MAX_VIDEO_FRAMES) -> lis
     wanted = sorted({round(v) for v in np.linspace(0, count - 1, min(count, max_frames))})
     views = []
     for frame in reader.frames(only=set(wanted)):
-        gray = np.array(frame.luma)
-        views.append(
-            ViewCorners(
-                f"{path.name} frame {frame.index}", (gray.shape[1], gray.shape[0]), find_corners(gray, board)
-            )
-        )
+        views.append(_view(f"{path.name} frame {frame.index}", np.array(frame.luma), board))
     if not views:
         raise ValueError(f"{path}: no frame could be decoded")
     return views
+
+
+def _view(name: str, gray: np.ndarray, board: Board) -> ViewCorners:
+    corners = find_corners(gray, board)
+    other = other_board_size(gray, board) if corners is None else None
+    return ViewCorners(name, (gray.shape[1], gray.shape[0]), corners, other)
 
 
 def read_all(paths, board: Board, **options) -> list[ViewCorners]:
