@@ -140,6 +140,7 @@ def test_bad_input_is_one_line_and_exit_2(capsys, tmp_path):
     container = av.open(str(tmp_path / "noframes.mkv"), "w")  # a video stream and no frame in it
     stream = container.add_stream("mpeg4", rate=30)
     stream.width, stream.height, stream.pix_fmt = 640, 480, "yuv420p"
+    container.start_encoding()  # writes the header
     container.close()
     _refused(
         capsys,
