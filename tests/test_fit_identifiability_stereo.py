@@ -10,7 +10,8 @@ Measured (5 seeds): every fit converges; the truth lies within 3 sigma; the laun
 initial AoA are each determined to 0.08 deg (one camera: 0.55 and 0.57 deg) but their correlation
 stays at -0.9988 to -0.9989: the issue's target |rho| < 0.9 is NOT met.  Adding the paper's S9
 close-up (960 fps, 3.3 m, the first 0.25 s, 3 mm per coordinate) gives 0.023 deg and -0.997; the
-pair at 240 fps and 0.3 px still -0.9988.  The trajectory depends on the two through nearly one
+pair at 240 fps and 0.3 px still -0.9988.  At the paper's positions, the S9 and the GoPro8
+triangulated while both see the ring (0.2 s) with the GoPro8's plane after: -0.9992.  The trajectory depends on the two through nearly one
 combination in the model, whatever the cameras; the test records the correlation rather than
 requiring the target.
 """
@@ -71,3 +72,33 @@ def test_3d_observations_go_into_compare():
         assert metric["n"] > 200
         # the noise is the triangulation's own: chi^2 per point near 1 with the marginal sigmas
         assert 0.7 < metric["chi2_per_point"] < 1.3, (name, metric["chi2_per_point"])
+
+
+def test_the_papers_positions_s9_and_gopro8_triangulated():
+    """The S9 close-up (1280x720, 4 m of the plane across from 3.3 m) and the GoPro8 (4K, 45 m across
+    from 22 m) at the synthetic cameras' positions, triangulated where both see the ring (the first
+    0.2 s, 240 fps, 1 px), with the GoPro8's plane for the rest of the flight (1 px = 1.2 cm).
+    Measured: -0.9992 with 0.072 deg on the angle; the GoPro8's plane alone -0.9993, 0.11 deg."""
+    from ringwing.experiment.camera import CameraModel
+    from ringwing.experiment.camera.synthetic import film_pair
+    from ringwing.experiment.throws import PointChannel, Throw, synthetic_throw
+
+    launch = rw.Launch(**synthetic.LAUNCH1)
+    table = rw.simulate("xzylo-painted", launch).resample(0.001)
+    lens = np.array([-0.05, 0.01, 0, 0, 0])
+    s9 = CameraModel([[1056.0, 0, 640], [0, 1056, 360], [0, 0, 1]], lens, (1280, 720))
+    gopro8 = CameraModel([[1877.0, 0, 1920], [0, 1877, 1080], [0, 0, 1]], lens, (3840, 2160))
+    positions = (synthetic.SETUP["s9"]["position_m"], synthetic.SETUP["gopro8"]["position_m"])
+    t, points, covariance, _ = film_pair(
+        table, s9, gopro8, *positions, frame_rate_hz=240, sigma_px=1.0, seed=0
+    )
+    assert 40 < t.size < 60 and t[-1] < 0.25  # only while the ring is in the S9's view
+    plane_camera = (*synthetic.cameras()["gopro8"], synthetic.SETUP["gopro8"]["time_offset_s"])
+    plane, _ = synthetic_throw(launch, [plane_camera], seed=50, sigma=0.012)
+    throw = Throw((PointChannel(t, points, covariance, "S9+GoPro8"), *plane.channels), launch)
+    fit = fit_throws(throw, dict(START))
+    names = fit.names
+    assert fit.converged
+    rho = fit.correlation[names.index("angle"), names.index("aoa")]
+    assert -0.9999 < rho < -0.99  # measured -0.9992: the target |rho| < 0.9 is not met
+    assert fit.errors["angle"] < 0.1  # deg

@@ -62,9 +62,12 @@ def film_pair(
             truth.reshape(-1, 1, 3), cv2.Rodrigues(r)[0], tvec, model.camera_matrix, model.distortion
         )
         seen.append(image.reshape(-1, 2))
-    width, height = left.image_size
     inside = np.all(
-        [(p[:, 0] >= 0) & (p[:, 0] < width) & (p[:, 1] >= 0) & (p[:, 1] < height) for p in seen], axis=0
+        [
+            (p[:, 0] >= 0) & (p[:, 0] < m.image_size[0]) & (p[:, 1] >= 0) & (p[:, 1] < m.image_size[1])
+            for p, m in zip(seen, (left, right), strict=True)
+        ],
+        axis=0,
     )
     rng = None if seed is None else np.random.default_rng(seed)
     noisy = [
