@@ -13,6 +13,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 cv2 = pytest.importorskip("cv2")
 
@@ -164,3 +166,27 @@ def test_a_pair_of_different_cameras_keeps_both_image_sizes(tmp_path):
     mixed = StereoModel(stereo.left, small, stereo.rotation, stereo.translation_m, 0.4)
     back = read_stereo(write_stereo(tmp_path / "mixed.yaml", mixed))
     assert back.left.image_size == (1920, 1080) and back.right.image_size == (960, 540)
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    st.lists(st.tuples(st.floats(-3, 3), st.floats(-1.5, 1.5), st.floats(6, 30)), min_size=1, max_size=20),
+    st.floats(0.5, 8.0),
+    st.floats(-0.3, 0.3),
+)
+def test_any_points_in_view_triangulate_back(points, baseline_m, toe_in_rad):
+    """A property: points in front of both cameras of any side-by-side rig come back to 1e-9 m."""
+    left = CameraModel(K, np.array([-0.12, 0.05, 0.0005, -0.0003, 0.0]), (1920, 1080))
+    rvec = np.array([0.0, toe_in_rad, 0.0])
+    rotation = cv2.Rodrigues(rvec)[0]
+    translation = np.array([-baseline_m, 0.0, 0.0])
+    stereo = StereoModel(left, left, rotation, translation)
+    x = np.array(points, dtype=float)
+    x = x[(x @ rotation.T + translation)[:, 2] > 1.0]  # in front of the right camera too
+    if x.size == 0:
+        return
+    result = triangulate(
+        stereo, _seen(left, np.zeros(3), np.zeros(3), x), _seen(left, rvec, translation, x), 0.5
+    )
+    assert np.max(np.abs(result.points_m - x)) < 1e-9
+    assert np.all(np.isfinite(result.covariance_m2)) and np.all(result.sigma_m > 0)

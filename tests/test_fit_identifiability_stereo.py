@@ -11,8 +11,9 @@ initial AoA are each determined to 0.08 deg (one camera: 0.55 and 0.57 deg) but 
 stays at -0.9988 to -0.9989: the issue's target |rho| < 0.9 is NOT met.  Adding the paper's S9
 close-up (960 fps, 3.3 m, the first 0.25 s, 3 mm per coordinate) gives 0.023 deg and -0.997; the
 pair at 240 fps and 0.3 px still -0.9988.  At the paper's positions, the S9 and the GoPro8
-triangulated while both see the ring (0.2 s) with the GoPro8's plane after: -0.9992.  The trajectory depends on the two through nearly one
-combination in the model, whatever the cameras; the test records the correlation rather than
+triangulated while both see the ring (0.2 s) with the GoPro8's plane after: -0.9992.  The
+trajectory depends on the two through nearly one combination in the model (their sum, the axis
+elevation at release), whatever the cameras; the tests record the correlation rather than
 requiring the target.
 """
 
