@@ -22,7 +22,7 @@ film, and add Gaussian noise of the error model's sigma.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -99,7 +99,8 @@ class PointChannel:
     The fit weighs a point's residual r = model - observed by its covariance: the whitened residual
     ``L^-1 r`` with ``Sigma = L L^T`` (Cholesky), whose squared norm is the point's chi^2
     ``r^T Sigma^-1 r``.  For the problem's bookkeeping each point stands three times in ``t_s``
-    (one whitened component each), ``value_m`` holds ``L^-1 observed`` and ``sigma_m`` ones.
+    (one whitened component each), ``value_m`` holds ``L^-1 observed`` and ``sigma_m`` ones (so a
+    fit's ``overlay`` lists the whitened components for such a channel, axis ``"xyz"``).
 
     Attributes
     ----------
@@ -118,6 +119,7 @@ class PointChannel:
     label: str = "points"
     axis: str = "xyz"
     camera: object = None
+    whitening: np.ndarray = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
         where = f"channel {self.label!r}"
