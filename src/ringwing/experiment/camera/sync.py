@@ -38,32 +38,42 @@ def frame_interval_s(track: PixelTrack) -> float:
     return float(np.median(np.diff(np.asarray(track.t_s, dtype=float))))
 
 
+class Interpolant:
+    """A track's pixels as a function of its own time, built once (see the module for the rule)."""
+
+    def __init__(self, track: PixelTrack):
+        from scipy.interpolate import CubicSpline
+
+        self.times = np.asarray(track.t_s, dtype=float)
+        self.pixels = track.pixels
+        self.limit = MAX_GAP_INTERVALS * frame_interval_s(track) * (1 + 1e-9)
+        self.spline = CubicSpline(self.times, self.pixels, axis=0) if self.times.size >= 4 else None
+
+    def __call__(self, t) -> tuple[np.ndarray, np.ndarray]:
+        """Pixels (OpenCV's convention) at times ``t``, NaN where not allowed, and where allowed."""
+        times, t = self.times, np.asarray(t, dtype=float)
+        i = np.searchsorted(times, t, side="right")
+        inside = ((i > 0) & (i < times.size)) | (t == times[-1])
+        i = np.clip(i, 1, times.size - 1)
+        valid = inside & (times[i] - times[i - 1] <= self.limit)
+        pixels = np.full((t.size, 2), np.nan)
+        if valid.any():
+            at = t[valid]
+            if self.spline is not None:
+                pixels[valid] = self.spline(at)
+            else:
+                pixels[valid] = np.stack([np.interp(at, times, self.pixels[:, k]) for k in range(2)], axis=1)
+        return pixels, valid
+
+
 def interpolate(track: PixelTrack, t) -> tuple[np.ndarray, np.ndarray]:
-    """The track's pixels at times ``t`` (its own clock), and where that is allowed (see the module)."""
-    from scipy.interpolate import CubicSpline
-
-    times = np.asarray(track.t_s, dtype=float)
-    t = np.asarray(t, dtype=float)
-    i = np.searchsorted(times, t, side="right")
-    inside = (i > 0) & (i < times.size) | (t == times[-1])
-    i = np.clip(i, 1, times.size - 1)
-    gap = times[i] - times[i - 1]
-    valid = inside & (gap <= MAX_GAP_INTERVALS * frame_interval_s(track) * (1 + 1e-9))
-    pixels = np.full((t.size, 2), np.nan)
-    if valid.any():
-        spline = CubicSpline(times, track.pixels, axis=0) if times.size >= 4 else None
-        at = t[valid]
-        pixels[valid] = (
-            spline(at)
-            if spline is not None
-            else np.stack([np.interp(at, times, track.pixels[:, k]) for k in range(2)], axis=1)
-        )
-    return pixels, valid
+    """The track's pixels (OpenCV's convention) at times ``t`` (its own clock), and where allowed."""
+    return Interpolant(track)(t)
 
 
-def common_samples(a: PixelTrack, b: PixelTrack, offset_s: float):
+def common_samples(a: PixelTrack, b: PixelTrack, offset_s: float, b_at: Interpolant | None = None):
     """A's sample indices with B's interpolated pixels at ``t_A + offset``."""
-    pixels, valid = interpolate(b, np.asarray(a.t_s, dtype=float) + offset_s)
+    pixels, valid = (b_at or Interpolant(b))(np.asarray(a.t_s, dtype=float) + offset_s)
     index = np.flatnonzero(valid)
     return index, pixels[index]
 
@@ -77,10 +87,15 @@ def _squared_residuals(stereo: StereoModel, left: np.ndarray, right: np.ndarray)
 
 
 def mean_squared_residual(
-    stereo: StereoModel, a: PixelTrack, b: PixelTrack, offset_s: float, min_common: int = MIN_COMMON
+    stereo: StereoModel,
+    a: PixelTrack,
+    b: PixelTrack,
+    offset_s: float,
+    min_common: int = MIN_COMMON,
+    b_at: Interpolant | None = None,
 ) -> tuple[float, int]:
     """Mean over the common samples of the squared reprojection distances of both cameras, px^2."""
-    index, b_pixels = common_samples(a, b, offset_s)
+    index, b_pixels = common_samples(a, b, offset_s, b_at)
     if index.size < min_common:
         return math.inf, int(index.size)
     return float(np.mean(_squared_residuals(stereo, a.pixels[index], b_pixels))), int(index.size)
@@ -128,6 +143,26 @@ def check_common_time(a: PixelTrack, b: PixelTrack, offset_s: float, min_common:
         )
 
 
+def _undistorted(stereo: StereoModel, a: PixelTrack, b: PixelTrack):
+    """Both tracks undistorted and a pair without distortion that sees them as the real one sees the
+    measured tracks (the scan then triangulates without undistorting at every offset)."""
+    from dataclasses import replace
+
+    from .intrinsics import ideal_pixels
+    from .tracks import TRACKER_MINUS_OPENCV_PX
+
+    ideal = []
+    for track, model in ((a, stereo.left), (b, stereo.right)):
+        xy = ideal_pixels(model, track.pixels) + TRACKER_MINUS_OPENCV_PX
+        ideal.append(replace(track, x_px=xy[:, 0], y_px=xy[:, 1]))
+    pinhole = replace(
+        stereo,
+        left=replace(stereo.left, distortion=np.zeros(5)),
+        right=replace(stereo.right, distortion=np.zeros(5)),
+    )
+    return pinhole, ideal[0], ideal[1]
+
+
 def find_time_offset(
     stereo: StereoModel,
     a: PixelTrack,
@@ -157,12 +192,14 @@ def find_time_offset(
     """
     from scipy.optimize import minimize_scalar
 
+    stereo, a, b = _undistorted(stereo, a, b)  # once, not at every offset scanned
     step = 0.25 * min(frame_interval_s(a), frame_interval_s(b))
     low, high = _span(a, b) if search_s is None else (float(search_s[0]), float(search_s[1]))
     if not (math.isfinite(low) and math.isfinite(high) and low <= high):
         raise ValueError(f"search: [{low}, {high}] s is not a range of offsets")
     grid = np.arange(low, high + 0.5 * step, step)
-    costs = np.array([mean_squared_residual(stereo, a, b, d, min_common)[0] for d in grid])
+    b_at = Interpolant(b)  # B's spline once for the whole scan
+    costs = np.array([mean_squared_residual(stereo, a, b, d, min_common, b_at)[0] for d in grid])
     if not np.isfinite(costs).any():
         full = _span(a, b)
         raise ValueError(
@@ -173,17 +210,17 @@ def find_time_offset(
         )
     best = int(np.nanargmin(costs))
     refined = minimize_scalar(
-        lambda d: mean_squared_residual(stereo, a, b, d, min_common)[0],
+        lambda d: mean_squared_residual(stereo, a, b, d, min_common, b_at)[0],
         bounds=(grid[best] - step, grid[best] + step),
         method="bounded",
         options={"xatol": 1e-7 * step * 4},
     )
     offset = float(refined.x) if refined.fun <= costs[best] else float(grid[best])
-    cost, n = mean_squared_residual(stereo, a, b, offset, min_common)
+    cost, n = mean_squared_residual(stereo, a, b, offset, min_common, b_at)
 
     def chi2(d):
-        index, b_pixels = common_samples(a, b, d)
-        index_0, _ = common_samples(a, b, offset)
+        index, b_pixels = common_samples(a, b, d, b_at)
+        index_0, _ = common_samples(a, b, offset, b_at)
         keep = np.isin(index, index_0)  # the same samples on both sides of the minimum
         return float(np.sum(_squared_residuals(stereo, a.pixels[index[keep]], b_pixels[keep]))) / sigma_px**2
 
