@@ -214,6 +214,11 @@ def test_bad_input_is_one_line_and_exit_2(capsys, tmp_path):
         capsys, ["triangulate", LEFT[0], LEFT[1], "--stereo", str(not_storage)], "bad.yaml: not an OpenCV"
     )
     _refused(capsys, ["camera"], "camera: choose a subcommand")
+    _refused(
+        capsys,
+        ["camera", "stereo", "--left", *LEFT[:2], str(one), "--right", *RIGHT[:3], *BOARD],
+        "one.mp4: not an image; the views of a stereo pair are images",
+    )
 
 
 def test_two_tracks_with_no_common_time(capsys, tmp_path):

@@ -252,8 +252,8 @@ def cmd_stereo(args) -> int:
             f"--left/--right: {len(args.left)} left and {len(args.right)} right images are not pairs; "
             "give the simultaneous images of both cameras in the same order"
         )
-    left = [v for path in args.left for v in _opencv_errors(read_views, path, board, max_frames=1)]
-    right = [v for path in args.right for v in _opencv_errors(read_views, path, board, max_frames=1)]
+    left = [v for path in args.left for v in _opencv_errors(read_views, path, board, videos=False)]
+    right = [v for path in args.right for v in _opencv_errors(read_views, path, board, videos=False)]
     stereo = _opencv_errors(stereo_calibrate, left, right, board)
     replaced = [out] if out is not None and out.exists() else []
     if out is not None:

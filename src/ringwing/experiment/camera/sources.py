@@ -29,8 +29,13 @@ def _image(path: Path, cv2):
     return cv2.imdecode(data, cv2.IMREAD_GRAYSCALE)
 
 
-def read_views(path, board: Board, *, max_frames: int = MAX_VIDEO_FRAMES) -> list[ViewCorners]:
+def read_views(
+    path, board: Board, *, max_frames: int = MAX_VIDEO_FRAMES, videos: bool = True
+) -> list[ViewCorners]:
     """The board views of one image or one video (the board searched in each).
+
+    ``videos=False`` refuses anything but an image (a stereo pair's views are images taken at
+    the same moment).
 
     Raises
     ------
@@ -49,6 +54,10 @@ def read_views(path, board: Board, *, max_frames: int = MAX_VIDEO_FRAMES) -> lis
         return [_view(path.name, gray, board)]
     if path.suffix.lower() in IMAGE_SUFFIXES:
         raise ValueError(f"{path}: not an image that OpenCV can read")
+    if not videos:
+        raise ValueError(
+            f"{path}: not an image; the views of a stereo pair are images taken at the same moment"
+        )
     from ..video.reader import VideoReader
 
     try:
