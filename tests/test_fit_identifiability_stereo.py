@@ -45,6 +45,8 @@ def test_a_stereo_pair_determines_every_parameter(trials):
         assert r.converged
         for name, true in TRUE.items():
             assert abs(r.values[name] - true) <= 3 * r.errors[name], (name, r.values[name], r.errors[name])
+        # the triangulation's covariances describe its errors: measured chi2/dof 0.99-1.02 (783 values)
+        assert 0.8 < r.reduced_chi2 < 1.2
         # one camera (test_fit_identifiability, seed 0): 0.55 deg and 0.57 deg
         assert r.errors["angle"] < 0.15 and r.errors["aoa"] < 0.15  # deg
 
