@@ -39,7 +39,14 @@ def main() -> int:
 
     import ringwing as rw
     from ringwing.experiment import synthetic
-    from ringwing.experiment.camera import Board, CameraModel, StereoModel, calibrate, stereo_calibrate, triangulate
+    from ringwing.experiment.camera import (
+        Board,
+        CameraModel,
+        StereoModel,
+        calibrate,
+        stereo_calibrate,
+        triangulate,
+    )
     from ringwing.experiment.camera.sources import read_all
     from ringwing.experiment.camera.sync import find_time_offset
     from ringwing.experiment.camera.synthetic import pose_looking_along_y
@@ -54,7 +61,10 @@ def main() -> int:
     print(f"calibrateCamera, 13 views: {seconds:.3f} s (RMS {model.rms_px:.3f} px)")
     right = read_all(right_paths, board)
     seconds, pair = _median_time(lambda: stereo_calibrate(left, right, board))
-    print(f"stereoCalibrate with both cameras' calibrations, 13 pairs: {seconds:.3f} s (RMS {pair.rms_px:.3f} px)")
+    print(
+        f"stereoCalibrate with both cameras' calibrations, 13 pairs: {seconds:.3f} s "
+        f"(RMS {pair.rms_px:.3f} px)"
+    )
 
     k = np.array([[1408.0, 0, 1920], [0, 1408, 1080], [0, 0, 1]])
     camera = CameraModel(k, np.array([-0.05, 0.01, 0, 0, 0]), (3840, 2160))
@@ -69,14 +79,21 @@ def main() -> int:
 
     left_px, right_px = seen(r_l, t_l, world), seen(r_r, t_r, world)
     seconds, _ = _median_time(lambda: triangulate(stereo, left_px, right_px, 1.0))
-    print(f"triangulation of 10,000 points with covariances: {seconds:.3f} s ({seconds / 1e4 * 1e6:.1f} us a point)")
+    print(
+        f"triangulation of 10,000 points with covariances: {seconds:.3f} s "
+        f"({seconds / 1e4 * 1e6:.1f} us a point)"
+    )
 
     flight = rw.simulate("xzylo-painted", rw.Launch(**synthetic.LAUNCH1))
     offset = 0.0123
     t_a = np.arange(0, flight.t[-1], 1 / 60)
     t_b = np.arange(-0.3, flight.t[-1] - 0.3, 1 / 50)
     rng = np.random.default_rng(2)
-    a = seen(r_l, t_l, flight.at(t_a)[["x_m", "y_m", "z_m"]].to_numpy()) + rng.normal(0, 1, (t_a.size, 2)) + 0.5
+    a = (
+        seen(r_l, t_l, flight.at(t_a)[["x_m", "y_m", "z_m"]].to_numpy())
+        + rng.normal(0, 1, (t_a.size, 2))
+        + 0.5
+    )
     truth_b = flight.at(np.clip(t_b - offset, 0, flight.t[-1]))[["x_m", "y_m", "z_m"]].to_numpy()
     b = seen(r_r, t_r, truth_b) + rng.normal(0, 1, (t_b.size, 2)) + 0.5
     track_a = PixelTrack("a", "a", np.arange(t_a.size), t_a, a[:, 0], a[:, 1])
