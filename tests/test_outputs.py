@@ -141,19 +141,20 @@ def test_a_writer_dying_midway_leaves_the_original(suffix, tmp_path, monkeypatch
 
 def test_simulate_csv_and_plot_writers_dying_midway_leave_the_originals(tmp_path, monkeypatch, capsys):
     """The files of `simulate --csv/--plot` are written the same way: the command fails in one line and
-    the files that were there are as they were."""
+    the files that were there are as they were.  A writer that raises a RuntimeError is a fault, not bad
+    input: exit code 3 since issue 16 ('an internal fault ... never bad input'; it was 2)."""
     import matplotlib.figure
 
     import ringwing.flight as flight_module
 
     csv, png = _existing(tmp_path / "f.csv"), _existing(tmp_path / "f.png")
     monkeypatch.setattr(flight_module.Flight, "to_csv", lambda self, target, dt=None: _half_then_fail(target))
-    assert main(["simulate", "--csv", str(csv)]) == 2
+    assert main(["simulate", "--csv", str(csv)]) == 3
     assert "midway" in capsys.readouterr().err
     monkeypatch.setattr(
         matplotlib.figure.Figure, "savefig", lambda self, target, **kw: _half_then_fail(target)
     )
-    assert main(["simulate", "--plot", str(png)]) == 2
+    assert main(["simulate", "--plot", str(png)]) == 3
     assert "midway" in capsys.readouterr().err
     assert csv.read_text() == png.read_text() == "old,contents\n1,2\n" and _leftovers(tmp_path) == []
 
