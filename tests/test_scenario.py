@@ -112,3 +112,36 @@ def test_the_precheck_is_quiet_for_launch_1():
     scenario = Scenario.resolve(launch=LAUNCH1)
     args = (scenario.y0, scenario.params, scenario.kernel, scenario.aero, scenario.settings)
     assert validity._quiet(*args, scenario.body.length)
+
+
+# --- studies take a Scenario -------------------------------------------------------------------
+
+
+def test_every_study_takes_a_scenario_and_flies_as_the_keywords_do():
+    from ringwing.analysis import corridor, monte_carlo, simulate_many, sweep
+
+    scenario = Scenario.resolve("xzylo-painted", LAUNCH1, "transition-sst", method="rk4", dt=2e-3)
+    keywords = ("xzylo-painted", LAUNCH1, "transition-sst", None, "rk4")
+    a = simulate_many(scenario, values={"angle": [8.0, 12.0]})
+    b = simulate_many(*keywords, values={"angle": [8.0, 12.0]}, dt=2e-3)
+    assert np.array_equal(a.summaries, b.summaries)
+    c1, c2 = corridor(scenario), corridor(*keywords, dt=2e-3)
+    assert c1.summary == c2.summary
+    m1, m2 = monte_carlo(scenario, n=20, seed=3), monte_carlo(*keywords, n=20, seed=3, dt=2e-3)
+    assert m1.samples.equals(m2.samples)
+    s1 = sweep(scenario, param="angle", values=[6.0, 9.0], band="none")
+    s2 = sweep(*keywords, param="angle", values=[6.0, 9.0], band="none", dt=2e-3)
+    assert s1.table.equals(s2.table)
+
+
+def test_a_study_refuses_what_its_scenario_already_carries():
+    from ringwing.analysis import corridor, simulate_many
+
+    scenario = Scenario.resolve(launch=LAUNCH1)
+    with pytest.raises(ValueError, match=r"^aero: a Scenario carries its own aero"):
+        corridor(scenario, aero="weissinger")
+    with pytest.raises(ValueError, match=r"^rtol: a Scenario carries its own rtol"):
+        simulate_many(scenario, values={"angle": [10.0]}, rtol=1e-8)
+    scaled = Scenario.resolve(launch=LAUNCH1, scales={"cl": 1.05})
+    with pytest.raises(ValueError, match=r"^scales: .* vary them as values"):
+        corridor(scaled)

@@ -191,6 +191,8 @@ class Scenario:
     aero: object | None
     settings: Mapping
     scales: Mapping
+    #: The model's name or path as given to :meth:`resolve` (studies record it), else None.
+    aero_name: str | None = None
 
     @classmethod
     def resolve(
@@ -229,7 +231,8 @@ class Scenario:
         )
         ring_obj, body = resolve_ring(ring)
         model = resolve_aero(aero, ring_obj)
-        return cls(ring_obj, body, launch, env, model, settings, _checked_scales(scales))
+        name = aero if isinstance(aero, str) else None
+        return cls(ring_obj, body, launch, env, model, settings, _checked_scales(scales), name)
 
     def with_launch(self, launch: Launch) -> Scenario:
         """The same scenario with another launch (everything else stays resolved)."""
@@ -295,6 +298,53 @@ def _default_environment() -> Environment:
 def _initial_state(launch: Launch, com_from_nose: float, spin_inertia: float) -> np.ndarray:
     # a copy is flown: the cached state is shared by every flight of this launch and body
     return launch.initial_state(com_from_nose, spin_inertia)
+
+
+#: The keyword defaults of the functions that take a Scenario in place of their first five arguments.
+_STUDY_DEFAULTS = {"launch": None, "aero": "k-omega-sst", "env": None, "method": "rk45"}
+#: Integration settings a study passes to the batch engine, by method kind.
+_ADAPTIVE_SETTINGS = ("rtol", "max_step", "t_max", "max_steps")
+_FIXED_SETTINGS = ("dt", "t_max", "max_steps")
+
+
+def study_arguments(ring, launch, aero, env, method, options: dict) -> tuple:
+    """A study's ``(ring, launch, aero, env, method, options)``, with a Scenario's contents for a Scenario.
+
+    Every study (:func:`ringwing.analysis.simulate_many`, ``corridor``, ``monte_carlo``,
+    ``sobol_indices``, ``sweep``, ``optimize``, ``optimize_many``) takes a :class:`Scenario`
+    as its first argument in place of ``ring, launch, aero, env, method`` and the integration
+    settings; this unpacks it (the model by the name it was resolved from, so that study files
+    record the name; its resolution is cached).  Other arguments pass through unchanged.
+
+    Raises
+    ------
+    ValueError
+        When the Scenario comes with one of the arguments it carries, or with scale factors (a
+        study varies those as ``values``).
+    """
+    if not isinstance(ring, Scenario):
+        return ring, launch, aero, env, method, options
+    scenario = ring
+    given = {"launch": launch, "aero": aero, "env": env, "method": method}
+    extra = [name for name, value in given.items() if value != _STUDY_DEFAULTS[name]]
+    settings_names = _ADAPTIVE_SETTINGS if scenario.method == "rk45" else _FIXED_SETTINGS
+    settings_given = ("dt", "rtol", "max_step", "t_max", "max_steps")
+    extra += [name for name in settings_given if options.get(name) is not None]
+    if extra:
+        raise InputError(
+            extra[0],
+            f"a Scenario carries its own {', '.join(extra)}; give them to Scenario.resolve",
+        )
+    if scenario.scales:
+        raise InputError(
+            "scales",
+            f"{show(dict(scenario.scales))} in a Scenario is not a study's nominal; vary them as "
+            "values={'cl': ...} instead",
+        )
+    settings = {name: scenario.settings[name] for name in settings_names}
+    aero = scenario.aero_name if scenario.aero_name is not None else (scenario.aero or "none")
+    ring = scenario.ring if scenario.ring is not None else scenario.body
+    return ring, scenario.launch, aero, scenario.env, scenario.method, {**options, **settings}
 
 
 def _checked_scales(scales) -> dict:

@@ -39,6 +39,7 @@ from ..core.members import StackedKernel, check_members, check_stacked, single
 from ..errors import InputError
 from ..flight import resolve_aero, resolve_ring
 from ..launch import Environment, Launch
+from ..scenario import study_arguments
 from ..validity import check_batch
 
 # The result and the budget live in modules of their own; their names stay importable from here,
@@ -250,6 +251,15 @@ def simulate_many(
     -------
     BatchResult
     """
+    options = {"dt": dt, "rtol": rtol, "max_step": max_step, "t_max": None, "max_steps": None}
+    if t_max != DEFAULT_T_MAX:
+        options["t_max"] = t_max
+    if max_steps != DEFAULT_MAX_STEPS:
+        options["max_steps"] = max_steps
+    ring, launch, aero, env, method, options = study_arguments(ring, launch, aero, env, method, options)
+    dt, rtol, max_step = options["dt"], options["rtol"], options["max_step"]
+    t_max = DEFAULT_T_MAX if options["t_max"] is None else options["t_max"]
+    max_steps = DEFAULT_MAX_STEPS if options["max_steps"] is None else options["max_steps"]
     from ..core.aerokernel import gravity_only_kernel
     from .execution import check_scheduler_address, run_tasks
 

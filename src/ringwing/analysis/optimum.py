@@ -20,6 +20,7 @@ import math
 import numpy as np
 
 from ..errors import InputError
+from ..scenario import study_arguments
 from .batch import part_of, simulate_many
 from .parameters import PARAMETERS, parameter
 from .uncertainty import check_uncertainties, perturbed_values, rss_bounds, study_inputs
@@ -132,6 +133,10 @@ def optimize(
     grid_points : int
         Points of the first, coarse search.
     """
+    # a Scenario in place of ring, launch, aero, env, method and the integration settings
+    ring, launch, aero, env, method, batch_kwargs = study_arguments(
+        ring, launch, aero, env, method, batch_kwargs
+    )
     import pandas as pd
 
     if objective not in OBJECTIVES:
@@ -269,6 +274,10 @@ def optimize_many(
     dict
         ``best`` (parameter -> value), the objective value, evaluations.
     """
+    # a Scenario in place of ring, launch, aero, env, method and the integration settings
+    ring, launch, aero, env, method, batch_kwargs = study_arguments(
+        ring, launch, aero, env, method, batch_kwargs
+    )
     from scipy.optimize import differential_evolution
 
     if objective not in OBJECTIVES:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import dataclasses
 
 from ..errors import InputError, MissingExtra
+from ..scenario import study_arguments
 from .batch import MAX_FLIGHTS, simulate_many
 from .outcome import FlightsDidNotLand
 from .uncertainty import NORMAL_SIGMAS, check_uncertainties, study_inputs
@@ -85,6 +86,10 @@ def sobol_indices(
         Summary columns (:meth:`~ringwing.analysis.batch.BatchResult.columns`).
     distribution : {"normal", "uniform"}
     """
+    # a Scenario in place of ring, launch, aero, env, method and the integration settings
+    ring, launch, aero, env, method, batch_kwargs = study_arguments(
+        ring, launch, aero, env, method, batch_kwargs
+    )
     import pandas as pd
 
     try:

@@ -19,6 +19,7 @@ import numpy as np
 from ..bodies import Ring
 from ..errors import InputError
 from ..launch import Launch
+from ..scenario import study_arguments
 from .batch import MAX_FLIGHTS, BatchResult, part_of, simulate_many
 from .parameters import PARAMETERS, paper_uncertainties, parameter
 from .uncertainty import (
@@ -137,6 +138,10 @@ def sweep(
     n, seed
         Monte Carlo draws per point and their seed.
     """
+    # a Scenario in place of ring, launch, aero, env, method and the integration settings
+    ring, launch, aero, env, method, batch_kwargs = study_arguments(
+        ring, launch, aero, env, method, batch_kwargs
+    )
     import pandas as pd
 
     if band not in BANDS:

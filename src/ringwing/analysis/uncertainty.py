@@ -26,6 +26,7 @@ import numpy as np
 from ..core import summary as cs
 from ..errors import InputError
 from ..launch import Environment
+from ..scenario import study_arguments
 from .batch import MAX_FLIGHTS, MAX_GRID_POINTS, BatchResult, part_of, simulate_many
 from .outcome import FlightsDidNotLand
 from .parameters import PARAMETERS, SCALE_PARAMETERS, aero_parameters, nominal_values, paper_uncertainties
@@ -283,6 +284,10 @@ def corridor(
     -------
     CorridorResult
     """
+    # a Scenario in place of ring, launch, aero, env, method and the integration settings
+    ring, launch, aero, env, method, batch_kwargs = study_arguments(
+        ring, launch, aero, env, method, batch_kwargs
+    )
     import pandas as pd
 
     nominal, uncertainties, known = study_inputs(ring, launch, aero, env, uncertainties)
@@ -560,6 +565,10 @@ def monte_carlo(
         Passed to :func:`~ringwing.analysis.batch.simulate_many` (``client``,
         ``scheduler``, ``checkpoint``, ``progress``, ``chunk_size``...).
     """
+    # a Scenario in place of ring, launch, aero, env, method and the integration settings
+    ring, launch, aero, env, method, batch_kwargs = study_arguments(
+        ring, launch, aero, env, method, batch_kwargs
+    )
     import pandas as pd
 
     if isinstance(n, bool) or not isinstance(n, int) or not 2 <= n <= MAX_FLIGHTS:
