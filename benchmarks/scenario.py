@@ -10,8 +10,10 @@ median of the runs' medians:
 
 * ``simulate(ring, launch, aero="k-omega-sst")`` of launch 1, the same launch every call;
 * the same with a different launch each call (300 speeds), so no launch-level cache helps;
-* for this checkout, ``simulate(scenario)`` of one resolved Scenario, and the compiled flight
-  alone (``core.integrators.integrate``) with the validity checks' share of a flight.
+* the compiled flight alone (``core.integrators.integrate``) with rk45, rk4 (dt 2 ms) and euler
+  (dt 1 ms): the integrator loop before and after it became one loop over tableaux;
+* for this checkout, ``simulate(scenario)`` of one resolved Scenario, and the validity checks'
+  share of a compiled flight.
 
 Target (issue 16): simulate() of launch 1 <= 0.25 ms median; validity checks < 20 % of a flight.
 """
@@ -47,6 +49,14 @@ out = {
     "same_launch_ms": median_ms(lambda i: rw.simulate(ring, launch, aero="k-omega-sst")),
     "varied_launch_ms": median_ms(lambda i: rw.simulate(ring, launches[i], aero="k-omega-sst")),
 }
+# the compiled flight alone (the integrator loop), from a flight's own inputs: any commit has them
+from ringwing.core import layout as lay
+from ringwing.core.integrators import integrate
+f = rw.simulate(ring, launch, aero="k-omega-sst")
+for name, dt in (("rk45", 1e-3), ("rk4", 2e-3), ("euler", 1e-3)):
+    args = (lay.METHODS[name], f.states[0], f.params, f.kernel, dt, 1e-6, 0.05, 120.0, 10**6)
+    integrate(*args)
+    out[f"integrate_{name}_ms"] = median_ms(lambda i: integrate(*args), n=200)
 try:
     from ringwing.scenario import Scenario
 except ImportError:

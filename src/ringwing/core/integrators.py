@@ -20,6 +20,10 @@ Methods
     control (Dormand & Prince 1980; Hairer, Norsett & Wanner, sec. II.4),
     the default.
 
+The Runge-Kutta methods are data, a tableau each (:mod:`ringwing.core.tableaux`), taken by one
+step function (:func:`rk_step`); every method runs in the one loop of :func:`integrate`, which
+shares the guards, the storage and the event location between fixed and adaptive steps.
+
 The landing is located exactly on the cubic Hermite interpolant of the last
 step (:mod:`ringwing.core.interpolation`), not at the step after.
 
@@ -51,6 +55,14 @@ from ._cache import njit
 from .dynamics import rhs, tip_height
 from .interpolation import ROOT_TIP_HEIGHT, hermite, locate_root
 
+# the explicit Runge-Kutta methods are data: one step function (rk_step) for all of them
+from .tableaux import DORMAND_PRINCE, RK4
+
+# The tableaux' arrays as module globals: numba compiles them into the loop as constants (the
+# step's loops over the stages then unroll and skip the zero weights at compile time).
+_DP_A, _DP_SCALE, _DP_B, _DP_DIVISOR, _DP_E, _DP_ORDER = DORMAND_PRINCE
+_RK4_A, _RK4_SCALE, _RK4_B, _RK4_DIVISOR, _RK4_E, _RK4_ORDER = RK4
+
 # Step-size control of the adaptive method (as in Hairer, Norsett & Wanner).
 SAFETY = 0.9
 MIN_FACTOR = 0.2
@@ -64,23 +76,6 @@ FIRST_STEP = 1e-3
 ENERGY_TOLERANCE = 1e-2
 #: Largest rise of |L| above its launch value (a fraction) before a step counts as unphysical.
 SPIN_TOLERANCE = 1e-2
-
-# Dormand-Prince 5(4) tableau (Dormand & Prince 1980, table 2).
-A21 = 1.0 / 5.0
-A31, A32 = 3.0 / 40.0, 9.0 / 40.0
-A41, A42, A43 = 44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0
-A51, A52, A53, A54 = 19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0
-A61, A62, A63, A64, A65 = 9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0
-B1, B3, B4, B5, B6 = 35.0 / 384.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0
-# difference between the fifth- and the embedded fourth-order weights
-E1, E3, E4, E5, E6, E7 = (
-    71.0 / 57600.0,
-    -71.0 / 16695.0,
-    71.0 / 1920.0,
-    -17253.0 / 339200.0,
-    22.0 / 525.0,
-    -1.0 / 40.0,
-)
 
 
 @njit(cache=True)
@@ -130,29 +125,6 @@ def _land(t0, y0, f0, y1, f1, h, p, kernel, g0, g1, y_out, f_out, diag):
 
 
 @njit(cache=True)
-def _rk4_step(y, f, h, p, kernel, k2, k3, k4, tmp, out, diag):
-    n = lay.N_STATE
-    for i in range(n):
-        tmp[i] = y[i] + 0.5 * h * f[i]
-    s = rhs(tmp, p, kernel, k2, diag)
-    if s != lay.OK:
-        return s
-    for i in range(n):
-        tmp[i] = y[i] + 0.5 * h * k2[i]
-    s = rhs(tmp, p, kernel, k3, diag)
-    if s != lay.OK:
-        return s
-    for i in range(n):
-        tmp[i] = y[i] + h * k3[i]
-    s = rhs(tmp, p, kernel, k4, diag)
-    if s != lay.OK:
-        return s
-    for i in range(n):
-        out[i] = y[i] + h / 6.0 * (f[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
-    return lay.OK
-
-
-@njit(cache=True)
 def _euler_step(y, f, h, diag, out):
     """The paper's Euler update; ``diag`` holds the torques at ``y``."""
     for i in range(lay.LX):
@@ -172,106 +144,6 @@ def _euler_step(y, f, h, diag, out):
 
 
 @njit(cache=True)
-def integrate_fixed(method, y0, p, kernel, dt, t_max, max_steps):
-    """Fixed-step integration (``euler``, ``ab2``, ``ab3``, ``rk4``).
-
-    Returns
-    -------
-    t : ndarray, shape (n,)
-    y, f : ndarray, shape (n, 9)
-        States and their derivatives at the stored times; the last row is
-        the touchdown when ``status == LANDED``.
-    status : int
-        A termination code of :mod:`ringwing.core.layout`; ``MAX_STEPS`` once
-        ``max_steps`` steps are taken without landing.
-    """
-    n_state = lay.N_STATE
-    capacity = min(int(t_max / dt) + 3, 1 << 14)
-    t = np.empty(capacity)
-    y = np.empty((capacity, n_state))
-    f = np.empty((capacity, n_state))
-    diag = np.empty(lay.N_DIAG)
-    diag_cur = np.empty(lay.N_DIAG)
-    k2 = np.empty(n_state)
-    k3 = np.empty(n_state)
-    k4 = np.empty(n_state)
-    tmp = np.empty(n_state)
-    y_new = np.empty(n_state)
-    f_new = np.empty(n_state)
-    f_prev = np.zeros(n_state)
-    f_prev2 = np.zeros(n_state)
-
-    y[0] = y0
-    status = rhs(y[0], p, kernel, f[0], diag_cur)
-    t[0] = 0.0
-    if status != lay.OK:
-        return t[:1], y[:1], f[:1], status
-    g_old = tip_height(y[0], p)
-    energy_max, lmag_max = _conservation_limits(y0, p)
-    n = 1
-    step = 0
-    status = lay.MAX_TIME
-    while True:
-        t_old = step * dt
-        if t_old >= t_max:
-            status = lay.MAX_TIME
-            break
-        if step >= max_steps:
-            status = lay.MAX_STEPS
-            break
-        cur = n - 1
-        yc = y[cur]
-        fc = f[cur]
-        if method == lay.EULER:
-            s = _euler_step(yc, fc, dt, diag_cur, y_new)
-        elif method == lay.RK4 or (method == lay.AB2 and step < 1) or (method == lay.AB3 and step < 2):
-            s = _rk4_step(yc, fc, dt, p, kernel, k2, k3, k4, tmp, y_new, diag)
-        elif method == lay.AB2:
-            for i in range(n_state):
-                y_new[i] = yc[i] + dt * (1.5 * fc[i] - 0.5 * f_prev[i])
-            s = lay.OK
-        else:
-            for i in range(n_state):
-                y_new[i] = yc[i] + dt * (23.0 * fc[i] - 16.0 * f_prev[i] + 5.0 * f_prev2[i]) / 12.0
-            s = lay.OK
-        if s != lay.OK:
-            status = s
-            break
-        s = rhs(y_new, p, kernel, f_new, diag)
-        g_new = tip_height(y_new, p)
-        if not math.isfinite(g_new):
-            status = lay.NON_FINITE
-            break
-        if _unphysical(y_new, p, energy_max, lmag_max):
-            status = lay.UNPHYSICAL
-            break
-        t, y, f = _grow(t, y, f, n)
-        if g_new <= 0.0 and g_old > 0.0:
-            if s != lay.OK:
-                for i in range(n_state):
-                    f_new[i] = (y_new[i] - y[cur, i]) / dt
-            t[n] = _land(t_old, y[cur], f[cur], y_new, f_new, dt, p, kernel, g_old, g_new, y[n], f[n], diag)
-            n += 1
-            status = lay.LANDED
-            break
-        if s != lay.OK:
-            status = s
-            break
-        for i in range(n_state):
-            f_prev2[i] = f_prev[i]
-            f_prev[i] = fc[i]
-        step += 1
-        t[n] = step * dt
-        y[n] = y_new
-        f[n] = f_new
-        for i in range(lay.N_DIAG):
-            diag_cur[i] = diag[i]
-        n += 1
-        g_old = g_new
-    return t[:n].copy(), y[:n].copy(), f[:n].copy(), status
-
-
-@njit(cache=True)
 def _error_norm(y, y_new, err, atol, rtol):
     total = 0.0
     for i in range(lay.N_STATE):
@@ -280,30 +152,108 @@ def _error_norm(y, y_new, err, atol, rtol):
     return math.sqrt(total / lay.N_STATE)
 
 
-@njit(cache=True)
-def integrate_rk45(y0, p, kernel, rtol, max_step, t_max, max_steps):
-    """Adaptive Dormand-Prince 5(4) integration; returns like :func:`integrate_fixed`.
+@njit(cache=True, inline="always")
+def _weighted_sum(weights, k, count, out):
+    """``out[i] = sum_j weights[j] k[j, i]`` over the first ``count`` stages, non-zero weights only.
 
-    The error of each step is measured against ``atol + rtol * |y|`` per
-    component with ``atol = rtol * (1 m, 1 m/s, |L0|)``, so ``rtol`` sets
-    the accuracy in every unit (unless ``max_step`` keeps the steps smaller
-    than the accuracy needs).  ``max_steps`` counts accepted and rejected
-    steps.
+    The terms are added in the order of ``j`` for every ``i``, as the methods' published code
+    adds them; the loop over ``i`` inside has no branch.
+    """
+    first = True
+    for j in range(count):
+        w = weights[j]
+        if w == 0.0:
+            continue
+        kj = k[j]
+        if first:
+            for i in range(lay.N_STATE):
+                out[i] = w * kj[i]
+            first = False
+        else:
+            for i in range(lay.N_STATE):
+                out[i] += w * kj[i]
+    if first:
+        for i in range(lay.N_STATE):
+            out[i] = 0.0
+
+
+@njit(cache=True, inline="always")
+def rk_step(a, scale, b, divisor, y, h, p, kernel, k, tmp, out, diag):
+    """One step of an explicit Runge-Kutta method given as data (:mod:`ringwing.core.tableaux`).
+
+    ``k[0]`` holds the derivative at ``y``; the stages go to ``k[1:s]`` and the new state to
+    ``out`` (``tmp`` is work space).  Returns ``layout.OK`` or the termination code of a stage
+    whose state the model does not cover.
     """
     n_state = lay.N_STATE
-    capacity = 512
+    stages = b.shape[0]
+    for st in range(1, stages):
+        hs = h * scale[st]
+        _weighted_sum(a[st], k, st, tmp)
+        for i in range(n_state):
+            tmp[i] = y[i] + hs * tmp[i]
+        status = rhs(tmp, p, kernel, k[st], diag)
+        if status != lay.OK:
+            return status
+    hb = h / divisor
+    _weighted_sum(b, k, stages, out)
+    for i in range(n_state):
+        out[i] = y[i] + hb * out[i]
+    return lay.OK
+
+
+@njit(cache=True)
+def _adams_bashforth(order, y, f, f_prev, f_prev2, h, out):
+    """Adams-Bashforth of order 2 or 3 from the derivatives at the last steps."""
+    for i in range(lay.N_STATE):
+        if order == 2:
+            out[i] = y[i] + h * (1.5 * f[i] - 0.5 * f_prev[i])
+        else:
+            out[i] = y[i] + h * (23.0 * f[i] - 16.0 * f_prev[i] + 5.0 * f_prev2[i]) / 12.0
+
+
+@njit(cache=True)
+def integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps):
+    """Integrate one flight with the method code of :data:`layout.METHODS`, until the tip lands.
+
+    One loop for every method: the step is the method's (the paper's Euler update, an
+    Adams-Bashforth step, or a Runge-Kutta tableau of :mod:`ringwing.core.tableaux`); the step
+    size is ``dt`` for the fixed-step methods and chosen by the error estimate for ``rk45``; the
+    guards (time, step budget, conservation), the storage and the location of the landing on
+    the step's Hermite interpolant are shared.
+
+    ``dt`` is used by the fixed-step methods, ``rtol`` and ``max_step`` by ``rk45``, whose error
+    is measured against ``atol + rtol * |y|`` per component with ``atol = rtol * (1 m, 1 m/s,
+    |L0|)``, so ``rtol`` sets the accuracy in every unit; ``max_steps`` counts its accepted and
+    rejected steps.
+
+    Returns
+    -------
+    t : ndarray, shape (n,)
+    y, f : ndarray, shape (n, 9)
+        States and their derivatives at the stored times; the last row is the touchdown when
+        ``status == LANDED``.
+    status : int
+        A termination code of :mod:`ringwing.core.layout`; ``MAX_STEPS`` once ``max_steps``
+        steps are taken without landing.
+    """
+    n_state = lay.N_STATE
+    adaptive = method == lay.RK45
+    # rk45's tableau, or rk4's (rk4 itself, and the start of the Adams-Bashforth methods)
+    capacity = 512 if adaptive else min(int(t_max / dt) + 3, 1 << 14)
+    exponent = -1.0 / _DP_ORDER  # of the step-size controller (-1/5 for Dormand-Prince)
+    stages = max(_DP_B.shape[0], _RK4_B.shape[0])
     t = np.empty(capacity)
     y = np.empty((capacity, n_state))
     f = np.empty((capacity, n_state))
     diag = np.empty(lay.N_DIAG)
-    k2 = np.empty(n_state)
-    k3 = np.empty(n_state)
-    k4 = np.empty(n_state)
-    k5 = np.empty(n_state)
-    k6 = np.empty(n_state)
-    k7 = np.empty(n_state)
+    diag_cur = np.empty(lay.N_DIAG)  # the diagnostics at the current state (Euler's torques)
+    k = np.empty((stages, n_state))
     tmp = np.empty(n_state)
     y_new = np.empty(n_state)
+    f_new = np.empty(n_state)
+    f_prev = np.zeros(n_state)
+    f_prev2 = np.zeros(n_state)
     err = np.empty(n_state)
     atol = np.empty(n_state)
     l0 = math.sqrt(y0[lay.LX] ** 2 + y0[lay.LY] ** 2 + y0[lay.LZ] ** 2)
@@ -312,102 +262,122 @@ def integrate_rk45(y0, p, kernel, rtol, max_step, t_max, max_steps):
 
     y[0] = y0
     t[0] = 0.0
-    status = rhs(y[0], p, kernel, f[0], diag)
+    status = rhs(y[0], p, kernel, f[0], diag_cur)
     if status != lay.OK:
         return t[:1], y[:1], f[:1], status
     g_old = tip_height(y[0], p)
     energy_max, lmag_max = _conservation_limits(y0, p)
     n = 1
-    h = min(FIRST_STEP, max_step)
-    t_cur = 0.0
-    status = lay.MAX_TIME
+    step = 0  # accepted steps (the fixed-step methods' time is step * dt, not a running sum)
     attempts = 0
+    t_cur = 0.0
+    h = min(FIRST_STEP, max_step) if adaptive else dt
+    err_norm = 0.0
+    status = lay.MAX_TIME
     while True:
-        if t_cur >= t_max:
-            status = lay.MAX_TIME
-            break
-        if attempts >= max_steps:
-            status = lay.MAX_STEPS
-            break
-        attempts += 1
-        h = min(h, max_step, t_max - t_cur)
-        if h < MIN_STEP:
-            status = lay.STEP_TOO_SMALL
-            break
-        yc = y[n - 1]
-        k1 = f[n - 1]
-        s = lay.OK
-        for i in range(n_state):
-            tmp[i] = yc[i] + h * A21 * k1[i]
-        s = rhs(tmp, p, kernel, k2, diag)
-        if s == lay.OK:
+        # --- guards before the step
+        if adaptive:
+            if t_cur >= t_max:
+                status = lay.MAX_TIME
+                break
+            if attempts >= max_steps:
+                status = lay.MAX_STEPS
+                break
+            attempts += 1
+            h = min(h, max_step, t_max - t_cur)
+            if h < MIN_STEP:
+                status = lay.STEP_TOO_SMALL
+                break
+        else:
+            t_cur = step * dt
+            if t_cur >= t_max:
+                status = lay.MAX_TIME
+                break
+            if step >= max_steps:
+                status = lay.MAX_STEPS
+                break
+        cur = n - 1
+        yc = y[cur]
+        fc = f[cur]
+        # --- the step: the method's own
+        if method == lay.EULER:
+            s = _euler_step(yc, fc, h, diag_cur, y_new)
+        elif (method == lay.AB2 and step >= 1) or (method == lay.AB3 and step >= 2):
+            _adams_bashforth(2 if method == lay.AB2 else 3, yc, fc, f_prev, f_prev2, h, y_new)
+            s = lay.OK
+        else:
             for i in range(n_state):
-                tmp[i] = yc[i] + h * (A31 * k1[i] + A32 * k2[i])
-            s = rhs(tmp, p, kernel, k3, diag)
-        if s == lay.OK:
+                k[0, i] = fc[i]
+            if adaptive:
+                s = rk_step(_DP_A, _DP_SCALE, _DP_B, _DP_DIVISOR, yc, h, p, kernel, k, tmp, y_new, diag)
+            else:
+                s = rk_step(_RK4_A, _RK4_SCALE, _RK4_B, _RK4_DIVISOR, yc, h, p, kernel, k, tmp, y_new, diag)
+        s_new = rhs(y_new, p, kernel, f_new, diag) if s == lay.OK else s
+        if adaptive:
+            if s_new != lay.OK:
+                if s_new == lay.NON_FINITE or s_new == lay.SPIN_STOPPED:
+                    status = s_new
+                    break
+                # a stage left the aerodynamic model's range: approach the edge with smaller steps
+                if h <= 4.0 * MIN_STEP:
+                    status = s_new
+                    break
+                h *= 0.25
+                continue
+            # the embedded estimate over the stages and, last, the derivative at the new state
+            n_stages = _DP_B.shape[0]
+            _weighted_sum(_DP_E, k, n_stages, err)
             for i in range(n_state):
-                tmp[i] = yc[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i])
-            s = rhs(tmp, p, kernel, k4, diag)
-        if s == lay.OK:
-            for i in range(n_state):
-                tmp[i] = yc[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i])
-            s = rhs(tmp, p, kernel, k5, diag)
-        if s == lay.OK:
-            for i in range(n_state):
-                tmp[i] = yc[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i])
-            s = rhs(tmp, p, kernel, k6, diag)
-        if s == lay.OK:
-            for i in range(n_state):
-                y_new[i] = yc[i] + h * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i])
-            s = rhs(y_new, p, kernel, k7, diag)
-        if s != lay.OK:
-            if s == lay.NON_FINITE or s == lay.SPIN_STOPPED:
+                err[i] = h * (err[i] + _DP_E[n_stages] * f_new[i])
+            err_norm = _error_norm(yc, y_new, err, atol, rtol)
+            if not math.isfinite(err_norm):
+                h *= 0.25
+                continue
+            if err_norm > 1.0:
+                h *= max(MIN_FACTOR, SAFETY * err_norm**exponent)
+                continue
+            if _unphysical(y_new, p, energy_max, lmag_max):
+                status = lay.UNPHYSICAL
+                break
+            g_new = tip_height(y_new, p)
+        else:
+            if s != lay.OK:  # a stage of the step itself failed
                 status = s
                 break
-            # a stage left the aerodynamic model's range: approach the edge with smaller steps
-            if h <= 4.0 * MIN_STEP:
-                status = s
+            g_new = tip_height(y_new, p)
+            if not math.isfinite(g_new):
+                status = lay.NON_FINITE
                 break
-            h *= 0.25
-            continue
-        for i in range(n_state):
-            err[i] = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i])
-        err_norm = _error_norm(yc, y_new, err, atol, rtol)
-        if not math.isfinite(err_norm):
-            h *= 0.25
-            continue
-        if err_norm > 1.0:
-            h *= max(MIN_FACTOR, SAFETY * err_norm**-0.2)
-            continue
-        # accepted
-        if _unphysical(y_new, p, energy_max, lmag_max):
-            status = lay.UNPHYSICAL
-            break
-        g_new = tip_height(y_new, p)
+            if _unphysical(y_new, p, energy_max, lmag_max):
+                status = lay.UNPHYSICAL
+                break
+        # --- storage and the landing
         t, y, f = _grow(t, y, f, n)
         if g_new <= 0.0 and g_old > 0.0:
-            t[n] = _land(t_cur, y[n - 1], f[n - 1], y_new, k7, h, p, kernel, g_old, g_new, y[n], f[n], diag)
+            if s_new != lay.OK:  # the model is not defined at the new state: the step's slope
+                for i in range(n_state):
+                    f_new[i] = (y_new[i] - y[cur, i]) / h
+            t[n] = _land(t_cur, y[cur], f[cur], y_new, f_new, h, p, kernel, g_old, g_new, y[n], f[n], diag)
             n += 1
             status = lay.LANDED
             break
-        t_cur += h
+        if s_new != lay.OK:
+            status = s_new
+            break
+        # --- accept
+        for i in range(n_state):
+            f_prev2[i] = f_prev[i]
+            f_prev[i] = fc[i]
+        step += 1
+        t_cur = t_cur + h if adaptive else step * dt
         t[n] = t_cur
         y[n] = y_new
-        f[n] = k7
+        f[n] = f_new
+        for i in range(lay.N_DIAG):
+            diag_cur[i] = diag[i]
         n += 1
         g_old = g_new
-        factor = MAX_FACTOR if err_norm == 0.0 else min(MAX_FACTOR, SAFETY * err_norm**-0.2)
-        h *= factor
+        if adaptive:
+            factor = MAX_FACTOR if err_norm == 0.0 else min(MAX_FACTOR, SAFETY * err_norm**exponent)
+            h *= factor
     return t[:n].copy(), y[:n].copy(), f[:n].copy(), status
-
-
-@njit(cache=True)
-def integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps):
-    """Integrate one flight with the method code of :data:`layout.METHODS`.
-
-    ``dt`` is used by the fixed-step methods, ``rtol`` and ``max_step`` by
-    ``rk45``.  See :func:`integrate_fixed` for the returned arrays.
-    """
-    if method == lay.RK45:
-        return integrate_rk45(y0, p, kernel, rtol, max_step, t_max, max_steps)
-    return integrate_fixed(method, y0, p, kernel, dt, t_max, max_steps)
