@@ -179,7 +179,9 @@ def test_an_uncalibrated_project_states_no_unit(tmp_path):
     path = write_video_trk(tmp_path / "plain.trk", result)
     with pytest.raises(ValueError, match="length unit is not in the file"):
         read_trk(path)
-    project = read_trk(path, length_unit="m")
+    with pytest.raises(ValueError, match=r"no calibration .* its positions are pixels"):
+        read_trk(path, length_unit="m")  # issue 17: a unit does not make pixels lengths
+    project = read_trk(path, length_unit="m", uncalibrated="pixels")
     data = project.track("ring").data
     assert np.allclose(data["x_m"], result.x_px) and np.allclose(data["y_m"], -result.y_px)
     assert data["frame"].tolist() == list(range(2, 9)) and np.allclose(data["t_s"], np.arange(2, 9) / 60)

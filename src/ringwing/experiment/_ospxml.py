@@ -17,10 +17,15 @@ nested ``<object>`` on the line after its property at the same indentation.
 
 from __future__ import annotations
 
+import io
 import math
-import xml.parsers.expat
+import xml.sax
+import xml.sax.handler
 from dataclasses import dataclass, field
 from decimal import Decimal
+
+import defusedxml
+import defusedxml.expatreader
 
 
 @dataclass
@@ -34,43 +39,91 @@ class Node:
     text: str = ""
 
 
+#: Deepest element nesting read: Tracker's projects nest about ten levels (a track's frame data in
+#: the track list of the panel); deeper documents are refused before they are decoded.
+MAX_DEPTH = 100
+#: Longest array read (Tracker's arrays are indexed by frame: ten million frames are 46 hours at
+#: 60 frames per second); a larger index would make a list of that length.
+MAX_ARRAY_LENGTH = 10_000_000
+
+
+class _Builder(xml.sax.handler.ContentHandler):
+    """SAX events into :class:`Node` elements; text is gathered in pieces and joined once (linear)."""
+
+    def __init__(self, source: str):
+        super().__init__()
+        self.source = source
+        self.stack: list[tuple[Node, list[str]]] = []
+        self.root: list[Node] = []
+        self.locator = None
+
+    def setDocumentLocator(self, locator):
+        self.locator = locator
+
+    def startElement(self, name, attrs):
+        line = self.locator.getLineNumber() if self.locator else 0
+        if len(self.stack) >= MAX_DEPTH:
+            raise ValueError(
+                f"{self.source}: line {line}: elements nested more than {MAX_DEPTH} deep; a Tracker "
+                "project nests about ten"
+            )
+        node = Node(name, dict(attrs.items()), line)
+        (self.stack[-1][0].children if self.stack else self.root).append(node)
+        self.stack.append((node, []))
+
+    def endElement(self, name):
+        node, pieces = self.stack.pop()
+        node.text = "".join(pieces)
+
+    def characters(self, content):
+        if self.stack:
+            self.stack[-1][1].append(content)
+
+
 def parse(data: bytes, source: str) -> Node:
-    """Parse XML bytes into :class:`Node` elements (expat, with line numbers).
+    """Parse XML bytes into :class:`Node` elements, with line numbers.
+
+    The parser is expat behind ``defusedxml`` (https://github.com/tiran/defusedxml): an entity
+    declaration (the "billion laughs", whose nested entities expand to gigabytes) and an external
+    entity or DTD (a file or URL the document pulls in) are refused, not expanded; Tracker writes
+    neither.
 
     Raises
     ------
     ValueError
-        ``"<source>: malformed XML at line L, column C: <reason>"``.
+        ``"<source>: malformed XML at line L, column C: <reason>"``, or a refused entity or
+        nesting deeper than :data:`MAX_DEPTH`, naming the file.
     """
-    parser = xml.parsers.expat.ParserCreate()
-    stack: list[Node] = []
-    root: list[Node] = []
-
-    def start(tag, attrs):
-        node = Node(tag, dict(attrs), parser.CurrentLineNumber)
-        (stack[-1].children if stack else root).append(node)
-        stack.append(node)
-
-    def end(tag):
-        stack.pop()
-
-    def chars(text):
-        if stack:
-            stack[-1].text += text
-
-    parser.StartElementHandler = start
-    parser.EndElementHandler = end
-    parser.CharacterDataHandler = chars
+    builder = _Builder(source)
+    parser = defusedxml.expatreader.create_parser()
+    parser.setContentHandler(builder)
     try:
-        parser.Parse(data, True)
-    except xml.parsers.expat.ExpatError as error:
-        reason = xml.parsers.expat.errors.messages[error.code]
+        parser.parse(io.BytesIO(data))
+    except xml.sax.SAXParseException as error:
         raise ValueError(
-            f"{source}: malformed XML at line {error.lineno}, column {error.offset + 1}: {reason}"
+            f"{source}: malformed XML at line {error.getLineNumber()}, column "
+            f"{error.getColumnNumber() + 1}: {error.getMessage()}"
         ) from None
-    if not root:
+    except defusedxml.EntitiesForbidden as error:
+        raise ValueError(
+            f"{source}: line {_line(parser)}: the document declares the entity {error.name!r}; entity "
+            "declarations are refused (they can expand to gigabytes), and Tracker writes none"
+        ) from None
+    except (defusedxml.ExternalReferenceForbidden, defusedxml.DTDForbidden) as error:
+        raise ValueError(
+            f"{source}: line {_line(parser)}: the document refers to an external file or URL "
+            f"({error.sysid!r}); external references are refused, and Tracker writes none"
+        ) from None
+    if not builder.root:
         raise ValueError(f"{source}: no XML element found")
-    return root[0]
+    return builder.root[0]
+
+
+def _line(parser) -> int:
+    try:
+        return parser.getLineNumber()
+    except Exception:
+        return 0
 
 
 @dataclass
@@ -151,9 +204,20 @@ def _decode_property(node: Node, source: str, path: str):
                 raise ValueError(
                     f"{source}: element {path}/{name} (line {child.line}): array element names must be [i]"
                 )
-            values[int(name[1:-1])] = _decode_property(child, source, f"{path}/{name}")
+            index = int(name[1:-1])
+            if index in values:  # Tracker writes each element once: a second one would overwrite the first
+                raise ValueError(
+                    f"{source}: element {path}/{name} (line {child.line}): array element {name} is given "
+                    "twice; each element (a frame's mark) may appear once"
+                )
+            values[index] = _decode_property(child, source, f"{path}/{name}")
         # XMLControlElement.arrayValue: the length is the last listed index plus one
         length = int(children[-1].attrs["name"][1:-1]) + 1
+        if length > MAX_ARRAY_LENGTH or max(values) >= length:
+            raise ValueError(
+                f"{source}: element {path}/{children[-1].attrs['name']} (line {children[-1].line}): the "
+                f"array's elements must be listed in order and it may hold up to {MAX_ARRAY_LENGTH:,}"
+            )
         return [values.get(i) for i in range(length)]
     raise ValueError(f"{where}: unknown property type {kind!r}")
 

@@ -7,12 +7,16 @@ same format); flying the launches is the caller's business.
 from __future__ import annotations
 
 import csv
+import math
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
+from .. import _io
 from ..launch import Launch
 
+#: Largest launches file read, bytes: about 10,000 launches of 100 bytes.
+MAX_LAUNCHES_BYTES = 1_000_000
 #: Where the format of a launches file is shown by example.
 FORMAT_HINT = "ringwing/data/launches.csv"
 #: Columns of the launches file, in order.
@@ -89,6 +93,13 @@ def _parse_row(row: list[str], path: str, line: int) -> MeasuredLaunch:
                 parsed[name] = float(text)
             except ValueError:
                 raise ValueError(f"{path}:{line}: column {name!r}: {text!r} is not a number") from None
+            if not math.isfinite(parsed[name]) or ("sigma" in name and parsed[name] < 0):
+                allowed = "a finite number >= 0" if "sigma" in name else "a finite number"
+                raise ValueError(
+                    f"{path}:{line}: column {name!r}: {text.strip()!r} is not allowed; {allowed}"
+                )
+    if not parsed["id"]:
+        raise ValueError(f"{path}:{line}: column 'id' is empty; every launch needs an id")
     return MeasuredLaunch(**parsed)
 
 
@@ -104,9 +115,7 @@ def load_launches(path: str | Path | None = None) -> list[MeasuredLaunch]:
     else:
         path = Path(path)
         try:
-            text = path.read_text(encoding="utf-8")
-        except OSError as exc:
-            raise ValueError(f"{path}: cannot read launches file ({exc.strerror})") from None
+            text = _io.read_limited(path, MAX_LAUNCHES_BYTES, "a launches file").decode("utf-8")
         except UnicodeDecodeError:
             # the codec's "can't decode byte 0xd4 in position 3" names neither the file nor the cause
             raise ValueError(
@@ -123,7 +132,17 @@ def load_launches(path: str | Path | None = None) -> list[MeasuredLaunch]:
     header_line, header = rows[0]
     if tuple(c.strip() for c in header.split(",")) != FIELDS:
         raise ValueError(f"{name}:{header_line}: header must be {','.join(FIELDS)}")
-    launches = []
+    launches, seen = [], {}
     for number, line in rows[1:]:
-        launches.append(_parse_row(next(csv.reader([line])), name, number))
+        launch = _parse_row(next(csv.reader([line])), name, number)
+        for key in launch.names:  # an id or alias given twice would fly one launch twice, or hide one
+            if key in seen:
+                raise ValueError(
+                    f"{name}:{number}: launch {key!r} is already named on line {seen[key]}; ids and "
+                    "aliases must be unique"
+                )
+            seen[key] = number
+        launches.append(launch)
+    if not launches:
+        raise ValueError(f"{name}:{header_line}: the file has a header but no launch (see {FORMAT_HINT})")
     return launches

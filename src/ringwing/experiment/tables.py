@@ -31,6 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import _io
 from .track import Track, build_track
 from .units import LENGTH_UNITS, TIME_UNITS, length_factor, time_factor
 
@@ -48,6 +49,9 @@ TRACKER_COLUMNS = frozenset(
 DELIMITERS = ("\t", ",", ";", " ")
 #: Any run of spaces and tabs separates cells (``numpy.loadtxt``'s default ``delimiter=None``).
 WHITESPACE = "whitespace"
+#: Largest track table read, bytes (Tracker's exported tables, plain CSV tracks, the pixel tracks
+#: of ``track-video``): about 1,000,000 rows of 50 bytes, 4.6 hours at 60 frames per second.
+MAX_TABLE_BYTES = 50_000_000
 
 
 def _number(text: str, decimal: str) -> float | None:
@@ -61,9 +65,27 @@ def _number(text: str, decimal: str) -> float | None:
     return value
 
 
+def read_text(path, what: str = "a track table") -> str:
+    """The file as text (UTF-8, a BOM dropped), at most :data:`MAX_TABLE_BYTES`.
+
+    Raises
+    ------
+    ValueError
+        A file too large, unreadable or not UTF-8 (naming the file and the offset of the bad byte).
+    """
+    raw = _io.read_limited(path, MAX_TABLE_BYTES, what)
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise ValueError(
+            f"{path}: not a UTF-8 text file (byte 0x{raw[exc.start]:02x} at offset {exc.start}); "
+            f"{what} is CSV text"
+        ) from None
+
+
 def _read_lines(path) -> tuple[str, list[str]]:
     """The file's name and lines, without trailing blank lines (a BOM is dropped)."""
-    lines = Path(path).read_text(encoding="utf-8-sig").splitlines()
+    lines = read_text(path).splitlines()
     while lines and not lines[-1].strip():
         lines.pop()
     return str(path), lines
@@ -427,7 +449,7 @@ def read_tracks(path, **options) -> list[Track]:
         return list(read_trk(path, **options).tracks)
     if suffix in (".trz", ".zip"):
         return list(read_trz(path, **options).tracks)
-    first = path.read_text(encoding="utf-8-sig").split("\n", 1)[0]
+    first = read_text(path).split("\n", 1)[0]
     for delimiter in (options["delimiter"],) if "delimiter" in options else (",", WHITESPACE):
         cells = [c.strip() for c in _split(first.rstrip("\r"), delimiter)]
         if len(cells) >= 2 and all(PLAIN_COLUMN.match(c) for c in cells):

@@ -31,11 +31,13 @@ from __future__ import annotations
 
 import math
 import zipfile
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from .. import _io
 from . import _ospxml
 from .track import Track, build_track
 from .units import length_factor, resolve_length_unit
@@ -47,6 +49,14 @@ COORD_SYSTEM = "org.opensourcephysics.media.core.ImageCoordSystem"
 COORD_DATA = "org.opensourcephysics.media.core.ImageCoordSystem$FrameData"
 VIDEO_CLIP = "org.opensourcephysics.media.core.VideoClip"
 CLIP_CONTROL = "org.opensourcephysics.media.core.StepperClipControl"
+#: Largest ``.trk`` read, bytes (also a ``.trk`` inflated from a ``.trz``).  Tracker writes about
+#: 250 bytes per mark: 50 MB hold 200,000 marks, an hour of one track at 60 frames per second.
+MAX_TRK_BYTES = 50_000_000
+#: Largest compression ratio of a ``.trk`` inside a ``.trz`` (inflated over stored size).  Tracker's
+#: XML deflates by 5-20 times; a "zip bomb" (a member of zeros or blank lines) by 1000 and more.
+MAX_TRZ_RATIO = 200
+#: What :func:`read_trk` does with an uncalibrated project (Tracker's default scale of 1 px per unit).
+UNCALIBRATED = ("error", "pixels")
 
 
 @dataclass(frozen=True)
@@ -203,7 +213,7 @@ class TrackerProject:
 
 
 def read_trk(path, *, length_unit: str | None = None, drop_invalid: bool = False, data: bytes | None = None,
-             source: str | None = None) -> TrackerProject:
+             source: str | None = None, uncalibrated: str = "error") -> TrackerProject:
     """Read a Tracker ``.trk`` project.
 
     Parameters
@@ -217,6 +227,11 @@ def read_trk(path, *, length_unit: str | None = None, drop_invalid: bool = False
         Drop marks with unreadable positions instead of raising (counted per track).
     data, source : optional
         The file's bytes and the name used in messages (for ``.trk`` inside a ``.trz``).
+    uncalibrated : {"error", "pixels"}
+        A project that was never calibrated (no coordinate system, or Tracker's default scale of
+        1 pixel per unit on both axes) holds pixels, not lengths: ``"error"`` refuses it,
+        ``"pixels"`` reads it (its "world" positions are the image's pixels, y up; for readers that
+        want pixels, such as :func:`~ringwing.experiment.camera.read_pixel_track`).
 
     Returns
     -------
@@ -226,10 +241,14 @@ def read_trk(path, *, length_unit: str | None = None, drop_invalid: bool = False
     ------
     ValueError
         For malformed XML, a root that is not a TrackerPanel, a missing or invalid clip or
-        coordinate element, an unsupported feature, or a bad mark (naming file, element, line).
+        coordinate element, an unsupported feature, a bad or repeated mark (naming file, element,
+        line), an uncalibrated project (unless ``uncalibrated="pixels"``) or a file larger than
+        :data:`MAX_TRK_BYTES`.
     """
     source = source or str(path)
-    raw = Path(path).read_bytes() if data is None else data
+    if uncalibrated not in UNCALIBRATED:
+        raise ValueError(f"uncalibrated: {uncalibrated!r} is not allowed; one of {UNCALIBRATED}")
+    raw = _io.read_limited(path, MAX_TRK_BYTES, "a Tracker project (.trk)") if data is None else data
     root = _ospxml.decode_object(_ospxml.parse(raw, source), source)
     if root.cls != TRACKER_PANEL:
         raise ValueError(
@@ -246,6 +265,12 @@ def read_trk(path, *, length_unit: str | None = None, drop_invalid: bool = False
     factor = length_factor(unit)
     clip = _clip(root, source)
     coords = _coords(root, source)
+    if uncalibrated == "error" and _is_uncalibrated(coords):
+        raise ValueError(
+            f"{source}: {root.where('coords')}: the project has no calibration (Tracker's default "
+            "coordinate system, 1 pixel per unit), so its positions are pixels, not lengths; set the "
+            "scale in Tracker (a calibration stick or tape of known length) and save again"
+        )
     tracks, others = [], []
     for i, item in enumerate(root.get("tracks") or []):
         if item is None:
@@ -273,7 +298,7 @@ def read_trk(path, *, length_unit: str | None = None, drop_invalid: bool = False
 
 
 def read_trz(path, *, trk: str | None = None, length_unit: str | None = None,
-             drop_invalid: bool = False) -> TrackerProject:
+             drop_invalid: bool = False, uncalibrated: str = "error") -> TrackerProject:
     """Read the Tracker project inside a ``.trz`` zip (the project and its video).
 
     Parameters
@@ -282,19 +307,23 @@ def read_trz(path, *, trk: str | None = None, length_unit: str | None = None,
         The ``.trz`` (or ``.zip``) file.
     trk : str, optional
         The ``.trk`` entry to read when the zip holds several.
-    length_unit, drop_invalid
+    length_unit, drop_invalid, uncalibrated
         As for :func:`read_trk`.
 
     Raises
     ------
     ValueError
-        If the file is not a zip, holds no ``.trk``, or several and ``trk`` names none of them.
+        If the file is not a zip, holds no ``.trk``, or several and ``trk`` names none of them; if
+        the ``.trk`` inflates past :data:`MAX_TRK_BYTES` or :data:`MAX_TRZ_RATIO` times its stored
+        size, or is damaged (a bad CRC); and as :func:`read_trk`.
     """
     path = Path(path)
     try:
         archive = zipfile.ZipFile(path)
-    except zipfile.BadZipFile:
+    except (zipfile.BadZipFile, EOFError, ValueError, NotImplementedError):
         raise ValueError(f"{path}: not a zip file (a .trz is a zip holding the .trk and its video)") from None
+    except OSError as exc:
+        raise ValueError(f"{path}: cannot be read ({exc.strerror or exc}); a .trz zip is expected") from None
     with archive:
         names = [n for n in archive.namelist() if n.endswith(".trk")]
         if not names:
@@ -306,9 +335,45 @@ def read_trz(path, *, trk: str | None = None, length_unit: str | None = None,
             trk = names[0]
         elif trk not in names:
             raise ValueError(f"{path}: trk={trk!r} is not in the zip; its projects are {names}")
-        data = archive.read(trk)
+        data = _read_member(archive, trk, path)
     return read_trk(path, length_unit=length_unit, drop_invalid=drop_invalid, data=data,
-                    source=f"{path}!/{trk}")
+                    source=f"{path}!/{trk}", uncalibrated=uncalibrated)
+
+
+def _is_uncalibrated(coords: CoordSystem) -> bool:
+    """Tracker's default coordinate system: every scale key 1 pixel per unit on both axes."""
+    return all(xs == 1.0 and ys == 1.0 for _, xs, ys in coords.scale_keys)
+
+
+def _read_member(archive: zipfile.ZipFile, name: str, path) -> bytes:
+    """A zip member's bytes, its inflated size and ratio capped before and while it is read.
+
+    The sizes in the zip's directory can lie, so the member is read as a stream of at most
+    :data:`MAX_TRK_BYTES` + 1 bytes; a bad CRC or a damaged stream is a ``ValueError`` naming it.
+    """
+    info = archive.getinfo(name)
+    where = f"{path}!/{name}"
+    limit, ratio_limit = MAX_TRK_BYTES, MAX_TRZ_RATIO * max(info.compress_size, 1)
+    if info.file_size > limit:
+        raise ValueError(f"{where}: inflates to {info.file_size:,} bytes, more than the {limit:,} bytes "
+                         "of a Tracker project (.trk) (docs/validity.md)")
+    if info.file_size > ratio_limit:
+        raise ValueError(f"{where}: inflates {info.file_size / max(info.compress_size, 1):.0f} times, more "
+                         f"than the {MAX_TRZ_RATIO} times of Tracker's XML (a zip bomb?) (docs/validity.md)")
+    try:
+        with archive.open(info) as stream:
+            pieces, total = [], 0
+            while piece := stream.read(1 << 20):
+                total += len(piece)
+                if total > limit or total > ratio_limit:
+                    raise ValueError(
+                        f"{where}: inflates past {min(limit, ratio_limit):,} bytes, more than its directory "
+                        f"says ({info.file_size:,}) and than a Tracker project may have (docs/validity.md)"
+                    )
+                pieces.append(piece)
+    except (zipfile.BadZipFile, zlib.error, EOFError, NotImplementedError, RuntimeError) as exc:
+        raise ValueError(f"{where}: the zip member is damaged ({exc})") from None
+    return b"".join(pieces)
 
 
 def _clip(root, source) -> Clip:

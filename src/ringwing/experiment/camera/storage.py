@@ -25,11 +25,15 @@ from pathlib import Path
 
 import numpy as np
 
+from ... import _io
 from ..video._deps import require
 from .board import Board
 from .intrinsics import CameraModel
 
 GENERATOR = "ringwing camera calibrate"
+#: Largest calibration file read, bytes: a camera with 1,000 views (their poses and errors) takes
+#: about 200 kB; OpenCV's parser holds the whole file in memory.
+MAX_CAMERA_BYTES = 10_000_000
 
 
 def _open(path, cv2):
@@ -38,6 +42,7 @@ def _open(path, cv2):
         raise ValueError(f"{path}: no such file")
     if path.is_dir():
         raise ValueError(f"{path}: is a folder, not a calibration file")
+    _io.read_limited(path, MAX_CAMERA_BYTES, "a camera calibration file")  # refuses a larger file
     try:
         storage = cv2.FileStorage(str(path), cv2.FILE_STORAGE_READ)
     except (cv2.error, SystemError) as error:  # the binding's constructor wraps a parse error in SystemError

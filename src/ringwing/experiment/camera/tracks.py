@@ -16,11 +16,13 @@ puts that centre at (0, 0) (its calibration's principal point and every function
 
 from __future__ import annotations
 
+import io
 from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 
+from ..tables import read_text
 from .intrinsics import CameraModel, undistort_points
 
 #: Tracker's (and ``track-video``'s) pixel coordinates minus OpenCV's: half a pixel.
@@ -91,9 +93,10 @@ class PixelTrack:
 def _from_csv(path: Path) -> PixelTrack:
     import pandas as pd
 
+    text = read_text(path, "a pixel track")
     try:
-        table = pd.read_csv(path)
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as error:
+        table = pd.read_csv(io.StringIO(text))
+    except (pd.errors.ParserError, pd.errors.EmptyDataError) as error:
         raise ValueError(f"{path}: not a CSV track ({str(error).splitlines()[0]})") from None
     missing = [c for c in ("t_s", "x_px", "y_px") if c not in table.columns]
     if missing:
@@ -131,7 +134,9 @@ def _from_tracker(path: Path, name: str | None) -> PixelTrack:
     from ..tracker import read_trk, read_trz
     from ..units import length_factor
 
-    project = read_trz(path) if path.suffix.lower() in (".trz", ".zip") else read_trk(path)
+    # pixels are what is wanted here: a project without a calibration is read as it is
+    read = read_trz if path.suffix.lower() in (".trz", ".zip") else read_trk
+    project = read(path, uncalibrated="pixels")
     track = project.track(name)
     data = track.data
     if data["frame"].isna().any():
@@ -199,9 +204,10 @@ def read_world_points(path) -> tuple[np.ndarray, np.ndarray]:
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"{path}: no such file")
+    text = read_text(path, "a table of known points")
     try:
-        table = pd.read_csv(path)
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as error:
+        table = pd.read_csv(io.StringIO(text))
+    except (pd.errors.ParserError, pd.errors.EmptyDataError) as error:
         raise ValueError(f"{path}: not a CSV table ({str(error).splitlines()[0]})") from None
     columns = ("x_m", "y_m", "z_m", "x_px", "y_px")
     missing = [c for c in columns if c not in table.columns]
