@@ -147,6 +147,22 @@ def test_a_launch_value_changes_the_summary_and_bad_input_keeps_the_last_plot(pa
     assert page.locator("#angle-msg").text_content() == "'steep' is not a number"
 
 
+def test_a_bad_value_blocks_only_its_own_field(page):
+    """Issue 17, 'The explorer': after a bad angle, a new speed is still flown (the summary changes)."""
+    before = _distance(page)
+    page.fill("#angle", "steep")
+    page.press("#angle", "Enter")
+    page.wait_for_function("document.getElementById('angle-msg').textContent.includes('not a number')")
+    assert _distance(page) == before
+    page.fill("#speed", "17")
+    page.press("#speed", "Enter")
+    page.wait_for_function(
+        f"document.querySelector('#summary tbody tr td:nth-child(2)').textContent !== {before!r}"
+    )
+    assert float(_distance(page)) > float(before)  # flown at 17 m/s with the last good angle
+    assert page.locator("#angle-msg").text_content() == "'steep' is not a number"
+
+
 def test_uploading_a_tracked_flight_shows_it_with_error_bars(page, tmp_path):
     page.fill("#obs_offset", "0.5")  # the launch, 0.5 s into the synthetic GoPro8 clip
     page.press("#obs_offset", "Enter")

@@ -298,3 +298,16 @@ def test_the_solver_flies_the_ring_on_the_page():
     assert header[-1] == "k-omega-sst@2"
     stored, messages = applied(aero="solverx")
     assert "is not a model" in messages["aero"] and "solver" in messages["aero"]
+
+
+def test_a_bad_value_blocks_only_its_own_field(spec):
+    """Issue 17, 'The explorer': a bad angle flies with its last good value, the new speed is flown."""
+    faster, messages = cb.apply_inputs({**default_form(), "angle": "steep", "speed": "17"}, last=spec)
+    assert messages == {"angle": "'steep' is not a number"}
+    assert faster["launch"]["speed"] == 17.0 and faster["launch"]["angle_deg"] == spec["launch"]["angle_deg"]
+    assert faster[cb.FLOWN_FORM]["angle"] == spec[cb.FLOWN_FORM]["angle"]
+    # without a last good value for it, the field still blocks the form
+    assert cb.apply_inputs({**default_form(), "angle": "steep"})[0] is cb.KEEP
+    # a value the library refuses (a wall thicker than the radius) falls back the same way
+    thick, messages = cb.apply_inputs({**default_form(), "thickness": "60", "speed": "17"}, last=spec)
+    assert "thickness" in messages and thick["launch"]["speed"] == 17.0

@@ -48,8 +48,14 @@ def step_fields(method: str | None) -> tuple[bool, bool]:
     return adaptive, not adaptive
 
 
-def apply_inputs(form: dict, table: dict | None = None) -> tuple[object, dict]:
-    """Read and fly the form.
+#: Key of a stored spec that holds the form's texts as flown (the last good value of each field).
+FLOWN_FORM = compute.PAGE_STATE[0]
+#: How many times a refused field is replaced by its last good value before the form is refused.
+_RETRIES = 3
+
+
+def apply_inputs(form: dict, table: dict | None = None, last: dict | None = None) -> tuple[object, dict]:
+    """Read and fly the form; a bad value blocks only its own field.
 
     Parameters
     ----------
@@ -57,24 +63,41 @@ def apply_inputs(form: dict, table: dict | None = None) -> tuple[object, dict]:
         Field name -> text, the choices and ``paper_terms`` (see :func:`~.inputs.read_form`).
     table : dict, optional
         The stored uploaded aero table.
+    last : dict, optional
+        The stored spec of the last flight that could be flown.  A field that is wrong (its
+        text, or the library's refusal of its value) then flies with its last good value, so
+        that every other change is still flown; its message stays beside it.
 
     Returns
     -------
     spec : dict or KEEP
-        The spec to store, or ``KEEP`` when a field is wrong or the library refused the flight.
+        The spec to store (with the texts it flew under :data:`FLOWN_FORM`), or ``KEEP`` when a
+        field is wrong and has no last good value, or the library refused the flight.
     messages : dict
-        Field name (or :data:`GENERAL`) -> message; empty when the spec is stored.
+        Field name (or :data:`GENERAL`) -> message; empty when every field is right.
     """
-    spec, messages = read_form(form, table)
-    if spec is None:
-        return KEEP, messages
-    try:
-        compute.explore(spec)
-    except FieldError as exc:
-        return KEEP, _message_of(exc)
-    except ValueError as exc:  # a study refused for its landings, with nothing to show
-        return KEEP, {GENERAL: str(exc)}
-    return spec, {}
+    good = (last or {}).get(FLOWN_FORM) or {}
+    messages: dict = {}
+    flown = dict(form)
+    for _ in range(_RETRIES):
+        spec, wrong = read_form(flown, table)
+        if spec is not None:
+            try:
+                compute.explore(spec)
+            except FieldError as exc:
+                wrong = _message_of(exc)
+                spec = None
+            except ValueError as exc:  # a study refused for its landings, with nothing to show
+                return KEEP, {**messages, GENERAL: str(exc)}
+        messages.update(wrong)
+        if spec is not None:
+            return {**spec, FLOWN_FORM: flown}, messages
+        # the wrong fields fly with their last good values, if they have any that differs
+        fallback = {name: good[name] for name in wrong if name in good and good[name] != flown.get(name)}
+        if not fallback or len(fallback) < len(wrong):
+            return KEEP, messages
+        flown = {**flown, **fallback}
+    return KEEP, messages
 
 
 def _compare(spec: dict, name: str | None, notices: list):

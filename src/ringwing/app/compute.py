@@ -81,9 +81,13 @@ class Study:
     notices: tuple
 
 
+#: Keys of a stored spec that hold page state, not inputs of the flight (the texts as flown).
+PAGE_STATE = ("form",)
+
+
 def canonical(spec: dict) -> str:
-    """The spec as the memo's key (JSON with sorted keys)."""
-    return json.dumps(spec, sort_keys=True)
+    """The spec as the memo's key (JSON with sorted keys; the page's own state left out)."""
+    return json.dumps({k: v for k, v in spec.items() if k not in PAGE_STATE}, sort_keys=True)
 
 
 def objects(spec: dict):

@@ -62,16 +62,17 @@ def register(app) -> None:
         [Input(name, "value") for name in FORM_CHOICES],
         Input("paper_terms", "value"),
         Input("table", "data"),
+        State("spec", "data"),
     )
     def _inputs(*values):
         numbers, rest = values[: len(FORM_FIELDS)], values[len(FORM_FIELDS) :]
-        choices, (paper_terms, table) = rest[: len(FORM_CHOICES)], rest[len(FORM_CHOICES) :]
+        choices, (paper_terms, table, last) = rest[: len(FORM_CHOICES)], rest[len(FORM_CHOICES) :]
         form = {
             **dict(zip(FORM_FIELDS, numbers, strict=True)),
             **dict(zip(FORM_CHOICES, choices, strict=True)),
         }
         form["paper_terms"] = _checked(paper_terms)
-        spec, messages = cb.apply_inputs(form, table)
+        spec, messages = cb.apply_inputs(form, table, last)
         general = messages.get(cb.GENERAL, "")
         return (_out(spec), *[messages.get(name, "") for name in MESSAGE_FIELDS], general)
 
