@@ -188,9 +188,13 @@ def test_checkpoint_keeps_arrays_exactly(tmp_path):
     (loaded,) = run_tasks(lambda t: pytest.fail("must be loaded"), [0], checkpoint=tmp_path, progress=False)
     assert_same([loaded], [{k: np.asarray(v) for k, v in result.items()}])
     assert isinstance(loaded["s"], np.ndarray) and loaded["s"].shape == ()
+    # issue 17: a damaged chunk is computed again, with a warning naming it (it was an error)
     (tmp_path / "task-000000.npz").write_bytes(b"torn")
-    with pytest.raises(ValueError, match=r"task-000000\.npz is unreadable"):
-        run_tasks(fly, [0], checkpoint=tmp_path, progress=False)
+    with pytest.warns(UserWarning, match=r"task-000000\.npz is unreadable .*computed again"):
+        (again,) = run_tasks(lambda t: result, [0], checkpoint=tmp_path, progress=False)
+    assert_same([again], [{k: np.asarray(v) for k, v in result.items()}])
+    (reloaded,) = run_tasks(lambda t: pytest.fail("must be loaded"), [0], checkpoint=tmp_path, progress=False)
+    assert_same([reloaded], [again])  # saved whole this time
     with pytest.raises(ValueError, match="allow_pickle"):
         run_tasks(lambda t: {"o": np.array([None])}, [0], checkpoint=tmp_path / "obj", progress=False)
 

@@ -13,7 +13,7 @@ import os
 import secrets
 from pathlib import Path
 
-__all__ = ["atomic_path"]
+__all__ = ["atomic_path", "atomic_paths"]
 
 
 @contextlib.contextmanager
@@ -36,13 +36,53 @@ def atomic_path(path):
         Where the block writes the file (it does not exist yet).  If the
         block raises, or is interrupted, the temporary file is removed and
         ``path`` is left as it was.
+
+    Raises
+    ------
+    OSError
+        An error of the file system (no space left, no permission) names ``path``, the file the
+        user asked for, never the temporary file.
     """
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.{secrets.token_hex(4)}.tmp{path.suffix}")
-    try:
+    with atomic_paths(path) as (tmp,):
         yield tmp
-        os.replace(tmp, path)
+
+
+@contextlib.contextmanager
+def atomic_paths(*paths):
+    """Temporary paths beside ``paths``, all renamed onto them when the block ends, or none.
+
+    For files that belong together (a study's CSV table and its definition beside it): if the
+    block fails, every temporary file is removed and every target left as it was.  The renames
+    come last, one after the other in the same folder (a rename needs no space, so a full disk
+    fails the block, before them).  Errors of the file system name the target, as
+    :func:`atomic_path` does.
+    """
+    targets = [Path(p) for p in paths]
+    temps = [t.with_name(f".{t.name}.{secrets.token_hex(4)}.tmp{t.suffix}") for t in targets]
+    try:
+        try:
+            yield tuple(temps)
+        except OSError as exc:
+            raise _named(exc, temps, targets) from exc
+        for tmp, target in zip(temps, targets, strict=True):
+            try:
+                os.replace(tmp, target)
+            except OSError as exc:
+                raise _named(exc, temps, targets) from exc
     except BaseException:
-        with contextlib.suppress(OSError):
-            tmp.unlink()
+        for tmp in temps:
+            with contextlib.suppress(OSError):
+                tmp.unlink()
         raise
+
+
+def _named(exc: OSError, temps, targets) -> OSError:
+    """``exc`` naming the target a temporary file stands for (or the first target when it names none)."""
+    name = str(targets[0])
+    for tmp, target in zip(temps, targets, strict=True):
+        if exc.filename in (str(tmp), tmp):
+            name = str(target)
+    named = type(exc)(exc.errno, exc.strerror or str(exc), name) if exc.errno else OSError(str(exc))
+    if not exc.errno:
+        named.filename = name
+    return named

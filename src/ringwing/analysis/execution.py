@@ -34,6 +34,7 @@ import tempfile
 import threading
 import time
 import uuid
+import warnings
 import zipfile
 from pathlib import Path
 
@@ -43,6 +44,7 @@ from ..errors import InputError, MissingExtra, TaskError
 
 __all__ = [
     "DEFAULT_CONNECT_TIMEOUT",
+    "CheckpointWarning",
     "SchedulerUnavailable",
     "StudyInterrupted",
     "TaskError",
@@ -58,6 +60,10 @@ _RICH_HINT = 'install rich to show progress: pip install "rich>=13" (a dependenc
 _MANIFEST = "manifest.json"
 _FORMAT = "ringwing-checkpoint"
 _FORMAT_VERSION = 1
+
+
+class CheckpointWarning(UserWarning):
+    """A damaged file in a checkpoint folder: its task is computed again instead of loaded."""
 
 
 class StudyInterrupted(KeyboardInterrupt):
@@ -497,7 +503,11 @@ def run_tasks(
     done = [False] * n
     if store is not None:
         for i in store.finished():
-            results[i], done[i] = store.load(i), True
+            try:
+                results[i], done[i] = store.load(i), True
+            except ValueError as exc:
+                # a damaged chunk: its task is deterministic, so it is computed again
+                warnings.warn(CheckpointWarning(f"{exc}; its task is computed again"), stacklevel=2)
     todo = [i for i in range(n) if not done[i]]
 
     def finish(i, result):
@@ -666,10 +676,8 @@ class _Checkpoint:
         try:
             with np.load(self._file(i), allow_pickle=False) as data:
                 return {name: data[name] for name in data.files}
-        except (OSError, ValueError, zipfile.BadZipFile) as exc:
-            raise ValueError(
-                f"{self._file(i)} is unreadable ({exc}): delete it to recompute the task"
-            ) from exc
+        except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:
+            raise ValueError(f"{self._file(i)} is unreadable ({exc})") from exc
 
     def save(self, i, result):
         """Save task ``i``; return the result as it will load (a dict of ndarrays, scalars 0-d).

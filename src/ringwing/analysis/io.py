@@ -28,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .._io import atomic_path
+from .._io import atomic_path, atomic_paths
 from .._version import __version__
 from ..errors import MissingExtra
 
@@ -80,9 +80,9 @@ def study_definition(kind: str, **fields) -> dict:
 def save_table(table, path, study: dict) -> Path:
     """Write ``table`` (a DataFrame) with ``study`` to ``path`` (.parquet or .csv).
 
-    A CSV gets its definition in :func:`sidecar_path` (``x.csv.ringwing.json``);
-    a Parquet file in its schema metadata.  Both are written atomically
-    (:func:`atomic_path`); an existing file is replaced.
+    A CSV gets its definition in :func:`sidecar_path` (``x.csv.ringwing.json``), written with
+    the table as a pair: both or neither (:func:`ringwing._io.atomic_paths`); a Parquet file
+    gets it in its schema metadata.  An existing file is replaced.
 
     Returns
     -------
@@ -106,11 +106,10 @@ def save_table(table, path, study: dict) -> Path:
         with atomic_path(path) as tmp:
             pq.write_table(arrow.replace_schema_metadata(metadata), tmp)
         return path
-    # The definition first: a table on disk then always has the definition it was saved with.
-    with atomic_path(sidecar_path(path)) as tmp:
-        tmp.write_text(text + "\n", encoding="utf-8")
-    with atomic_path(path) as tmp:
-        table.to_csv(tmp, index=False, float_format="%.12g")
+    # the table and its definition as a pair: both written, or neither (a full disk keeps the old pair)
+    with atomic_paths(path, sidecar_path(path)) as (table_tmp, sidecar_tmp):
+        sidecar_tmp.write_text(text + "\n", encoding="utf-8")
+        table.to_csv(table_tmp, index=False, float_format="%.12g")
     return path
 
 

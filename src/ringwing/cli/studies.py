@@ -13,6 +13,7 @@ import contextlib
 import json
 import math
 from collections import Counter
+from pathlib import Path
 
 from ._notice import compile_notice
 from ._options import (
@@ -157,12 +158,36 @@ def _definition(kind, args, flight, uncertainties, **extra):
     )
 
 
+def _save(table, path, study) -> None:
+    """``--save``: the study file, or, when the disk refuses it, the table kept elsewhere and said where.
+
+    A full disk or a folder without permission names the file asked for; the flights just
+    computed are not lost with it: the table goes to the system's temporary folder (with its
+    definition beside it) and the message says where.  Only if that fails too are they lost.
+    """
+    import tempfile
+
+    from ..analysis.io import save_table
+
+    try:
+        save_table(table, path, study)
+    except OSError as exc:
+        why = exc.strerror or str(exc)
+        flights = f"the table of {len(table)} rows"
+        rescue = Path(tempfile.mkdtemp(prefix="ringwing-rescue-")) / Path(path).with_suffix(".csv").name
+        try:
+            save_table(table, rescue, study)
+        except OSError:
+            kept = f"{flights} could not be kept anywhere (--checkpoint DIR keeps finished chunks)"
+        else:
+            kept = f"{flights} is kept in {rescue} (move it where there is room)"
+        raise OSError(exc.errno, f"{why}; {kept}", str(path)) from exc
+
+
 def _emit(args, payload: dict, text: str, table=None, study=None, code: int = 0, notes=()) -> int:
     """Save the table, print the text (with a ``note:`` line per modelling assumption) or the JSON."""
     if args.save is not None and table is not None:
-        from ..analysis.io import save_table
-
-        save_table(table, args.save, study)
+        _save(table, args.save, study)
     if notes:
         payload = {**payload, "notes": list(notes)}
         text = "\n".join([text, *(f"note: {note}" for note in notes)])
