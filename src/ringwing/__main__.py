@@ -1,7 +1,7 @@
-"""``python -m ringwing`` runs the command line."""
+"""``python -m ringwing`` runs the command line (through the same entry point as ``ringwing``)."""
 
 import sys
 
-from .cli import main
+from _ringwing_entry import main
 
 sys.exit(main())

@@ -11,9 +11,10 @@ from __future__ import annotations
 import contextlib
 import os
 import secrets
+import threading
 from pathlib import Path
 
-__all__ = ["atomic_path", "atomic_paths"]
+__all__ = ["atomic_path", "atomic_paths", "written_together"]
 
 
 @contextlib.contextmanager
@@ -64,16 +65,62 @@ def atomic_paths(*paths):
             yield tuple(temps)
         except OSError as exc:
             raise _named(exc, temps, targets) from exc
-        for tmp, target in zip(temps, targets, strict=True):
-            try:
-                os.replace(tmp, target)
-            except OSError as exc:
-                raise _named(exc, temps, targets) from exc
+        pending = getattr(_together, "pending", None)
+        if pending is not None:  # inside written_together(): renamed with the rest of the set
+            pending.extend(zip(temps, targets, strict=True))
+            return
+        _rename(temps, targets)
     except BaseException:
-        for tmp in temps:
-            with contextlib.suppress(OSError):
-                tmp.unlink()
+        _remove(temps)
         raise
+
+
+#: Files of the innermost written_together() block, per thread: (temporary, target) pairs.
+_together = threading.local()
+
+
+@contextlib.contextmanager
+def written_together():
+    """Files written through :func:`atomic_path` inside the block become visible together at its end.
+
+    For a command that writes a set of files (``ringwing demo``, ``ringwing figures``): if the
+    block fails or is interrupted, none of the set replaces anything and every temporary file is
+    removed; otherwise all are renamed onto their targets at the end.  Blocks nest: the inner
+    files go with the outer set.
+    """
+    outer = getattr(_together, "pending", None)
+    pending: list = []
+    _together.pending = pending
+    try:
+        yield
+    except BaseException:
+        _together.pending = outer
+        _remove([tmp for tmp, _ in pending])
+        raise
+    _together.pending = outer
+    if outer is not None:
+        outer.extend(pending)
+        return
+    temps, targets = [t for t, _ in pending], [target for _, target in pending]
+    try:
+        _rename(temps, targets)
+    except BaseException:
+        _remove(temps)
+        raise
+
+
+def _rename(temps, targets) -> None:
+    for tmp, target in zip(temps, targets, strict=True):
+        try:
+            os.replace(tmp, target)
+        except OSError as exc:
+            raise _named(exc, temps, targets) from exc
+
+
+def _remove(temps) -> None:
+    for tmp in temps:
+        with contextlib.suppress(OSError):
+            Path(tmp).unlink()
 
 
 def _named(exc: OSError, temps, targets) -> OSError:

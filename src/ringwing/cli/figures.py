@@ -414,16 +414,19 @@ def cmd_figures(args) -> int:
             check_file(str(path), "--out", (f".{args.format}",), replace=True)
     observed = read_observed(args.observed)
     replaced = [p for p in paths.values() if p.exists()]
+    from .._io import written_together
     from ..plotting.figures import pyplot, save_figure
 
     plt = pyplot()  # the non-interactive backend, before any figure
 
-    with compile_notice():
+    # the whole set or none of it (an interrupt or a full disk replaces no figure)
+    with compile_notice(), written_together():
         for name, fig in figure_set(names, observed):
             out.mkdir(parents=True, exist_ok=True)
             save_figure(fig, paths[name])
             plt.close(fig)
-            print(paths[name])
+    for path in paths.values():
+        print(path)
     note_replaced(replaced)
     return 0
 

@@ -148,6 +148,7 @@ def cmd_simulate(args) -> int:
 
 
 def cmd_demo(args) -> int:
+    from .._io import written_together
     from ..flight import simulate
     from ..launch import Launch
     from ..plotting import plot_trajectories
@@ -161,9 +162,14 @@ def cmd_demo(args) -> int:
     print(f"{'measured':16s}{LAUNCH1_MEASURED['distance_m']:14.2f}{LAUNCH1_MEASURED['time_aloft_s']:16.2f}")
     files = [out / f"launch1_{model}.csv" for model in TURBULENCE_MODELS]
     png = out / "launch1.png"
+    if out.exists():  # before any flight: no file of the set is a folder or unwritable
+        for path in files:
+            check_file(str(path), "--out", (".csv",), replace=True)
+        check_file(str(png), "--out", (".png",), replace=True)
     replaced = [p for p in (*files, png) if p.exists()]
     flights = {}
-    with compile_notice():
+    # the demo's files as one set: all written, or none (an interrupt or a full disk keeps the old)
+    with compile_notice(), written_together():
         for model, path in zip(TURBULENCE_MODELS, files, strict=True):
             flight = simulate("xzylo-painted", launch, aero=model)
             summary = flight.summary()
@@ -174,9 +180,9 @@ def cmd_demo(args) -> int:
                 f"{model:16s}{summary['distance_m']:14.2f}{summary['time_aloft_s']:16.2f}"
                 f"{summary['drift_m']:11.2f}{len(summary['torque_flips']):14d}"
             )
-    plot_trajectories(
-        flights, png, measured=LAUNCH1_MEASURED, title="Launch 1 of the paper, both turbulence models"
-    )
+        plot_trajectories(
+            flights, png, measured=LAUNCH1_MEASURED, title="Launch 1 of the paper, both turbulence models"
+        )
     if replaced:
         print(f"ringwing: replaced {len(replaced)} existing files in {out}", file=sys.stderr)
     print(f"wrote {files[0]}, {files[1]} and {png}")
