@@ -6,7 +6,7 @@ onto the target only when it is complete, so that a crash, a full disk or an int
 the previous file (or none), never half a new one.
 
 Every reader of a user's file reads it through :func:`read_limited`: a file larger than its
-format's limit (docs/validity.md, "Size limits of input files") is refused before it is read,
+format's limit (docs/validity.md, "Files from elsewhere") is refused before it is read,
 and never more than the limit is read (a file that grows, a FIFO, ``/dev/zero``).
 """
 
@@ -15,9 +15,10 @@ from __future__ import annotations
 import contextlib
 import os
 import secrets
+import threading
 from pathlib import Path
 
-__all__ = ["FileTooLarge", "atomic_path", "read_limited"]
+__all__ = ["FileTooLarge", "atomic_path", "atomic_paths", "read_limited", "written_together"]
 
 
 @contextlib.contextmanager
@@ -40,16 +41,102 @@ def atomic_path(path):
         Where the block writes the file (it does not exist yet).  If the
         block raises, or is interrupted, the temporary file is removed and
         ``path`` is left as it was.
+
+    Raises
+    ------
+    OSError
+        An error of the file system (no space left, no permission) names ``path``, the file the
+        user asked for, never the temporary file.
     """
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.{secrets.token_hex(4)}.tmp{path.suffix}")
-    try:
+    with atomic_paths(path) as (tmp,):
         yield tmp
-        os.replace(tmp, path)
+
+
+@contextlib.contextmanager
+def atomic_paths(*paths):
+    """Temporary paths beside ``paths``, all renamed onto them when the block ends, or none.
+
+    For files that belong together (a study's CSV table and its definition beside it): if the
+    block fails, every temporary file is removed and every target left as it was.  The renames
+    come last, one after the other in the same folder (a rename needs no space, so a full disk
+    fails the block, before them).  Errors of the file system name the target, as
+    :func:`atomic_path` does.
+    """
+    targets = [Path(p) for p in paths]
+    temps = [t.with_name(f".{t.name}.{secrets.token_hex(4)}.tmp{t.suffix}") for t in targets]
+    try:
+        try:
+            yield tuple(temps)
+        except OSError as exc:
+            raise _named(exc, temps, targets) from exc
+        pending = getattr(_together, "pending", None)
+        if pending is not None:  # inside written_together(): renamed with the rest of the set
+            pending.extend(zip(temps, targets, strict=True))
+            return
+        _rename(temps, targets)
     except BaseException:
-        with contextlib.suppress(OSError):
-            tmp.unlink()
+        _remove(temps)
         raise
+
+
+#: Files of the innermost written_together() block, per thread: (temporary, target) pairs.
+_together = threading.local()
+
+
+@contextlib.contextmanager
+def written_together():
+    """Files written through :func:`atomic_path` inside the block become visible together at its end.
+
+    For a command that writes a set of files (``ringwing demo``, ``ringwing figures``): if the
+    block fails or is interrupted, none of the set replaces anything and every temporary file is
+    removed; otherwise all are renamed onto their targets at the end.  Blocks nest: the inner
+    files go with the outer set.
+    """
+    outer = getattr(_together, "pending", None)
+    pending: list = []
+    _together.pending = pending
+    try:
+        yield
+    except BaseException:
+        _together.pending = outer
+        _remove([tmp for tmp, _ in pending])
+        raise
+    _together.pending = outer
+    if outer is not None:
+        outer.extend(pending)
+        return
+    temps, targets = [t for t, _ in pending], [target for _, target in pending]
+    try:
+        _rename(temps, targets)
+    except BaseException:
+        _remove(temps)
+        raise
+
+
+def _rename(temps, targets) -> None:
+    for tmp, target in zip(temps, targets, strict=True):
+        try:
+            os.replace(tmp, target)
+        except OSError as exc:
+            raise _named(exc, temps, targets) from exc
+
+
+def _remove(temps) -> None:
+    for tmp in temps:
+        with contextlib.suppress(OSError):
+            Path(tmp).unlink()
+
+
+def _named(exc: OSError, temps, targets) -> OSError:
+    """``exc`` naming the target a temporary file stands for (or the first target when it names none)."""
+    name = str(targets[0])
+    for tmp, target in zip(temps, targets, strict=True):
+        if exc.filename in (str(tmp), tmp):
+            name = str(target)
+    named = type(exc)(exc.errno, exc.strerror or str(exc), name) if exc.errno else OSError(str(exc))
+    if not exc.errno:
+        named.filename = name
+    return named
 
 
 class FileTooLarge(ValueError):
