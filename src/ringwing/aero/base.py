@@ -86,8 +86,17 @@ def check_spin_poly(spin_poly) -> np.ndarray:
         return NO_SPIN_CORRECTION.copy()
     array = np.asarray(spin_poly, dtype=np.float64)
     if array.shape != (3, 4) or not np.all(np.isfinite(array)):
+        if array.shape == (3, 4):  # name the element, not the whole array (one line)
+            row, column = (int(i) for i in np.argwhere(~np.isfinite(array))[0])
+            shown = f"spin_poly[{row}][{column}] = {float(array[row, column])!r}"
+        else:
+            shown = (
+                repr(spin_poly)
+                if len(repr(spin_poly)) <= 80 and "\n" not in repr(spin_poly)
+                else (f"an array of shape {array.shape}")
+            )
         raise ValueError(
-            f"spin_poly: {spin_poly!r} is not allowed; a finite (3, 4) array "
+            f"spin_poly: {shown} is not allowed; a finite (3, 4) array "
             "(rows CL, CD, COP; columns c0..c3 in rad/s) is required"
         )
     return array

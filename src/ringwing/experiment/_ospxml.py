@@ -99,6 +99,10 @@ def parse(data: bytes, source: str) -> Node:
     parser.setContentHandler(builder)
     try:
         parser.parse(io.BytesIO(data))
+    except LookupError as error:  # the declaration names an encoding Python does not know
+        raise ValueError(
+            f"{source}: line 1: the XML declaration names an unknown encoding ({error})"
+        ) from None
     except xml.sax.SAXParseException as error:
         raise ValueError(
             f"{source}: malformed XML at line {error.getLineNumber()}, column "

@@ -244,7 +244,7 @@ def _table_track(name, header, first, last, lines, delimiter, decimal, factor, t
         if "frame" in index:
             text = cells[index["frame"]].strip()
             value = _number(text, decimal)
-            if value is None or value != int(value):
+            if value is None or not math.isfinite(value) or value != int(value):
                 raise ValueError(f"{source}: line {number}, column 'frame': {text!r} is not a frame number")
             frame = value
         rows["frame"].append(frame)

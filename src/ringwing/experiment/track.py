@@ -2,20 +2,24 @@
 
 Every reader (Tracker ``.trk``/``.trz`` projects, Tracker's exported tables,
 plain CSV) ends in :func:`build_track`, which checks the rows the same way:
-a missing or non-numeric cell, or a time that does not increase, is an error
-naming the file, the line (or the Tracker element) and the column.  With
+a missing or non-numeric cell, a time that does not increase, or a frame number
+that is not one or is given twice, is an error naming the file, the line (or the
+Tracker element) and the column.  With
 ``drop_invalid=True`` such rows are dropped instead and counted in
 ``Track.provenance["dropped_rows"]``: nothing disappears unreported.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
 #: Columns of :attr:`Track.data`, in order.
 COLUMNS = ("frame", "t_s", "x_m", "y_m")
+#: Largest frame number of a track: a billion frames are 190 days at 60 frames per second.
+MAX_FRAME = 1_000_000_000
 
 
 @dataclass(frozen=True)
@@ -115,12 +119,31 @@ def build_track(
         reasons[reason] = reasons.get(reason, 0) + 1
 
     last = None  # the last kept row: times must increase from row to row, in file order
+    seen_frames: dict[int, int] = {}
     for row in range(n):
         bad = next((c for c in ("t_s", "x_m", "y_m") if not np.isfinite(arrays[c][row])), None)
         if bad is not None:
             text = problems.get((row, bad), f"{float(arrays[bad][row])!r}")
             reject(row, f"column {bad!r}: {text} is not a finite number", "missing or non-numeric")
             continue
+        frame = float(arrays["frame"][row])
+        if not math.isnan(frame):
+            if not (0 <= frame <= MAX_FRAME and frame == int(frame)):
+                reject(
+                    row,
+                    f"column 'frame': {frame!r} is not a frame number (an integer 0 to {MAX_FRAME:,})",
+                    "bad frame number",
+                )
+                continue
+            if int(frame) in seen_frames:
+                # a frame marked twice: two positions for one instant, of which neither is the mark
+                reject(
+                    row,
+                    f"column 'frame': frame {int(frame)} is given twice (also at "
+                    f"{locations[seen_frames[int(frame)]]}); each frame may have one mark",
+                    "duplicated frame",
+                )
+                continue
         t = float(arrays["t_s"][row])
         if last is not None and not t > arrays["t_s"][last]:
             before = float(arrays["t_s"][last])
@@ -133,6 +156,8 @@ def build_track(
             )
             continue
         last = row
+        if not math.isnan(frame):
+            seen_frames[int(frame)] = row
     data = pd.DataFrame(
         {
             "frame": pd.array(

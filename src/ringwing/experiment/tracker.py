@@ -282,7 +282,7 @@ def read_trk(path, *, length_unit: str | None = None, drop_invalid: bool = False
     video = (root.get("videoclip").get("video") if root.get("videoclip") else None)
     extra = {}
     width, height = root.get("width"), root.get("height")
-    if isinstance(width, (int, float)) and isinstance(height, (int, float)) and width > 0 and height > 0:
+    if all(isinstance(v, (int, float)) and 0 < v < 1e6 for v in (width, height)):  # a finite size in px
         extra["image_size_px"] = (int(width), int(height))  # TrackerPanel: the image's size, pixels
     return TrackerProject(
         source=source,
@@ -318,12 +318,16 @@ def read_trz(path, *, trk: str | None = None, length_unit: str | None = None,
         size, or is damaged (a bad CRC); and as :func:`read_trk`.
     """
     path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"{path}: no such file (a .trz is a zip holding the .trk and its video)")
     try:
         archive = zipfile.ZipFile(path)
-    except (zipfile.BadZipFile, EOFError, ValueError, NotImplementedError):
-        raise ValueError(f"{path}: not a zip file (a .trz is a zip holding the .trk and its video)") from None
-    except OSError as exc:
-        raise ValueError(f"{path}: cannot be read ({exc.strerror or exc}); a .trz zip is expected") from None
+    except PermissionError as exc:
+        raise ValueError(f"{path}: cannot be read ({exc.strerror})") from None
+    except (zipfile.BadZipFile, EOFError, OSError, ValueError, NotImplementedError) as exc:
+        # a damaged directory sends zipfile seeking before the file's start (OSError: EINVAL)
+        raise ValueError(f"{path}: not a zip file (a .trz is a zip holding the .trk and its video): "
+                         f"{type(exc).__name__}") from None
     with archive:
         names = [n for n in archive.namelist() if n.endswith(".trk")]
         if not names:
@@ -371,7 +375,7 @@ def _read_member(archive: zipfile.ZipFile, name: str, path) -> bytes:
                         f"says ({info.file_size:,}) and than a Tracker project may have (docs/validity.md)"
                     )
                 pieces.append(piece)
-    except (zipfile.BadZipFile, zlib.error, EOFError, NotImplementedError, RuntimeError) as exc:
+    except (zipfile.BadZipFile, zlib.error, EOFError, OSError, NotImplementedError, RuntimeError) as exc:
         raise ValueError(f"{where}: the zip member is damaged ({exc})") from None
     return b"".join(pieces)
 

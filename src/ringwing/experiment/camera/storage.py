@@ -55,6 +55,34 @@ def _open(path, cv2):
     return storage
 
 
+def _unreadable(path, error) -> ValueError:
+    """A ``ValueError`` naming the file for what OpenCV's nodes raised on a damaged file."""
+    if isinstance(error, ValueError) and str(error).startswith(str(path)):
+        return error  # already ours
+    lines = [line.strip() for line in str(error).splitlines() if line.strip()]
+    return ValueError(
+        f"{path}: not a camera calibration OpenCV can read ({lines[-1] if lines else 'unreadable'})"
+    )
+
+
+def _whole_matrix(node) -> bool:
+    """Whether an ``!!opencv-matrix`` node has integer rows and cols, a one-channel type and their data.
+
+    OpenCV's ``FileNode.mat()`` on a matrix without its ``cols`` (or with too little data) writes
+    past its buffer and corrupts the heap (opencv-python 5.1, found by tests/test_reader_fuzz.py):
+    it is called only on whole matrices.
+    """
+    rows, cols, dt, data = (node.getNode(k) for k in ("rows", "cols", "dt", "data"))
+    if not (rows.isInt() and cols.isInt() and dt.isString() and data.isSeq()):
+        return False
+    n_rows, n_cols = int(rows.real()), int(cols.real())
+    return (
+        dt.string() in ("u", "c", "w", "s", "i", "f", "d")
+        and 0 < n_rows * n_cols == data.size()
+        and (0 < n_rows <= 10_000 and 0 < n_cols <= 10_000)
+    )
+
+
 def _matrix(storage, key: str, path, cv2, *, required: bool = True):
     node = storage.getNode(key)
     if node.empty() or node.isNone():
@@ -63,6 +91,8 @@ def _matrix(storage, key: str, path, cv2, *, required: bool = True):
         return None
     value = None
     if node.isMap() and not node.getNode("dt").empty():  # !!opencv-matrix: rows, cols, dt, data
+        if not _whole_matrix(node):
+            raise ValueError(f"{path}: {key!r} is not a whole matrix (rows, cols, dt and rows x cols data)")
         try:
             value = node.mat()
         except cv2.error:
@@ -133,6 +163,8 @@ def read_camera(path) -> CameraModel:
             board = Board(int(width), int(height), square)
         extra = {"flags": _number(storage, "flags"), "generator": storage.getNode("generator").string()}
         rms = _number(storage, "avg_reprojection_error")
+    except (cv2.error, ValueError, OverflowError, TypeError) as error:
+        raise _unreadable(path, error) from None
     finally:
         storage.release()
     views = ()
@@ -239,6 +271,8 @@ def read_stereo(path):
         size_2 = size if width_2 is None or height_2 is None else (int(width_2), int(height_2))
         rms = _number(storage, "rms")
         cams = [_number(storage, "rms1"), _number(storage, "rms2")]
+    except (cv2.error, ValueError, OverflowError, TypeError) as error:
+        raise _unreadable(path, error) from None
     finally:
         storage.release()
     try:

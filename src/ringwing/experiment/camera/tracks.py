@@ -90,6 +90,18 @@ class PixelTrack:
             )
 
 
+def _frames(frame: np.ndarray, path) -> np.ndarray:
+    """Frame numbers as integers (-1 where missing); a number that is not a frame is an error."""
+    known = np.isfinite(frame)
+    bad = known & ((frame < 0) | (frame > 1e9) | (frame != np.round(frame)))
+    if bad.any():
+        raise ValueError(
+            f"{path}: column 'frame': {float(frame[np.argmax(bad)])!r} is not a frame number "
+            "(an integer 0 to 1,000,000,000)"
+        )
+    return np.where(known, frame, -1).astype(int)
+
+
 def _from_csv(path: Path) -> PixelTrack:
     import pandas as pd
 
@@ -123,7 +135,7 @@ def _from_csv(path: Path) -> PixelTrack:
     return PixelTrack(
         path.stem,
         str(path),
-        np.where(np.isfinite(frame), frame, -1).astype(int),
+        _frames(frame, path),
         table["t_s"].to_numpy(dtype=float),
         table["x_px"].to_numpy(dtype=float),
         table["y_px"].to_numpy(dtype=float),
