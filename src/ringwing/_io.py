@@ -18,7 +18,7 @@ import secrets
 import threading
 from pathlib import Path
 
-__all__ = ["FileTooLarge", "atomic_path", "atomic_paths", "read_limited", "written_together"]
+__all__ = ["FileTooLarge", "atomic_path", "atomic_paths", "json_text", "read_limited", "written_together"]
 
 
 @contextlib.contextmanager
@@ -176,3 +176,29 @@ def read_limited(path, limit_bytes: int, what: str) -> bytes:
             f"{path}: more than {limit_bytes:,} bytes, the limit for {what} (docs/validity.md)"
         )
     return data
+
+
+def json_text(value, **options) -> str:
+    """``value`` as strict JSON: a NaN or an infinity becomes ``null`` (JSON has neither).
+
+    ``json.dumps`` writes ``NaN`` and ``Infinity``, which no other JSON reader accepts; here every
+    non-finite float (numpy's too) in dicts, lists and tuples is ``None`` first, and the text is
+    made with ``allow_nan=False`` so that nothing else can slip through.  ``options`` go to
+    ``json.dumps`` (``indent``, ``sort_keys``).
+    """
+    import json
+    import math
+
+    def finite(item):
+        if isinstance(item, dict):
+            return {k: finite(v) for k, v in item.items()}
+        if isinstance(item, list | tuple):
+            return [finite(v) for v in item]
+        if isinstance(item, float) or (type(item).__module__ == "numpy" and hasattr(item, "dtype")):
+            number = item.item() if hasattr(item, "item") else item
+            if isinstance(number, float) and not math.isfinite(number):
+                return None
+            return number
+        return item
+
+    return json.dumps(finite(value), allow_nan=False, **options)

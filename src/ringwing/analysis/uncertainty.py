@@ -51,6 +51,22 @@ OUTPUTS = (
     "landing_x_m",
     "landing_y_m",
 )
+#: Lower ends of the quantities that cannot be negative (distances, durations, magnitudes: results.py
+#: documents them as ">= 0").  The corridor's bound is nominal minus the root-sum-square of the
+#: deviations below it; each flight's deviation is at least -nominal, but the RSS of several can
+#: exceed the nominal (launch L1: max_drift_left_m 0.453 m nominal, 0.472 m of RSS below it: a
+#: bound of -0.019 m), so the
+#: linearised bound is cut at the quantity's floor: no flight can go below it.
+FLOORS = {
+    "distance_m": 0.0,
+    "time_aloft_s": 0.0,
+    "max_drift_left_m": 0.0,
+    "max_drift_right_m": 0.0,
+    "speed_m_s": 0.0,
+    "acceleration_m_s2": 0.0,
+    "cd": 0.0,
+    "drag_n": 0.0,
+}
 #: Normal draws are accepted when nominal +- this many sigma stays in the parameter's domain.
 NORMAL_SIGMAS = 6.0
 
@@ -321,6 +337,8 @@ def corridor(
     lower = nominal_table.copy()
     upper[columns] = stacked[0] + up
     lower[columns] = stacked[0] - down
+    for column in set(columns) & set(FLOORS):
+        lower[column] = np.maximum(lower[column], FLOORS[column])
 
     summary = {}
     rows = []
@@ -328,7 +346,8 @@ def corridor(
         col = batch.column(output)
         d = col[1:] - col[0]
         hi, lo = rss_bounds(d[0::2, None], d[1::2, None])
-        summary[output] = (float(col[0]), float(col[0] - lo[0]), float(col[0] + hi[0]))
+        bottom = max(float(col[0] - lo[0]), FLOORS.get(output, -math.inf))
+        summary[output] = (float(col[0]), bottom, float(col[0] + hi[0]))
     for i, name in enumerate(names):
         row = {"parameter": name, "delta": uncertainties[name], "unit": known[name].unit}
         for output in OUTPUTS:
@@ -427,14 +446,46 @@ def draw(
     return out
 
 
+#: Confidence that a percentile's estimate is bracketed by the draws (see :func:`draws_for_percentile`).
+PERCENTILE_CONFIDENCE = 0.95
+
+
+def draws_for_percentile(fraction: float, confidence: float = PERCENTILE_CONFIDENCE) -> int:
+    """The fewest draws for which the ``fraction`` percentile lies inside the sample with ``confidence``.
+
+    The chance that ``n`` independent draws all fall on one side of the true ``p`` quantile is
+    ``(1 - p)^n`` (p the smaller tail, ``min(fraction, 1 - fraction)``); it is below
+    ``1 - confidence`` from ``n = log(1 - confidence) / log(1 - p)`` on (Wilks, *Determination of
+    sample sizes for setting tolerance limits*, Ann. Math. Stat. 12, 1941: the "59 runs" for a 95 %
+    bound on the 5 % tail).  With fewer draws the percentile is the sample's extreme, not an
+    estimate: 59 draws for p05/p95, 18 for p16/p84, 5 for the median.
+    """
+    tail = min(fraction, 1.0 - fraction)
+    return math.ceil(math.log(1.0 - confidence) / math.log(1.0 - tail) - 1e-9)
+
+
 def landing_ellipse(x: np.ndarray, y: np.ndarray, confidence: float = 0.95) -> dict:
     """The dispersion ellipse of landing points: centre, semi-axes at ``confidence``, orientation.
 
     For a bivariate normal the ellipse ``d^T C^-1 d = chi2_2(confidence)``
-    holds that share of the points; semi-axes ``sqrt(chi2 * eigenvalues of C)``.
+    holds that share of the points; semi-axes ``sqrt(chi2 * eigenvalues of C)``.  A region
+    holding ``confidence`` of the flights needs as many draws as its tail's percentile
+    (:func:`draws_for_percentile` of ``1 - confidence``: 59 for 95 %); with fewer the semi-axes
+    and the angle are None and ``draws_needed`` says how many.
     """
     from scipy.stats import chi2
 
+    needed = draws_for_percentile(1.0 - confidence)
+    if np.size(x) < needed:
+        return {
+            "center_x_m": float(np.mean(x)),
+            "center_y_m": float(np.mean(y)),
+            "semi_major_m": None,
+            "semi_minor_m": None,
+            "angle_deg": None,
+            "confidence": confidence,
+            "draws_needed": needed,
+        }
     cov = np.cov(np.vstack([x, y]))
     values, vectors = np.linalg.eigh(cov)
     scale = chi2.ppf(confidence, 2)
@@ -446,6 +497,7 @@ def landing_ellipse(x: np.ndarray, y: np.ndarray, confidence: float = 0.95) -> d
         "semi_minor_m": float(math.sqrt(max(values[0], 0.0) * scale)),
         "angle_deg": float(math.degrees(math.atan2(major[1], major[0])) % 180.0),
         "confidence": confidence,
+        "draws_needed": needed,
     }
 
 
@@ -453,7 +505,8 @@ def statistics(values: np.ndarray, confidence: float = 0.95) -> dict:
     """Mean and standard deviation with confidence intervals, and percentiles.
 
     Mean: Student's t interval; standard deviation: chi-square interval
-    (normal theory); percentiles 5, 16, 50, 84, 95.
+    (normal theory); percentiles 5, 16, 50, 84, 95, each None below the draws it needs
+    (:func:`draws_for_percentile`: 59, 18, 5; ``n`` is the number of draws).
     """
     from scipy.stats import chi2, t
 
@@ -468,17 +521,20 @@ def statistics(values: np.ndarray, confidence: float = 0.95) -> dict:
         std_hi = math.sqrt((n - 1) * std**2 / chi2.ppf(alpha / 2, n - 1))
     else:
         std_lo = std_hi = math.inf
-    pct = np.percentile(values, [5, 15.87, 50, 84.13, 95])
+    fractions = (0.05, 0.1587, 0.5, 0.8413, 0.95)
+    pct = np.percentile(values, [100 * f for f in fractions])
+    shown = [float(v) if n >= draws_for_percentile(f) else None for v, f in zip(pct, fractions, strict=True)]
     return {
+        "n": n,
         "mean": mean,
         "mean_ci": (mean - half, mean + half),
         "std": std,
         "std_ci": (std_lo, std_hi),
-        "p05": float(pct[0]),
-        "p16": float(pct[1]),
-        "median": float(pct[2]),
-        "p84": float(pct[3]),
-        "p95": float(pct[4]),
+        "p05": shown[0],
+        "p16": shown[1],
+        "median": shown[2],
+        "p84": shown[3],
+        "p95": shown[4],
     }
 
 
@@ -619,6 +675,9 @@ def monte_carlo(
             f"n: only {int(landed.sum())} of {n} flights landed; statistics need at least 2", batch
         )
     stats = {output: statistics(batch.column(output)[landed], confidence) for output in OUTPUTS}
+    for output in set(OUTPUTS) & set(FLOORS):  # the mean of a quantity >= 0 is >= 0: so is its interval
+        low, high = stats[output]["mean_ci"]
+        stats[output]["mean_ci"] = (max(low, FLOORS[output]), high)
     ellipse = landing_ellipse(
         batch.column("landing_x_m")[landed], batch.column("landing_y_m")[landed], confidence
     )
@@ -647,7 +706,7 @@ def compare(corridor_result: CorridorResult, mc: MonteCarloResult):
     for output in OUTPUTS:
         value, lo, hi = corridor_result.summary[output]
         s = mc.stats[output]
-        width = s["p84"] - s["p16"]
+        width = s["p84"] - s["p16"] if s["p16"] is not None else math.nan  # too few draws: no width
         rows.append(
             {
                 "output": output,
@@ -657,7 +716,9 @@ def compare(corridor_result: CorridorResult, mc: MonteCarloResult):
                 "mc_p16": s["p16"],
                 "mc_median": s["median"],
                 "mc_p84": s["p84"],
-                "width_ratio": (hi - lo) / width if width > 0 else math.inf,
+                "width_ratio": (hi - lo) / width
+                if width > 0
+                else (math.nan if math.isnan(width) else math.inf),
             }
         )
     return pd.DataFrame(rows)

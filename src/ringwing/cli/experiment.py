@@ -14,6 +14,7 @@ import math
 import sys
 from pathlib import Path
 
+from .._io import json_text
 from ._parser import UsageError
 
 DESCRIPTIONS = {
@@ -187,6 +188,8 @@ def _rounded(value: float, uncertainty: float) -> str:
     if not uncertainty > 0:
         return f"{value:g} +- {uncertainty:g}"
     decimals = max(0, 1 - math.floor(math.log10(uncertainty)))
+    if decimals > 10 or abs(value) >= 1e12:  # 1e-200 would print 200 decimals: a mantissa and exponent
+        return f"{value:.6g} +- {uncertainty:.2g}"
     return f"{value:.{decimals}f} +- {uncertainty:.{decimals}f}"
 
 
@@ -204,7 +207,7 @@ def cmd_combine(args) -> int:
             for (v, s, y), sigma, w in zip(triples, sigmas, result.weights, strict=True)
         ]
         print(
-            json.dumps(
+            json_text(
                 {
                     "value": result.value,
                     "uncertainty": result.uncertainty,
@@ -312,11 +315,7 @@ def cmd_compare(args) -> int:
                 print(f"ringwing: no corridor ({exc}); its fractions are left out", file=sys.stderr)
         results = [compare(flight, o, corridor=band) for o in observed]
     if args.json:
-        print(
-            json.dumps(
-                {"flight": flight.summary(), "observed": [r.to_dict() for r in results]}, allow_nan=False
-            )
-        )
+        print(json_text({"flight": flight.summary(), "observed": [r.to_dict() for r in results]}))
         return 0 if flight.landed else 1
     s = flight.summary()
     print(

@@ -14,6 +14,7 @@ import json
 import sys
 from pathlib import Path
 
+from .._io import json_text
 from ._notice import compile_notice
 from ._options import (
     LAUNCH1,
@@ -229,7 +230,7 @@ def cmd_launches(args) -> int:
     check_model("xzylo-painted", args.aero)  # the launches' ring: a bad model name fails before any flight
     rows = launches_table(args.aero, args.file)
     if args.json:
-        print(json.dumps(rows))
+        print(json_text(rows))
         return 0
     print(
         f"measured launches of the paper flown with {versioned_name(args.aero)} "

@@ -220,7 +220,7 @@ def cmd_corridor(args) -> int:
 
 
 def cmd_montecarlo(args) -> int:
-    from ..analysis.uncertainty import monte_carlo
+    from ..analysis.uncertainty import draws_for_percentile, monte_carlo
 
     flight, uncertainties, batch = _common(args)
     result = _run(
@@ -232,11 +232,19 @@ def cmd_montecarlo(args) -> int:
     lines.append(f"{'output':16s}{'mean':>10s}{'std':>9s}{'p05':>10s}{'p95':>10s}  mean 95 % CI")
     for name, s in result.stats.items():
         ci = f"[{s['mean_ci'][0]:.3f}, {s['mean_ci'][1]:.3f}]"
-        lines.append(f"{name:16s}{s['mean']:10.3f}{s['std']:9.3f}{s['p05']:10.3f}{s['p95']:10.3f}  {ci}")
+        p05, p95 = (f"{v:10.3f}" if v is not None else f"{'-':>10s}" for v in (s["p05"], s["p95"]))
+        lines.append(f"{name:16s}{s['mean']:10.3f}{s['std']:9.3f}{p05}{p95}  {ci}")
+    if result.stats and next(iter(result.stats.values()))["p05"] is None:
+        lines.append(f"p05 and p95 need at least {draws_for_percentile(0.05)} landed flights (the 5 % tails)")
     e = result.ellipse
+    axes = (
+        f"semi-axes {e['semi_major_m']:.2f} x {e['semi_minor_m']:.2f} m at {e['angle_deg']:.1f} deg"
+        if e["semi_major_m"] is not None
+        else f"no semi-axes: a {e['confidence']:.0%} region needs at least {e['draws_needed']} landed flights"
+    )
     lines.append(
         f"landing ellipse ({e['confidence']:.0%}): centre ({e['center_x_m']:.2f}, {e['center_y_m']:.2f}) m, "
-        f"semi-axes {e['semi_major_m']:.2f} x {e['semi_minor_m']:.2f} m at {e['angle_deg']:.1f} deg"
+        + axes
     )
     study = _definition(
         "montecarlo", args, flight, uncertainties, n=args.n, seed=args.seed, distribution=args.distribution

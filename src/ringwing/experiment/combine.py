@@ -50,7 +50,8 @@ def combine(values, *, sys_combination: str = "linear") -> Combined:
     Raises
     ------
     ValueError
-        For no inputs, a non-finite number, a negative uncertainty or a zero total uncertainty.
+        For no inputs, a non-finite number, a negative uncertainty, a zero total uncertainty or one
+        that overflows (stat + sys above the largest float).
     """
     if sys_combination not in ("linear", "quadrature"):
         raise ValueError(
@@ -75,7 +76,17 @@ def combine(values, *, sys_combination: str = "linear") -> Combined:
         raise ValueError(
             f"combine: input {zero} has zero uncertainty; an inverse-variance weight needs sigma > 0"
         )
-    weights = [1.0 / s**2 for s in sigmas]
-    total = sum(weights)
-    value = sum(w * v for w, (v, _, _) in zip(weights, triples, strict=True)) / total
-    return Combined(value, 1.0 / math.sqrt(total), tuple(w / total for w in weights))
+    if not all(math.isfinite(s) for s in sigmas):
+        huge = next(i for i, s in enumerate(sigmas) if not math.isfinite(s))
+        raise ValueError(
+            f"combine: input {huge}: stat + sys overflows a float; give uncertainties below 1e308"
+        )
+    # weights relative to the smallest sigma: 1/sigma^2 itself underflows to 0 below sigma ~ 1e-154
+    # (a ZeroDivisionError for sigma 1e-200) and overflows above 1e154; the ratios lie in (0, 1]
+    smallest = min(sigmas)
+    relative = [(smallest / s) ** 2 for s in sigmas]
+    total = math.fsum(relative)
+    weights = tuple(w / total for w in relative)
+    # a convex combination: every partial sum is bounded by the largest |value| (no overflow at 1e308)
+    value = sum(w * v for w, (v, _, _) in zip(weights, triples, strict=True))
+    return Combined(value, smallest / math.sqrt(total), weights)

@@ -13,11 +13,13 @@ observed times (:meth:`ringwing.flight.Flight.at`): the same time base, no inter
 observation.
 
 Per quantity (:func:`metrics`), over the observed samples that lie inside the simulated flight
-(release to touchdown; the others are counted as ``n_outside_flight``):
+(release to touchdown; the others are counted as ``n_outside_flight``; an observation with no
+sample inside is refused):
 
 * without uncertainties: ``rmse`` and ``max_deviation`` (simulated minus observed, the largest in
   magnitude, with its time);
-* with them: ``chi2_per_point`` (mean squared deviation in units of the observation's sigma),
+* with them (finite and >= 0 on every compared sample, else an error; a sigma of 0 leaves these
+  two None): ``chi2_per_point`` (mean squared deviation in units of the observation's sigma),
   ``fraction_within_sigma`` (|deviation| <= sigma), and with a corridor
   (:func:`ringwing.analysis.corridor`) ``fraction_in_corridor`` (lower <= observed <= upper) and
   ``fraction_in_joint_margin``: |observed - nominal| <= sqrt(h^2 + sigma^2), h the corridor's
@@ -36,6 +38,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..errors import InputError
 from .flips import lateral_acceleration_flips, observed_torque_flips
 from .observed import observed_table
 
@@ -121,6 +124,28 @@ def _corridor_at(corridor, quantity: str, t):
     return out
 
 
+def _rms(values: np.ndarray) -> float:
+    """Root mean square, scaled by the largest magnitude so that squares of 1e200 do not overflow."""
+    largest = float(np.max(np.abs(values)))
+    if largest == 0 or not math.isfinite(largest):
+        return largest
+    return largest * float(np.sqrt(np.mean((values / largest) ** 2)))
+
+
+def _check_sigma(sigma: np.ndarray, t: np.ndarray, quantity: str) -> None:
+    """Every sigma of a compared sample is a finite number >= 0 (NaN or negative is refused)."""
+    bad = ~(np.isfinite(sigma) & (sigma >= 0))
+    if bad.any():
+        i = int(np.argmax(bad))
+        raise InputError(
+            SIGMA_PREFIX + quantity,
+            f"{float(sigma[i])!r} at t = {float(t[i]):g} s is not allowed; a one-sigma uncertainty is a "
+            "finite number >= 0 on every observed sample (leave the column out where it is not known)",
+            value=float(sigma[i]),
+            allowed="a finite number >= 0",
+        )
+
+
 def _float(value):
     return None if value is None or not math.isfinite(value) else float(value)
 
@@ -136,15 +161,18 @@ def quantity_metrics(flight, observed, quantity: str, corridor=None) -> dict:
         return out
     worst = int(np.argmax(np.abs(dev)))
     out.update(
-        rmse=float(np.sqrt(np.mean(dev**2))),
+        rmse=_rms(dev),
         max_deviation=float(dev[worst]),
         t_max_deviation_s=float(used["t_s"].iloc[worst]),
     )
     sigma = used["sigma"].to_numpy()
-    known = np.isfinite(sigma) & (sigma > 0)
-    if known.any():
-        out["chi2_per_point"] = float(np.mean((dev[known] / sigma[known]) ** 2))
-        out["fraction_within_sigma"] = float(np.mean(np.abs(dev[known]) <= sigma[known]))
+    if SIGMA_PREFIX + quantity in observed_table(observed).columns:
+        _check_sigma(sigma, used["t_s"].to_numpy(), quantity)
+        if np.all(sigma > 0):  # a sigma of 0 (an exact observation) has no chi2: None, not a partial one
+            with np.errstate(over="ignore"):  # deviations of 1e308 over a sigma of 1e-300: an infinite chi2
+                ratio = np.abs(dev) / sigma
+                out["chi2_per_point"] = float(np.mean(ratio**2))
+            out["fraction_within_sigma"] = float(np.mean(np.abs(dev) <= sigma))
     if corridor is not None and quantity in corridor.nominal.columns:
         nominal, lower, upper = _corridor_at(corridor, quantity, used["t_s"].to_numpy())
         obs = used["observed"].to_numpy()
@@ -166,6 +194,21 @@ def metrics(flight, observed, quantities=None, corridor=None) -> dict:
     if not names:
         raise ValueError(
             f"observed: none of its columns {list(observed_table(observed).columns)} is a flight-table column"
+        )
+    if corridor is not None and not all(hasattr(corridor, k) for k in ("nominal", "lower", "upper")):
+        raise InputError(
+            "corridor",
+            f"{corridor!r} is not a corridor; give the result of ringwing.analysis.corridor() or None",
+            value=corridor,
+            allowed="a CorridorResult or None",
+        )
+    t = observed_table(observed)["t_s"].to_numpy(dtype=float)
+    if not np.any((t >= flight.t[0]) & (t <= flight.t[-1])):
+        raise InputError(
+            "observed",
+            f"no observed sample lies inside the simulated flight ({flight.t[0]:g} to {flight.t[-1]:g} s): "
+            f"the observed times run from {t[0]:g} to {t[-1]:g} s; is t_s counted from the launch?",
+            allowed="observed times that overlap the simulated flight",
         )
     return {name: quantity_metrics(flight, observed, name, corridor) for name in names}
 
@@ -220,9 +263,9 @@ def landing_error(flight, observed=None, landing: dict | None = None) -> dict:
         key = f"landing_{axis}_m"
         if key in landing:
             out[f"landing_{axis}_error_m"] = summary[key] - float(landing[key])
-            squares.append(out[f"landing_{axis}_error_m"] ** 2)
+            squares.append(out[f"landing_{axis}_error_m"])
     if squares:
-        out["landing_error_m"] = math.sqrt(sum(squares))
+        out["landing_error_m"] = math.hypot(*squares)  # no square overflows, for errors up to 1e308 m
     return out
 
 

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..errors import InputError
 from .observation import ErrorRates
 
 #: The paper's tracking uncertainty, item (i): 1 cm for every coordinate.
@@ -81,21 +82,51 @@ def position_uncertainty(
         raise ValueError(f"combine: {combine!r} is not allowed; choose 'linear' or 'quadrature'")
     if not isinstance(rates, ErrorRates):
         raise ValueError(f"rates: expected ErrorRates, got {type(rates).__name__}")
+    for name, number, low in (("tracking_m", tracking_m, 0.0), ("depth_fraction", depth_fraction, 0.0),
+                              ("camera_coordinate", camera_coordinate, None),
+                              ("scale_reference_m", scale_reference_m, None)):
+        if not (isinstance(number, int | float) and np.isfinite(number) and (low is None or number >= low)):
+            allowed = "a finite number" + ("" if low is None else " >= 0")
+            raise InputError(name, f"{number!r} is not allowed; {allowed}", value=number, allowed=allowed)
+    if distance_m is not None and not (np.isfinite(distance_m) and distance_m > 0):
+        raise InputError("distance_m", f"{distance_m!r} is not allowed; a finite distance > 0 m",
+                         value=distance_m, allowed="a finite number > 0 m")
     x = np.asarray(coordinate, dtype=float)
     depth = np.abs(np.asarray(depth_offset_m, dtype=float))
+    for name, values in (("coordinate", x), ("depth_offset_m", depth)):
+        if not np.all(np.isfinite(values)):
+            bad = float(np.ravel(values)[np.argmax(~np.isfinite(np.ravel(values)))])
+            raise InputError(name, f"{bad!r} is not allowed; finite numbers (m) are required", value=bad,
+                             allowed="finite numbers")
     if np.any(depth > 0) and not (distance_m and distance_m > 0):
         raise ValueError("distance_m: a depth offset needs the camera's distance to its plane (> 0 m)")
-    lever = np.abs(x - camera_coordinate)
-    rot_drift = rates.rotation if rotation == "drift" else 0.0
-    rot_scale = rates.rotation if rotation == "scale" else 0.0
-    terms = {
-        "tracking": np.full(x.shape, float(tracking_m)),
-        "distortion": lever * rates.distortion,
-        "drift": lever * depth / (distance_m or 1.0) * (depth_fraction + rot_drift) * (depth > 0),
-        "scale": np.abs(x - scale_reference_m) * (rates.scale + rot_scale),
-    }
+    with np.errstate(over="ignore", invalid="ignore"):  # 1e308 m: refused below, without a warning
+        lever = np.abs(x - camera_coordinate)
+        rot_drift = rates.rotation if rotation == "drift" else 0.0
+        rot_scale = rates.rotation if rotation == "scale" else 0.0
+        terms = {
+            "tracking": np.full(x.shape, float(tracking_m)),
+            "distortion": lever * rates.distortion,
+            "drift": lever * depth / (distance_m or 1.0) * (depth_fraction + rot_drift) * (depth > 0),
+            "scale": np.abs(x - scale_reference_m) * (rates.scale + rot_scale),
+        }
     parts = np.stack(list(terms.values()))
-    terms["total"] = parts.sum(axis=0) if combine == "linear" else np.sqrt((parts**2).sum(axis=0))
+    with np.errstate(over="ignore", invalid="ignore"):
+        if combine == "linear":
+            total = parts.sum(axis=0)
+        else:  # scaled by the largest term, so that squares of 1e200 m do not overflow
+            largest = parts.max(axis=0)
+            safe = np.where(largest > 0, largest, 1.0)
+            total = largest * np.sqrt(((parts / safe) ** 2).sum(axis=0))
+    if not np.all(np.isfinite(total)):
+        where = int(np.argmax(~np.isfinite(np.ravel(total))))
+        raise InputError(
+            "coordinate",
+            f"{float(np.ravel(np.broadcast_to(x, total.shape))[where])!r} m makes an uncertainty beyond the "
+            "largest float; coordinates of a flight are metres, not 1e308",
+            allowed="coordinates whose uncertainty is a finite number",
+        )
+    terms["total"] = total
     return terms
 
 

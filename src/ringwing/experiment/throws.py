@@ -29,6 +29,10 @@ import numpy as np
 from .observation import Camera, Observation
 
 AXES = ("x", "y", "z")
+#: Smallest one-sigma uncertainty of an observed coordinate, m (see :class:`Channel`).
+MIN_SIGMA_M = 1e-9
+#: Largest observed coordinate, m: 1000 km from the launch.
+MAX_VALUE_M = 1e6
 
 
 @dataclass(frozen=True)
@@ -74,9 +78,23 @@ class Channel:
         for name, a in arrays.items():
             if not np.all(np.isfinite(a)):
                 i = int(np.argmax(~np.isfinite(a)))
-                raise ValueError(f"{where}: {name}[{i}] is {a[i]!r}; finite numbers are required")
+                raise ValueError(f"{where}: {name}[{i}] is {float(a[i])!r}; finite numbers are required")
         if np.any(arrays["sigma_m"] <= 0):
             raise ValueError(f"{where}: sigma_m must be > 0 m (a weight is 1/sigma^2)")
+        # the fit's residuals are (model - value) / sigma: a sigma of 1e-300 m or a value of 1e308 m
+        # overflows them to infinity; no camera measures below a nanometre, no ring flies 1000 km
+        tiny = arrays["sigma_m"] < MIN_SIGMA_M
+        if np.any(tiny):
+            i = int(np.argmax(tiny))
+            sigma = float(arrays["sigma_m"][i])
+            raise ValueError(f"{where}: sigma_m[{i}] is {sigma!r} m; it must be >= {MIN_SIGMA_M:g} m "
+                             "(a nanometre: below it the weighted residuals overflow)")
+        huge = np.abs(arrays["value_m"]) > MAX_VALUE_M
+        if np.any(huge):
+            i = int(np.argmax(huge))
+            value = float(arrays["value_m"][i])
+            raise ValueError(f"{where}: value_m[{i}] is {value!r} m; a ring's position lies within "
+                             f"{MAX_VALUE_M:g} m of the launch")
         if np.any(np.diff(t) < 0):
             raise ValueError(f"{where}: t_s must not decrease")
         if self.camera is not None:

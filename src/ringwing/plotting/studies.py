@@ -204,18 +204,19 @@ def plot_monte_carlo(result, path=None):
     ax.scatter(x[landed], y[landed], s=6, color="C0", alpha=0.5, linewidths=0,
                label=f"landing points ({landed.sum()})")
     e = result.ellipse
-    ax.add_patch(
-        Ellipse(
-            (e["center_x_m"], e["center_y_m"]),
-            width=2.0 * e["semi_major_m"],
-            height=2.0 * e["semi_minor_m"],
-            angle=e["angle_deg"],
-            fill=False,
-            edgecolor="C3",
-            linewidth=1.5,
-            label=f"{100 * e['confidence']:g} % ellipse",
+    if e["semi_major_m"] is not None:  # too few flights for the region: no ellipse drawn
+        ax.add_patch(
+            Ellipse(
+                (e["center_x_m"], e["center_y_m"]),
+                width=2.0 * e["semi_major_m"],
+                height=2.0 * e["semi_minor_m"],
+                angle=e["angle_deg"],
+                fill=False,
+                edgecolor="C3",
+                linewidth=1.5,
+                label=f"{100 * e['confidence']:g} % ellipse",
+            )
         )
-    )
     ax.plot(e["center_x_m"], e["center_y_m"], "C3+", markersize=10, label="mean")
     ax.autoscale_view()
     ax.set_xlabel(OUTPUT_LABELS["landing_x_m"], fontsize="small")
