@@ -50,18 +50,69 @@ class OverviewFormatter(HelpFormatter, argparse.RawDescriptionHelpFormatter):
     """:class:`HelpFormatter` that keeps the description and epilog as written (the command list)."""
 
 
+def _shown(value) -> str:
+    text = value if isinstance(value, str) else repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+#: Where a parse keeps the values of the flags given so far (removed when the parse ends).
+_GIVEN = "_ringwing_flags_given"
+
+
+class StoreOnce(argparse.Action):
+    """``store`` that refuses a flag given twice with different values (``--speed 10 --speed 12``).
+
+    argparse keeps the last value silently; a command line that says two things is an error.
+    """
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        given = namespace.__dict__.setdefault(_GIVEN, {})
+        if self.dest in given and given[self.dest] != values:
+            parser.error(
+                f"{option_string or self.dest}: given twice, as {_shown(given[self.dest])} and as "
+                f"{_shown(values)}; give it once"
+            )
+        given[self.dest] = values
+        setattr(namespace, self.dest, values)
+
+
+class AppendNamed(argparse.Action):
+    """``append`` of ``(NAME, VALUE)`` pairs that refuses one NAME with two values.
+
+    ``--uncertainty table=0.5 --uncertainty table=1`` kept the last silently.
+    """
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        name, value = values
+        items = list(getattr(namespace, self.dest, None) or [])
+        for known, earlier in items:
+            if known == name and earlier != value:
+                parser.error(
+                    f"{option_string}: {name} is given twice, as {name}={_shown(earlier)} and as "
+                    f"{name}={_shown(value)}; give it once"
+                )
+        setattr(namespace, self.dest, [*items, values])
+
+
 class Parser(argparse.ArgumentParser):
     """An argument parser whose mistakes raise :class:`UsageError` (one line) instead of exiting.
 
     Help texts that need imports beyond the parser's (the names a study may
     vary) are given as ``lazy_help`` callables on the action, and made only
-    when help is shown.
+    when help is shown.  A flag given twice with different values is an error (:class:`StoreOnce`).
     """
 
     def __init__(self, *args, **kwargs):
         kwargs.setdefault("allow_abbrev", False)  # a saved command line must mean the same later
         kwargs.setdefault("formatter_class", HelpFormatter)
         super().__init__(*args, **kwargs)
+        self.register("action", None, StoreOnce)
+        self.register("action", "store", StoreOnce)
+
+    def parse_known_args(self, args=None, namespace=None):
+        namespace, extras = super().parse_known_args(args, namespace)
+        namespace.__dict__.pop(_GIVEN, None)  # a subcommand's values came up with its namespace
+        return namespace, extras
 
     def error(self, message):
         raise UsageError(argparse_words(message))

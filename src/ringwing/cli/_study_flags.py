@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 
 from ._options import add_flight_options
-from ._parser import lazy_help, number, random_seed, whole
+from ._parser import AppendNamed, lazy_help, number, random_seed, whole
 
 #: One line per command, for ``ringwing --help`` and the command's own help.
 DESCRIPTIONS = {
@@ -67,7 +67,7 @@ def add_study_options(parser: argparse.ArgumentParser) -> None:
     """Flags shared by the study commands."""
     group = parser.add_argument_group("study")
     action = group.add_argument(
-        "--uncertainty", action="append", type=_uncertainty, default=[], metavar="NAME=DELTA"
+        "--uncertainty", action=AppendNamed, type=_uncertainty, default=[], metavar="NAME=DELTA"
     )
     lazy_help(action, _uncertainty_help)
     group.add_argument(

@@ -43,6 +43,37 @@ PASS_FIT_FRACTION = 0.5
 HARMONIC_RATIO = 0.5
 #: Harmonics of the least-squares model (a line seen half of each turn: a half-wave shape).
 HARMONICS = 4
+#: Largest false-alarm probability of the spectral peak for a spin to be found (see
+#: :func:`false_alarm_probability`), and the smallest peak-to-peak swing of the brightness less its
+#: trend, in luma levels of 0-255: one level is the picture's own step, below it a "period" is the
+#: codec's (a static clip's frames flicker by 0.07 levels in H.264 at crf 23, tests/test_evidence.py).
+MAX_FALSE_ALARM = 1e-3
+MIN_SWING_LEVELS = 1.0
+
+
+class NoSpinFound(ValueError):
+    """The brightness holds no significant periodic signal: no spin is reported (a ``ValueError``)."""
+
+
+def false_alarm_probability(signal) -> tuple[float, int]:
+    """The chance that white noise makes a periodogram peak as high as ``signal``'s, and the bins searched.
+
+    Schuster's periodogram of white Gaussian noise has ordinates ``sigma^2 * Exp(1)`` at the
+    Fourier frequencies, so the largest of ``M`` exceeds ``z sigma^2`` with probability
+    ``1 - (1 - exp(-z))^M`` (Scargle, ApJ 263, 835, 1982, eq. 14; Horne & Baliunas, ApJ 302, 757,
+    1986).  The noise floor ``sigma^2`` is the band's median ordinate over ln 2 (the median of
+    Exp(1)), which the few bins of a real spin and its harmonics do not move.
+    """
+    n = signal.size
+    power = np.abs(np.fft.rfft(signal)) ** 2 / n
+    band = power[2 : n // 2 - 1]  # past the trend's bins; the Nyquist bin is not independent
+    if band.size < 4:
+        return 1.0, int(band.size)
+    floor = float(np.median(band)) / math.log(2)
+    if floor <= 0:  # a constant signal (or one spike): nothing periodic
+        return 1.0, int(band.size)
+    z = float(band.max()) / floor
+    return float(-np.expm1(band.size * np.log1p(-math.exp(-z)))), int(band.size)
 
 
 @dataclass(frozen=True)
@@ -158,7 +189,9 @@ def spin_from_signal(frames, values, frame_rate_hz: float, *, min_hz: float | No
     ------
     ValueError
         Fewer than 16 measured frames, more than a fifth of them missing, no peak in the band, or
-        fewer than two passes.
+        fewer than two passes; :class:`NoSpinFound` for a signal without a significant period
+        (false-alarm probability above :data:`MAX_FALSE_ALARM`, or a swing under
+        :data:`MIN_SWING_LEVELS`).
     """
     from ..launch_values import rotation_frequency
 
@@ -175,6 +208,16 @@ def spin_from_signal(frames, values, frame_rate_hz: float, *, min_hz: float | No
     values = np.interp(frames, frames[known], values[known])
     t = frames - frames.mean()
     signal = values - np.polyval(np.polyfit(t, values, 2), t)
+    swing = float(np.ptp(signal))
+    if swing < MIN_SWING_LEVELS:
+        raise NoSpinFound(f"spin: no spin found in frames {int(frames[0])} to {int(frames[-1])}: the "
+                          f"brightness (less its trend) swings by {swing:.2g} luma levels, under the "
+                          f"{MIN_SWING_LEVELS:g} of a marker line (a codec's flicker)")
+    chance, searched = false_alarm_probability(signal)
+    if chance > MAX_FALSE_ALARM:
+        raise NoSpinFound(f"spin: no spin found in frames {int(frames[0])} to {int(frames[-1])}: the "
+                          f"brightness's highest periodogram peak of {searched} is what noise makes with "
+                          f"probability {chance:.2g} (at most {MAX_FALSE_ALARM:g} is a spin)")
     peak = _spectral_peak(signal, frame_rate_hz, min_hz, max_hz)
     cycles, sigma = _harmonic_fit(t, values, peak / frame_rate_hz)
     period = 1.0 / cycles
