@@ -294,3 +294,16 @@ def test_family_follows_the_geometry():
     )
     a = np.linspace(0, 90, 91) * DEG
     np.testing.assert_allclose(member.cop(a), scaled.cop(a), rtol=1e-9)
+
+
+def test_rebuilding_writes_where_asked_and_byte_for_byte(tmp_path, capsys):
+    """Issue 17, 'README': the tables are rebuilt into --out (never into an installed package), the same bytes."""
+    from ringwing.aero import reconstruction
+
+    with pytest.raises(SystemExit) as refused:
+        reconstruction.main([])  # --out is required
+    assert refused.value.code == 2
+    assert reconstruction.main(["--out", str(tmp_path / "tables")]) == 0
+    for name in reconstruction.FILES.values():
+        written = tmp_path / "tables" / name
+        assert written.read_bytes() == (reconstruction.DATA_DIR / name).read_bytes(), name

@@ -381,10 +381,12 @@ def write_tables(directory=DATA_DIR) -> list[Path]:
     return write_table_files(build_tables(), FILES, directory)
 
 
-def main() -> None:  # pragma: no cover - thin command-line wrapper
-    for path in write_tables():
-        print(f"wrote {path}")
+def main(argv=None) -> int:
+    """``python -m ringwing.aero.reconstruction_v1 --out DIR``: rebuild the tables into DIR."""
+    from .table import rebuild_main
+
+    return rebuild_main(write_tables, "the version-1 X-Zylo tables", argv)
 
 
 if __name__ == "__main__":  # pragma: no cover
-    main()
+    raise SystemExit(main())

@@ -620,3 +620,25 @@ def write_table_files(tables: dict, files: dict, directory) -> list[Path]:
         # the coefficients of the reloaded file (the CSV rounds the numbers)
         paths.append(AeroTable.load(paths[-1]).save_spline_coefficients(directory / "splines"))
     return paths
+
+
+def rebuild_main(write_tables, what: str, argv=None) -> int:
+    """``python -m ringwing.aero.reconstruction[_v1] --out DIR``: write the rebuilt tables where asked.
+
+    The folder is required: an installed package's data folder is not a place to write into
+    (the shipped tables of a clone are rebuilt with ``--out src/ringwing/aero/data``).
+    """
+    import argparse
+
+    parser = argparse.ArgumentParser(description=f"Rebuild {what} and write them as CSV files.")
+    parser.add_argument(
+        "--out", required=True, metavar="DIR", help="folder to write the tables into (made if missing)"
+    )
+    args = parser.parse_args(argv)
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        parser.error(f"--out: {args.out!r} is a file, not a folder")
+    out.mkdir(parents=True, exist_ok=True)
+    for path in write_tables(out):
+        print(f"wrote {path}")
+    return 0
