@@ -211,3 +211,20 @@ def test_ranges_are_silent_for_a_monte_carlo_of_launch_1(launch):
         warnings.simplefilter("error", v.ValidityWarning)
         result = analysis.monte_carlo("xzylo-painted", launch, n=400, seed=3)
     assert result is not None
+
+
+@pytest.mark.parametrize("speed", [6.0, 18.0])
+def test_the_papers_own_speed_range_does_not_warn(speed):
+    """Issue 19, 'Validity messages': a launch at the paper's 6 or 18 m/s ('between 6 m/s and 18 m/s')
+    must not warn about the Reynolds number (the table's air is the paper's, rounded)."""
+    import warnings
+
+    import ringwing as rw
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        rw.simulate(launch=rw.Launch(speed=speed, angle_deg=10.0, spin_hz=20.0))
+    with pytest.warns(rw.validity.ValidityWarning, match="Reynolds number"):
+        rw.simulate(
+            launch=rw.Launch(speed=speed * (1.003 if speed > 10 else 0.997), angle_deg=10.0, spin_hz=20.0)
+        )

@@ -96,6 +96,9 @@ PAPER_TABLE_SPEED = 17.35
 #: Speeds over which the paper neglects the Reynolds-number dependence, m/s (section
 #: 'Aerodynamic Forces').
 PAPER_SPEED_RANGE = (6.0, 18.0)
+#: Relative slack of the Reynolds-number range of a table: the air's viscosity differs from the
+#: paper's rounded value by 0.013 %; 0.1 % keeps a launch at exactly 6 or 18 m/s inside.
+REYNOLDS_TOLERANCE = 1e-3
 #: Transition Reynolds number of a flat plate (Schlichting, ch. 15): Blasius' laminar wall shear
 #: holds below it.
 TRANSITION_REYNOLDS = 5e5
@@ -241,9 +244,12 @@ def _table_reynolds_range(model):
     velocity = float(getattr(model, "reference_velocity", math.nan))
     if not (math.isfinite(reynolds) and math.isfinite(velocity) and reynolds > 0 and velocity > 0):
         return None
-    # the paper's tables: made at 17.35 m/s, used from 6 to 18 m/s (same air, same ring)
+    # the paper's tables: made at 17.35 m/s, used from 6 to 18 m/s (same air, same ring); the
+    # table's Reynolds number is the paper's air (nu = 1.516e-5 m^2/s, rounded), ours a touch
+    # different (1.5158e-5 at 20 C): a launch at the paper's own 6 or 18 m/s must not warn
     low, high = PAPER_SPEED_RANGE
-    return reynolds * low / PAPER_TABLE_SPEED, reynolds * high / PAPER_TABLE_SPEED
+    slack = 1.0 + REYNOLDS_TOLERANCE
+    return reynolds * low / PAPER_TABLE_SPEED / slack, reynolds * high / PAPER_TABLE_SPEED * slack
 
 
 def _is_theory(model) -> bool:
