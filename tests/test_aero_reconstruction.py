@@ -297,7 +297,7 @@ def test_family_follows_the_geometry():
 
 
 def test_rebuilding_writes_where_asked_and_byte_for_byte(tmp_path, capsys):
-    """Issue 17, README: the tables are rebuilt into --out (never into an installed package), the same bytes."""
+    """Issue 17, README: the tables are rebuilt into --out (not an installed package), the same bytes."""
     from ringwing.aero import reconstruction
 
     with pytest.raises(SystemExit) as refused:
