@@ -30,6 +30,8 @@ from .region import Region
 CHI3_Q99 = 3.3682
 #: The noise is measured on every n-th pixel of the samples (in both directions): plenty of pixels.
 NOISE_STRIDE = 4
+#: The noise quantile is taken in this many tiles across and down, and their median kept.
+NOISE_TILES = 4
 
 
 def chroma_box(window: Region) -> tuple[slice, slice]:
@@ -66,8 +68,11 @@ def _noise_of_d(lumas, cbs, crs, luma, cb, cr) -> float:
 
     A quantile and not the median absolute deviation: a compressed static scene repeats most of
     its blocks exactly from frame to frame, so the median residual is 0 however noisy the coded
-    blocks are.  The object covers far less than 1 % of the sampled pixels, so it does not move
-    the 99th percentile.  Every ``NOISE_STRIDE``-th pixel is used (chroma at half the stride).
+    blocks are.  The quantile is taken in each of ``NOISE_TILES`` x ``NOISE_TILES`` tiles of the
+    picture and the median over the tiles is kept: what moves (the object, and in real footage
+    people walking, a hand, a branch) fills a few tiles, not most of them, so it does not raise
+    the noise the thresholds follow.  Every ``NOISE_STRIDE``-th pixel is used (chroma at half the
+    stride).
     """
     step, half = NOISE_STRIDE, NOISE_STRIDE // 2
     values = []
@@ -77,8 +82,13 @@ def _noise_of_d(lumas, cbs, crs, luma, cb, cr) -> float:
         d_cr = v[::half, ::half].astype(np.float32) - cr[::half, ::half]
         rows, cols = min(d_luma.shape[0], d_cb.shape[0]), min(d_luma.shape[1], d_cb.shape[1])
         d2 = d_luma[:rows, :cols] ** 2 + d_cb[:rows, :cols] ** 2 + d_cr[:rows, :cols] ** 2
-        values.append(np.sqrt(d2).ravel())
-    return float(np.percentile(np.concatenate(values), 99) / CHI3_Q99)
+        values.append(np.sqrt(d2))
+    stack = np.stack(values)  # (samples, rows, cols)
+    rows = np.array_split(np.arange(stack.shape[1]), NOISE_TILES)
+    cols = np.array_split(np.arange(stack.shape[2]), NOISE_TILES)
+    tiles = [np.percentile(stack[:, r[0]:r[-1] + 1, c[0]:c[-1] + 1], 99) for r in rows for c in cols
+             if r.size and c.size]
+    return float(np.median(tiles) / CHI3_Q99)
 
 
 def upsample(plane: np.ndarray, shape: tuple[int, int]) -> np.ndarray:

@@ -64,6 +64,14 @@ class FollowSettings:
     sigma_v, sigma_a : float, optional
         The unknown velocity's (px/frame) and acceleration's (px/frame^2) spread at an
         acquisition; default: an eighth of the region's diagonal, and 2.
+    jerk : float
+        The linking's allowance for a changing acceleration (px/frame^3, :mod:`.paths`).
+    max_accel : float
+        The largest acceleration a path may show between its second and third detection
+        (px/frame^2).
+    max_speed : float, optional
+        The fastest a path may move between its first two detections (px/frame); default: a
+        quarter of the region's diagonal.
     """
 
     q: float = 0.1
@@ -75,9 +83,12 @@ class FollowSettings:
     first_radius_px: float = 40.0
     sigma_v: float | None = None
     sigma_a: float = 2.0
+    jerk: float = 1.0
+    max_accel: float = 25.0
+    max_speed: float | None = None
 
     def __post_init__(self):
-        for name in ("q", "r", "gate", "first_radius_px", "sigma_a"):
+        for name in ("q", "r", "gate", "first_radius_px", "sigma_a", "jerk", "max_accel"):
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
                 raise ValueError(f"{name}: {value!r} must be a finite number > 0")

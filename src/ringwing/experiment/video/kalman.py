@@ -21,6 +21,21 @@ H = np.zeros((2, 6))
 H[0, 0] = H[1, 3] = 1.0
 
 
+def transition(dt: float) -> np.ndarray:
+    """The transition over ``dt`` frames (a variable frame rate's intervals are not all 1)."""
+    if dt == 1.0:
+        return F
+    axis = np.array([[1.0, dt, 0.5 * dt * dt], [0.0, 1.0, dt], [0.0, 0.0, 1.0]])
+    return np.kron(np.eye(2), axis)
+
+
+def process_noise(q: float, dt: float) -> np.ndarray:
+    """White-jerk process noise over ``dt`` frames (Bar-Shalom et al. 2001, eq. 6.3.3-5)."""
+    axis = np.array([[dt**5 / 20, dt**4 / 8, dt**3 / 6], [dt**4 / 8, dt**3 / 3, dt**2 / 2],
+                     [dt**3 / 6, dt**2 / 2, dt]])
+    return np.kron(np.eye(2), q * axis)
+
+
 class ConstantAcceleration:
     """The filter's state, its covariance, and one frame's predict and update.
 
@@ -33,7 +48,9 @@ class ConstantAcceleration:
     """
 
     def __init__(self, q: float, r: float):
+        self.q = q
         self.Q = np.kron(np.eye(2), q * _AXIS_Q)
+        self.F = F
         self.R = np.eye(2) * r * r
         self.x = np.zeros(6)
         self.P = np.eye(6)
@@ -43,10 +60,13 @@ class ConstantAcceleration:
         self.x = np.array([x, 0.0, 0.0, y, 0.0, 0.0])
         self.P = np.diag([self.R[0, 0], sigma_v**2, sigma_a**2, self.R[1, 1], sigma_v**2, sigma_a**2])
 
-    def predict(self) -> None:
-        """Advance one frame."""
-        self.x = F @ self.x
-        self.P = F @ self.P @ F.T + self.Q
+    def predict(self, dt: float = 1.0) -> None:
+        """Advance ``dt`` frames (one by default); the transition used is kept in ``F``."""
+        F_dt = transition(dt)
+        Q = self.Q if dt == 1.0 else process_noise(self.q, dt)
+        self.F = F_dt
+        self.x = F_dt @ self.x
+        self.P = F_dt @ self.P @ F_dt.T + Q
 
     @property
     def position(self) -> tuple[float, float]:
@@ -71,7 +91,7 @@ class ConstantAcceleration:
         self.P = A @ self.P @ A.T + K @ self.R @ K.T
 
 
-def smooth(filtered: list, predicted: list) -> list:
+def smooth(filtered: list, predicted: list, transitions: list | None = None) -> list:
     """Rauch-Tung-Striebel: the states given every measurement of a segment, before and after.
 
     Parameters
@@ -80,6 +100,8 @@ def smooth(filtered: list, predicted: list) -> list:
         The filter's state after each frame's update (or its prediction where nothing was measured).
     predicted : list of (x, P)
         The prediction for each frame (the first one's is unused).
+    transitions : list of arrays, optional
+        The transition into each frame (the first one's is unused); default: one frame each.
 
     Returns
     -------
@@ -92,6 +114,7 @@ def smooth(filtered: list, predicted: list) -> list:
         xf, Pf = filtered[k]
         xp, Pp = predicted[k + 1]
         xs, Ps = out[k + 1]
-        C = Pf @ F.T @ np.linalg.inv(Pp)
+        F_k = F if transitions is None else transitions[k + 1]
+        C = Pf @ F_k.T @ np.linalg.inv(Pp)
         out[k] = (xf + C @ (xs - xp), Pf + C @ (Ps - Pp) @ C.T)
     return out

@@ -17,15 +17,17 @@ import math
 
 from .background import MedianBackground, make_background
 from .coarse import CoarseBackground, locate_everywhere
-from .follow import Follower, FollowSettings
+from .follow import FollowSettings
 from .locate import Thresholds, chroma_of, locate
+from .paths import Linker
 from .reader import VideoReader
-from .region import even, roi_region
+from .region import cut, even, roi_region, window_around
 from .result import VideoTrack
+from .verdict import rows_of
 
 #: Columns of :func:`batch`'s table.
 BATCH_COLUMNS = ["frame", "x_px", "y_px", "area_px", "contrast", "colour", "brightness", "width_px",
-                 "height_px"]
+                 "height_px", "t_s"]
 
 
 class NoObjectFound(ValueError):
@@ -116,7 +118,9 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
     frame_box = roi_region(None, info.width, info.height)
     region = even(roi_box, frame_box)
     settings = _with_hint(settings or FollowSettings(), first)
-    follower = Follower(region, settings, roi_box)
+    _check_hint(settings, roi_box)
+    diagonal = math.hypot(region.width, region.height)
+    linker = Linker(settings, diagonal)
     prior = chroma_of(colour) if colour is not None else None
     if not isinstance(min_area, int) or isinstance(min_area, bool) or min_area < 1:
         raise ValueError(f"min_area: {min_area!r} must be a whole number >= 1 (pixels)")
@@ -127,22 +131,28 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
     thresholds = Thresholds.from_noise(model.noise, threshold)
     coarse = CoarseBackground(model) if isinstance(model, MedianBackground) else None
     options = {"colour": prior, "min_area": min_area}
-    done = count
+    done, seen, windows = count, [], {}
     for frame in reader.frames(start, end):
         model.update(frame)
-        window = follower.window()
+        t_s = _time_of(frame, info)
+        t = t_s * info.frame_rate_hz  # frame units: the motion model's px/frame keep their meaning
+        window = _window(linker, t, region)
         if window == region:
             candidates = locate_everywhere(frame, model, coarse, thresholds, **options)
         else:
             candidates = locate(frame, model, window, thresholds, **options)
-            if any(follower.cut_by(c, window) for c in candidates):
+            if any(cut(c.box, window, region) for c in candidates):
                 # the window cut a candidate (the object moved further than predicted): look everywhere
+                window = region
                 candidates = locate_everywhere(frame, model, coarse, thresholds, **options)
         candidates = _inside(candidates, roi_box)
-        follower.take(frame.index, candidates)
+        linker.take(frame.index, t, candidates)
+        seen.append((frame.index, t, t_s))
+        windows[frame.index] = (window.x0, window.y0, window.x1, window.y1)
         if report is not None:
             report(done + frame.index - start + 1)
-    rows = follower.finish()
+    choice = linker.finish()
+    rows = rows_of(choice, seen, settings, roi_box, diagonal)
     recorded = {
         "start_frame": start, "end_frame": end, "roi": list(roi_box.as_roi()),
         "first": None if first is None else [float(v) for v in first],
@@ -151,8 +161,9 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
         "threshold_low": thresholds.low, "threshold_high": thresholds.high,
         "noise": model.noise,
         "min_area": min_area, "gate": settings.gate, "max_bridge": settings.max_bridge,
+        **_linking(choice),
     }
-    result = VideoTrack.from_rows(rows, info, recorded)
+    result = VideoTrack.from_rows(rows, info, recorded, _candidates(choice), windows)
     if not result.found.any():
         raise NoObjectFound(
             f"{info.path}: no moving object found in frames {start} to {end} inside "
@@ -169,8 +180,9 @@ def batch(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
           frame_rate_hz: float | None = None):
     """Every candidate of every frame, without a motion model: a DataFrame with a ``frame`` column.
 
-    Columns ``frame, x_px, y_px, area_px, contrast, colour, brightness, width_px, height_px``.  Each
-    frame is searched whole (inside ``roi``), which is slower than :func:`track` on large video.
+    Columns ``frame, x_px, y_px, area_px, contrast, colour, brightness, width_px, height_px, t_s``
+    (``t_s``: the frame's presentation time).  Each frame is searched whole (inside ``roi``), which
+    is slower than :func:`track` on large video.
     """
     import pandas as pd
 
@@ -183,14 +195,16 @@ def batch(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
     model = make_background("median", reader, start, end, region, samples=samples)
     thresholds = Thresholds.from_noise(model.noise, threshold)
     coarse = CoarseBackground(model)
-    rows = []
+    rows, times = [], {}
     for frame in reader.frames(start, end):
+        t_s = _time_of(frame, info)
+        times[frame.index] = t_s
         found = locate_everywhere(frame, model, coarse, thresholds, colour=prior, min_area=min_area)
         for c in _inside(found, roi_box):
             rows.append((frame.index, c.x, c.y, c.area, c.contrast, c.colour, c.brightness, c.width,
-                         c.height))
+                         c.height, t_s))
     table = pd.DataFrame(rows, columns=BATCH_COLUMNS)
-    table.attrs.update(video=info, start_frame=start, end_frame=end, roi=list(roi_box.as_roi()))
+    table.attrs.update(video=info, start_frame=start, end_frame=end, roi=list(roi_box.as_roi()), t_s=times)
     return table
 
 
@@ -205,17 +219,26 @@ def link(candidates, *, first=None, settings: FollowSettings | None = None) -> V
 
     info, start, end = (candidates.attrs[k] for k in ("video", "start_frame", "end_frame"))
     x, y, w, h = candidates.attrs["roi"]
-    follower = Follower(Region(x, y, x + w, y + h), _with_hint(settings or FollowSettings(), first))
+    roi = Region(x, y, x + w, y + h)
+    settings = _with_hint(settings or FollowSettings(), first)
+    _check_hint(settings, roi)
+    diagonal = math.hypot(w, h)
+    linker = Linker(settings, diagonal)
     by_frame = {frame: group for frame, group in candidates.groupby("frame")}
+    times = candidates.attrs.get("t_s", {})
+    seen = []
     for index in range(start, end + 1):
         group = by_frame.get(index)
         listed = [] if group is None else [
             Candidate(r.x_px, r.y_px, int(r.area_px), r.contrast, r.colour, r.brightness, int(r.width_px),
                       int(r.height_px), _box(r)) for r in group.itertuples()]
-        follower.window()
-        follower.take(index, listed)
-    return VideoTrack.from_rows(follower.finish(), info, {"start_frame": start, "end_frame": end,
-                                                          "roi": [x, y, w, h], "linked": True})
+        t_s = float(times.get(index, index / info.frame_rate_hz))
+        linker.take(index, t_s * info.frame_rate_hz, listed)
+        seen.append((index, t_s * info.frame_rate_hz, t_s))
+    choice = linker.finish()
+    rows = rows_of(choice, seen, settings, roi, diagonal)
+    return VideoTrack.from_rows(rows, info, {"start_frame": start, "end_frame": end, "roi": [x, y, w, h],
+                                             "linked": True, **_linking(choice)}, _candidates(choice))
 
 
 def _box(row):
@@ -223,6 +246,46 @@ def _box(row):
 
     x0, y0 = math.floor(row.x_px - row.width_px / 2), math.floor(row.y_px - row.height_px / 2)
     return Region(x0, y0, x0 + int(row.width_px), y0 + int(row.height_px))
+
+
+def _time_of(frame, info) -> float:
+    """The frame's presentation time (s), or ``index / fps`` without a timestamp."""
+    return frame.time_s if math.isfinite(frame.time_s) else frame.index / info.frame_rate_hz
+
+
+def _window(linker, t: float, region):
+    """Where to search the frame at ``t``: around the followed path's prediction, or everywhere."""
+    path = linker.following()
+    if path is None:
+        return region
+    x, y, reach = linker.predict(path, t)
+    last = path.detections[-1].candidate
+    half = reach + 1.5 * max(last.width, last.height) + 4.0
+    if 2 * half >= max(region.width, region.height):
+        return region
+    window = window_around(x, y, half, half, region)
+    # a prediction that left the region leaves nothing to search near it: search everywhere
+    return window if window.width > 0 and window.height > 0 else region
+
+
+def _linking(choice) -> dict:
+    rival = choice.rival
+    return {"linking": "paths", "ambiguous": bool(choice.ambiguous),
+            "rival_frames": [] if rival is None or not choice.ambiguous else
+            [int(d.frame) for d in rival.detections]}
+
+
+def _candidates(choice) -> dict:
+    taken = set() if choice.path is None else choice.path.keys()
+    return {frame: [(d.candidate.x, d.candidate.y, d.candidate.box.x0, d.candidate.box.y0, d.candidate.box.x1,
+                     d.candidate.box.y1, d.key in taken) for d in detections]
+            for frame, detections in choice.candidates.items()}
+
+
+def _check_hint(settings, roi) -> None:
+    if settings.first is not None and not roi.contains(*settings.first):
+        raise ValueError(f"first: {tuple(settings.first)!r} lies outside the region searched "
+                         f"(x {roi.x0}..{roi.x1}, y {roi.y0}..{roi.y1})")
 
 
 def _inside(candidates, roi_box):

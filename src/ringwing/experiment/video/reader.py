@@ -1,9 +1,11 @@
 """Reading video frames one at a time (PyAV): only the planes the tracker needs, never the whole clip.
 
 Frames are numbered 0, 1, 2, ... in decoding order from the first frame of the file, as Tracker
-numbers a video's frames, and their times are ``frame / frame_rate_hz`` (the stream's average
-rate, or the rate given): the constant frame duration that a ``.trk`` also assumes (a variable
-frame rate video's own frame times are not used).  Each frame is handed over as its 8-bit YUV
+numbers a video's frames.  Each frame carries its presentation time, ``time_s``: the container's
+timestamp (PyAV ``frame.pts * stream.time_base``) from the file's first frame, so a phone's
+variable frame rate does not bend a track; with a rate given (a slow-motion clip stored at a
+playback rate) the times are scaled by the stream's rate over the given one.  A frame without a
+timestamp takes ``index / frame_rate_hz``.  Each frame is handed over as its 8-bit YUV
 4:2:0 planes (luma at full resolution, the two chroma planes at half resolution), which is what
 H.264 and most camera video store: the tracker works on the luma and uses the chroma only for
 the colour, so no frame is ever converted to RGB.
@@ -56,7 +58,7 @@ class VideoInfo:
 
 @dataclass
 class Frame:
-    """One decoded frame: its number and its YUV 4:2:0 planes (``uint8``).
+    """One decoded frame: its number, its YUV 4:2:0 planes (``uint8``) and its time (s, see above).
 
     ``luma`` is (height, width); ``cb`` and ``cr`` are (ceil(height/2), ceil(width/2)).  The arrays
     view the decoder's buffers and are valid while the frame is the current one: copy what you keep.
@@ -66,6 +68,7 @@ class Frame:
     luma: np.ndarray
     cb: np.ndarray
     cr: np.ndarray
+    time_s: float = math.nan
 
 
 def _plane(plane) -> np.ndarray:
@@ -121,6 +124,7 @@ class VideoReader:
             if count <= 0:  # not in the header (some containers): count the packets, which is cheap
                 count = sum(1 for packet in container.demux(stream) if packet.size)
             rate = stream.average_rate or stream.guessed_rate
+            self.stream_rate_hz = float(rate) if rate else math.nan
             self.info = VideoInfo(
                 path=str(self.path),
                 width=int(stream.width),
@@ -162,7 +166,10 @@ class VideoReader:
         try:
             stream = container.streams.video[0]
             stream.thread_type = "AUTO"  # frame and slice threads: decoding is most of the cost
-            index = -1
+            index, first_pts = -1, None
+            # times at a given capture rate: the stream's timestamps scaled by stream rate / given rate
+            stretch = (self.stream_rate_hz / self.info.frame_rate_hz
+                       if math.isfinite(self.stream_rate_hz) else 1.0)
             decoded = container.decode(stream)
             while True:
                 try:
@@ -172,14 +179,20 @@ class VideoReader:
                 except av.error.FFmpegError as error:
                     raise ValueError(f"{self.path}: cannot decode frame {index + 1} ({error})") from None
                 index += 1
+                if frame.pts is not None and first_pts is None:
+                    first_pts = frame.pts
                 if end is not None and index > end:
                     return
                 if index < start or (only is not None and index not in only):
                     continue
                 if frame.format.name not in PLANAR_420:
                     frame = frame.reformat(format="yuv420p")
+                if frame.pts is None or first_pts is None or stream.time_base is None:
+                    time_s = index / self.info.frame_rate_hz
+                else:
+                    time_s = float((frame.pts - first_pts) * stream.time_base) * stretch
                 planes = frame.planes
-                yield Frame(index, _plane(planes[0]), _plane(planes[1]), _plane(planes[2]))
+                yield Frame(index, _plane(planes[0]), _plane(planes[1]), _plane(planes[2]), time_s)
         finally:
             container.close()
 

@@ -19,7 +19,8 @@ class VideoTrack:
     frame : numpy.ndarray of int
         Video frame numbers (0 is the file's first frame, as Tracker numbers them).
     t_s : numpy.ndarray
-        ``frame / frame_rate_hz`` (s), Tracker's times for a clip starting at frame 0.
+        The frame's presentation time (s) from the file's first frame (:mod:`.reader`): for a
+        constant frame rate ``frame / frame_rate_hz``, Tracker's times for a clip starting at frame 0.
     x_px, y_px : numpy.ndarray
         Image position (pixels, origin top left, x right, y down): the measured centroid where
         ``status`` is ``"found"``, the smoother's estimate where ``"bridged"``, NaN where
@@ -35,7 +36,14 @@ class VideoTrack:
     video : VideoInfo
         The video tracked.
     settings : dict
-        Everything the tracker was given (range, region, background, thresholds, ...).
+        Everything the tracker was given (range, region, background, thresholds, ...), and what
+        the linking reported: ``ambiguous`` (two paths were equally plausible, see :mod:`.paths`)
+        and ``rival_frames`` (the frames of the other one).
+    candidates : dict
+        Frame -> the candidates seen in it, ``(x_px, y_px, x0, y0, x1, y1, chosen)`` (for the
+        overlay: the rejected ones beside the one the track took).
+    windows : dict
+        Frame -> the rectangle searched ``(x0, y0, x1, y1)`` (pixels).
     """
 
     frame: np.ndarray
@@ -50,15 +58,19 @@ class VideoTrack:
     clipped: np.ndarray
     video: object
     settings: dict = field(default_factory=dict)
+    candidates: dict = field(default_factory=dict, repr=False)
+    windows: dict = field(default_factory=dict, repr=False)
 
     @classmethod
-    def from_rows(cls, rows: list[dict], video, settings: dict) -> VideoTrack:
-        """Build from the follower's rows (:meth:`Follower.finish`)."""
+    def from_rows(cls, rows: list[dict], video, settings: dict, candidates=None, windows=None) -> VideoTrack:
+        """Build from per-frame rows (:func:`~.verdict.rows_of` or :meth:`Follower.finish`); rows
+        without ``t_s`` take ``frame / frame_rate_hz``."""
         columns = {name: np.array([row[name] for row in rows]) for name in rows[0]} if rows else {}
         frame = columns.get("frame", np.zeros(0, dtype=int)).astype(int)
+        times = columns["t_s"].astype(float) if "t_s" in columns else frame / video.frame_rate_hz
         return cls(
             frame=frame,
-            t_s=frame / video.frame_rate_hz,
+            t_s=times,
             x_px=columns.get("x_px", np.zeros(0)).astype(float),
             y_px=columns.get("y_px", np.zeros(0)).astype(float),
             status=columns.get("status", np.zeros(0, dtype="<U7")).astype(str),
@@ -69,7 +81,14 @@ class VideoTrack:
             clipped=columns.get("clipped", np.zeros(0, dtype=bool)).astype(bool),
             video=video,
             settings=dict(settings),
+            candidates=dict(candidates or {}),
+            windows=dict(windows or {}),
         )
+
+    @property
+    def ambiguous(self) -> bool:
+        """Whether another path was as plausible as the one tracked (see :mod:`.paths`)."""
+        return bool(self.settings.get("ambiguous", False))
 
     @property
     def found(self) -> np.ndarray:

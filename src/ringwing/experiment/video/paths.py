@@ -1,0 +1,307 @@
+"""Linking over the whole clip: every frame's candidates, and the one physically plausible path through them.
+
+The greedy follower of issue 10 took the largest candidate and followed it; on real footage
+that is the thrower's arm, a walker, or the wrong ball.  Here every candidate of every frame
+(up to ``MAX_CANDIDATES``, by score) may start or continue a path, and a path is scored as a
+thrown object's track: a dynamic-programming pass (Viterbi) over the frames in which a path's
+state is its last three detections, so that the next position is predicted by the parabola
+through them (constant acceleration, in the frames' own times: a variable frame rate does not
+bend it) and the deviation from that prediction measures the jerk.
+
+* **Prediction and gate.**  Through three detections at times t1 < t2 < t3 (frame units), the
+  position at t is the quadratic's (Lagrange weights w_i); the deviation of a measured centroid
+  from it has variance ``r^2 (1 + sum w_i^2)`` (the centroids' noise) plus ``(jerk * (t - t1)
+  (t - t2) (t - t3) / 6)^2`` (the error of a quadratic through a cubic: a slowly changing
+  acceleration, drag, perspective).  Through two detections the line is the prediction and an
+  acceleration up to ``max_accel`` is allowed (``(t - t1)(t - t2) max_accel / 2``); after one, any
+  candidate within ``max_speed`` per frame.  A candidate is in the gate within ``gate`` squared
+  standard deviations, or ``gate_floor_px``.
+* **Score.**  Each detection of a path adds ``1 - d^2 / (2 gate)`` (1 on the prediction, 1/2 at
+  the gate's edge; 1/2 for the first two, which nothing confirms yet) less ``AREA_COST`` times
+  how far its area is from the path's recent areas (log ratio over log 4), and each frame the path
+  passes without a detection costs ``MISS_COST``.  A path ends after ``max_bridge`` frames in a row
+  without a detection.  Paths whose last three detections agree have the same future, so only the
+  best of them is kept (the Viterbi step), and at most ``BEAM`` paths are kept per frame.
+* **Choice.**  A thrown object moves: paths that move at least their own size per frame (the
+  median step over the median extent, ``FAST_RATIO``) come before slower ones (walkers, a
+  swaying branch, a hand that stops), and among those the highest score wins.  With a hint of
+  the first position only paths that begin within ``first_radius_px`` of it count.  When the best
+  path that shares less than half of its detections with the winner scores within
+  ``AMBIGUITY_MARGIN`` of it, the two are equally plausible: the one with the larger candidates
+  (area x contrast x colour, the follower's old rule) is taken and the choice is **reported**
+  (:attr:`Choice.ambiguous`), never made silently.
+
+Nothing is invented: the chosen path's detections are the found frames, the frames it passes
+between them are bridged by the smoother (:mod:`.follow`), and the frames before its first or
+after its last detection are missing.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+#: Candidates per frame that may start or continue a path (the largest scores).
+MAX_CANDIDATES = 48
+#: Paths kept per frame (at most ``PER_DETECTION`` through each detection), finished paths kept.
+BEAM, PER_DETECTION, KEPT = 480, 3, 48
+#: Score terms (see the module docstring).
+MISS_COST, AREA_COST = 0.5, 0.5
+#: A path moving at least this many times its size per frame is a flying object.
+FAST_RATIO = 1.0
+#: Two paths within this score of each other are equally plausible.
+AMBIGUITY_MARGIN = 1.0
+
+
+@dataclass(frozen=True)
+class Detection:
+    """A candidate in its frame: frame number, time (frame units), and the candidate itself."""
+
+    key: int
+    frame: int
+    t: float
+    candidate: object
+
+    @property
+    def xy(self) -> tuple[float, float]:
+        return self.candidate.x, self.candidate.y
+
+
+@dataclass
+class Path:
+    """A path: its detections (oldest first), their gains, its score and the frames since its last."""
+
+    detections: tuple
+    gains: tuple
+    score: float
+    misses: int = 0
+
+    @property
+    def last(self) -> tuple:
+        return tuple(d.key for d in self.detections[-3:])
+
+    def median_speed(self) -> float:
+        """Median distance per frame unit between consecutive detections."""
+        if len(self.detections) < 2:
+            return 0.0
+        steps = [math.dist(a.xy, b.xy) / max(b.t - a.t, 1e-9)
+                 for a, b in zip(self.detections, self.detections[1:], strict=False)]
+        return float(np.median(steps))
+
+    def median_extent(self) -> float:
+        return float(np.median([max(d.candidate.width, d.candidate.height) for d in self.detections]))
+
+    @property
+    def fast(self) -> bool:
+        return len(self.detections) >= 2 and self.median_speed() >= FAST_RATIO * self.median_extent()
+
+    def candidate_score(self) -> float:
+        return float(np.mean([d.candidate.score for d in self.detections]))
+
+    def keys(self) -> set:
+        return {d.key for d in self.detections}
+
+
+@dataclass
+class Choice:
+    """The linking's outcome: the chosen path (None: nothing moving), and whether it was ambiguous.
+
+    Attributes
+    ----------
+    path : Path or None
+    ambiguous : bool
+        Another path, mostly disjoint from it, was as plausible (within ``AMBIGUITY_MARGIN``).
+    rival : Path or None
+        That other path (or the best disjoint one, for the record).
+    """
+
+    path: Path | None
+    ambiguous: bool = False
+    rival: Path | None = None
+    candidates: dict = field(default_factory=dict)
+
+
+class Linker:
+    """The dynamic-programming pass over a clip's frames (see the module docstring).
+
+    Parameters
+    ----------
+    settings : FollowSettings
+        ``r`` (centroid noise, px), ``gate``, ``gate_floor_px``, ``max_bridge``, ``first`` and
+        ``first_radius_px``, ``jerk``, ``max_accel`` and ``max_speed``.
+    diagonal : float
+        The region's diagonal (px): the default ``max_speed`` is a quarter of it per frame.
+    """
+
+    def __init__(self, settings, diagonal: float):
+        self.settings = settings
+        self.max_speed = settings.max_speed if settings.max_speed is not None else diagonal / 4
+        self.paths: list[Path] = []
+        self.finished: list[Path] = []
+        self.frames: dict[int, list[Detection]] = {}
+        self._next_key = 0
+        self.last_count = 0
+
+    # ---------------------------------------------------------------- per frame
+
+    def take(self, frame: int, t: float, candidates: list) -> None:
+        """Add one frame's candidates (``t`` in frame units, from the frame's timestamp)."""
+        chosen = sorted(candidates, key=lambda c: c.score, reverse=True)[:MAX_CANDIDATES]
+        detections = []
+        for c in chosen:
+            detections.append(Detection(self._next_key, frame, t, c))
+            self._next_key += 1
+        self.frames[frame] = detections
+        self.last_count = len(detections)
+        grown: dict[tuple, Path] = {}
+        points = np.array([d.xy for d in detections]).reshape(-1, 2)
+        for path in self.paths:
+            for detection, gain in self._gated(path, detections, points):
+                self._keep(grown, Path((*path.detections, detection), (*path.gains, gain),
+                                       path.score + gain - self._area_cost(path, detection)))
+            if path.misses < self.settings.max_bridge:
+                self._keep(grown, Path(path.detections, path.gains, path.score - MISS_COST, path.misses + 1))
+            else:
+                self._finish(path)
+        for detection in detections:
+            if self._may_start(detection):
+                self._keep(grown, Path((detection,), (0.5,), 0.5))
+        ranked = sorted(grown.values(), key=lambda p: p.score, reverse=True)
+        # the beam keeps the best few paths through each detection, so that a young path (the
+        # object just appearing, or seen again after a gap) is not crowded out by old ones elsewhere
+        kept, through = [], {}
+        for path in ranked:
+            last = path.detections[-1].key
+            through[last] = through.get(last, 0) + 1
+            if through[last] <= PER_DETECTION and len(kept) < BEAM:
+                kept.append(path)
+            else:
+                self._finish(path)
+        self.paths = kept
+
+    def following(self):
+        """The path to search around in the next frame, or None (search everywhere).
+
+        Only when the last frame held exactly one candidate and the best path, of at least two
+        detections, ends on it: then nothing else moves and a window around the prediction is
+        enough (the fast path of :func:`~.pipeline.track`).
+        """
+        if self.last_count != 1 or not self.paths:
+            return None
+        best = self.paths[0]
+        return best if best.misses == 0 and len(best.detections) >= 2 else None
+
+    def predict(self, path: Path, t: float) -> tuple[float, float, float]:
+        """``(x, y, reach)``: the path's prediction at ``t`` and how far a gated candidate may be (px)."""
+        x, y, sigma, floor = self._prediction(path, t)
+        return x, y, math.sqrt(self.settings.gate) * sigma + floor
+
+    def finish(self) -> Choice:
+        """Close every path and choose (see the module docstring)."""
+        for path in self.paths:
+            self._finish(path)
+        self.paths = []
+        self._prune()
+        pool = self.finished
+        hint = self.settings.first
+        if hint is not None:
+            pool = [p for p in pool
+                    if math.dist(p.detections[0].xy, hint) <= self.settings.first_radius_px]
+        if not pool:
+            return Choice(None, candidates=self.frames)
+
+        def rank(p):
+            return (p.fast, p.score)
+
+        pool.sort(key=rank, reverse=True)
+        best = pool[0]
+        keys = best.keys()
+        rivals = [p for p in pool[1:] if len(p.keys() & keys) < 0.5 * len(keys)]
+        rival = rivals[0] if rivals else None
+        ambiguous = (rival is not None and rival.fast == best.fast
+                     and rival.score >= best.score - AMBIGUITY_MARGIN)
+        if ambiguous and rival.candidate_score() > best.candidate_score():
+            best, rival = rival, best
+        return Choice(best, ambiguous, rival, self.frames)
+
+    # ---------------------------------------------------------------- internals
+
+    def _keep(self, grown: dict, path: Path) -> None:
+        key = path.last if path.misses == 0 else (*path.last, -path.misses)
+        held = grown.get(key)
+        if held is None or path.score > held.score:  # the loser has the same future, and less
+            grown[key] = path
+
+    def _finish(self, path: Path) -> None:
+        if len(path.detections) < 3:
+            return
+        # the frames after a path's last detection are no evidence against it: it may have ended
+        self.finished.append(Path(path.detections, path.gains, path.score + MISS_COST * path.misses))
+        if len(self.finished) > 4 * KEPT:
+            self._prune()
+
+    def _prune(self) -> None:
+        """Keep the best of each family of finished paths (those sharing half their detections)."""
+        kept: list[Path] = []
+        for path in sorted(self.finished, key=lambda p: p.score, reverse=True):
+            keys = path.keys()
+            if all(len(keys & other.keys()) < 0.5 * min(len(keys), len(other.keys())) for other in kept):
+                kept.append(path)
+            if len(kept) == KEPT:
+                break
+        self.finished = kept
+
+    def _may_start(self, detection) -> bool:
+        hint = self.settings.first
+        return hint is None or math.dist(detection.xy, hint) <= self.settings.first_radius_px
+
+    def _prediction(self, path: Path, t: float):
+        """(x, y, sigma, floor) of the path at ``t``."""
+        s = self.settings
+        recent = path.detections[-3:]
+        times = [d.t for d in recent]
+        points = np.array([d.xy for d in recent])
+        if len(recent) == 1:
+            x, y = points[0]
+            span = max(t - times[0], 1.0)
+            reach = self.max_speed * span + recent[0].candidate.width
+            return x, y, reach / math.sqrt(s.gate), s.gate_floor_px
+        weights = []
+        for i, ti in enumerate(times):
+            w = 1.0
+            for j, tj in enumerate(times):
+                if j != i:
+                    w *= (t - tj) / (ti - tj)
+            weights.append(w)
+        weights = np.array(weights)
+        x, y = weights @ points
+        spread = s.r * s.r * (1.0 + float(weights @ weights))
+        product = abs(math.prod(t - ti for ti in times))
+        if len(recent) == 2:
+            # an unknown acceleration: the deviation from the line is up to max_accel (t-t1)(t-t2)/2
+            allowance = s.max_accel * product / 2 / math.sqrt(s.gate)
+        else:
+            allowance = s.jerk * product / 6
+        return float(x), float(y), math.sqrt(spread + allowance * allowance), s.gate_floor_px
+
+    def _gated(self, path: Path, detections: list, points: np.ndarray):
+        if not detections:
+            return []
+        x, y, sigma, floor = self._prediction(path, detections[0].t)
+        distance = np.hypot(points[:, 0] - x, points[:, 1] - y)
+        d2 = (distance / sigma) ** 2
+        gate = self.settings.gate
+        out = []
+        for i in np.flatnonzero((d2 <= gate) | (distance <= floor)):
+            gain = 0.5 if len(path.detections) < 2 else 1.0 - min(float(d2[i]), gate) / (2 * gate)
+            out.append((detections[i], gain))
+        return out
+
+    @staticmethod
+    def _area_cost(path: Path, detection) -> float:
+        areas = [d.candidate.area for d in path.detections[-9:]]
+        reference = float(np.median(areas))
+        ratio = abs(math.log(max(detection.candidate.area, 1) / max(reference, 1)))
+        return AREA_COST * min(1.0, ratio / math.log(4))
