@@ -3,8 +3,9 @@
 ``track-video`` follows the moving ring through a video and prints or writes its track: image
 pixels always, metres with a calibration (a Tracker project's coordinate system, an origin,
 scale and angle, or two calibration points and their distance); ``--trk`` writes a Tracker
-project that opens with the track on the video.  ``spin-rate`` measures the spin from the
-passes of the ring's marker line in slow-motion footage.  Outputs are checked before the first
+project that opens with the track on the video, ``--overlay`` the clip with what was tracked
+drawn on it.  ``spin-rate`` measures the spin from the passes of the ring's marker line in
+slow-motion footage.  Outputs are checked before the first
 frame is read and written whole; bad input is one line and exit code 2.
 """
 
@@ -90,6 +91,9 @@ def build(sub) -> None:
     out.add_argument("--csv", metavar="OUT.csv",
                      help="write the track, one row per frame (an existing file is replaced, and named on "
                      "stderr)")
+    out.add_argument("--overlay", metavar="OUT.mp4",
+                     help="write the clip with the track, each frame's status, the rejected candidates and "
+                     "the search window drawn (an existing file is replaced, and named on stderr)")
     out.add_argument("--json", action="store_true",
                      help="print the track as one JSON object: frame, t_s, x_px, y_px, found (+ x_m, y_m)")
 
@@ -177,6 +181,8 @@ def cmd_track_video(args) -> int:
 
     trk = check_file(args.trk, "--trk", (".trk",), replace=True) if args.trk is not None else None
     csv = check_file(args.csv, "--csv", CSV_FORMATS, replace=True) if args.csv is not None else None
+    overlay = (check_file(args.overlay, "--overlay", (".mp4",), replace=True) if args.overlay is not None
+               else None)
     try:
         coords = _calibration(args)
         if trk is not None and coords is not None and not is_fixed(coords):
@@ -191,7 +197,7 @@ def cmd_track_video(args) -> int:
             bar.close()
     except ValueError as exc:
         raise UsageError(_words(exc)) from None
-    replaced = [p for p in (trk, csv) if p is not None and p.exists()]
+    replaced = [p for p in (trk, csv, overlay) if p is not None and p.exists()]
     if trk is not None:
         write_video_trk(trk, result, coords=coords)
     if csv is not None:
@@ -199,12 +205,24 @@ def cmd_track_video(args) -> int:
 
         with atomic_path(csv) as tmp:
             result.data(coords).to_csv(tmp, index=False, float_format="%.6f")
+    if overlay is not None:
+        from ..experiment.video.overlay import write_overlay
+
+        write_overlay(overlay, result)
     note_replaced(replaced)
+    if result.ambiguous:
+        print(f"ringwing: warning: two paths were equally plausible; the track took the one with the larger "
+              f"detections (the other: frames {_frames(result.settings['rival_frames'])}); give --first X,Y "
+              "or --colour to choose", file=sys.stderr)
     if args.json:
         print(json.dumps(result.to_dict(coords), allow_nan=False))
     else:
         print(_summary(result, coords))
     return 0
+
+
+def _frames(frames) -> str:
+    return f"{frames[0]} to {frames[-1]}" if frames else "none"
 
 
 def _summary(result, coords) -> str:

@@ -311,7 +311,7 @@ def encode(images, times, path: Path, fps: float, crf: int) -> None:
         stream = container.add_stream("libx264", rate=Fraction(fps).limit_denominator(1000))
         stream.height, stream.width = images[0].shape[:2]
         stream.pix_fmt = "yuv420p"
-        stream.time_base = base
+        stream.time_base = stream.codec_context.time_base = base  # the encoder keeps each timestamp
         stream.options = {"crf": str(crf), "preset": "medium"}
         for image, t in zip(images, times, strict=True):
             frame = av.VideoFrame.from_ndarray(image, format="rgb24")

@@ -121,6 +121,8 @@ class MedianBackground:
     def __init__(self, region, luma, cb, cr, noise, samples):
         self.region, self.luma, self.cb, self.cr = region, luma, cb, cr
         self.noise, self.samples = noise, tuple(samples)
+        #: A :class:`~.steady.Steadier` when the camera moves or its exposure changes, else None.
+        self.steadier = None
 
     @classmethod
     def from_video(cls, reader, start: int, end: int, region: Region, *, samples: int = 15,
@@ -155,8 +157,21 @@ class MedianBackground:
         if len(lumas) < len(picks):
             raise ValueError(f"{reader.path}: the video ends after {len(lumas)} of the sampled frames; "
                              f"it holds fewer frames than its header says ({reader.info.frame_count})")
+        from .steady import Steadier
+
+        steadier = Steadier(lumas[0], (region.x0, region.y0))
+        matrices = steadier.learn(lumas)
+        if steadier.moving:  # a hand-held camera: the samples aligned on the first before the median
+            lumas = [steadier.warp_plane(y, m) for y, m in zip(lumas, matrices, strict=True)]
+            cbs = [steadier.warp_plane(c, m, half=True) for c, m in zip(cbs, matrices, strict=True)]
+            crs = [steadier.warp_plane(c, m, half=True) for c, m in zip(crs, matrices, strict=True)]
+        if steadier.exposure:  # the exposure changed: each sample's luma brought to the first's
+            lumas = [np.clip(y.astype(np.float32) / steadier.gain(y) + 0.5, 0, 255).astype(np.uint8)
+                     for y in lumas]
         luma, cb, cr = median_network(lumas), median_network(cbs), median_network(crs)
-        return cls(region, luma, cb, cr, _noise_of_d(lumas, cbs, crs, luma, cb, cr), picks)
+        model = cls(region, luma, cb, cr, _noise_of_d(lumas, cbs, crs, luma, cb, cr), picks)
+        model.steadier = steadier if (steadier.moving or steadier.exposure) else None
+        return model
 
     def update(self, frame) -> None:
         """Nothing to learn: the median is fixed for the clip."""
@@ -186,6 +201,8 @@ class SubtractorBackground:
     """
 
     binary = True
+    #: The adaptive models follow slow changes themselves; no alignment.
+    steadier = None
 
     def __init__(self, region: Region, kind: str = "mog2", history: int = 100):
         cv2 = require("cv2")

@@ -22,9 +22,9 @@ bend it) and the deviation from that prediction measures the jerk.
   passes without a detection costs ``MISS_COST``.  A path ends after ``max_bridge`` frames in a row
   without a detection.  Paths whose last three detections agree have the same future, so only the
   best of them is kept (the Viterbi step), and at most ``BEAM`` paths are kept per frame.
-* **Choice.**  A thrown object moves: paths that move at least their own size per frame (the
-  median step over the median extent, ``FAST_RATIO``) come before slower ones (walkers, a
-  swaying branch, a hand that stops), and among those the highest score wins.  With a hint of
+* **Choice.**  A thrown object moves: paths that move at least their own size per frame (from
+  their first detection to their last, over the median extent, ``FAST_RATIO``) come before slower
+  ones (walkers, a swaying branch, a hand that stops), and among those the highest score wins.  With a hint of
   the first position only paths that begin within ``first_radius_px`` of it count.  When the best
   path that shares less than half of its detections with the winner scores within
   ``AMBIGUITY_MARGIN`` of it, the two are equally plausible: the one with the larger candidates
@@ -51,6 +51,8 @@ BEAM, PER_DETECTION, KEPT = 480, 3, 48
 MISS_COST, AREA_COST = 0.5, 0.5
 #: A path moving at least this many times its size per frame is a flying object.
 FAST_RATIO = 1.0
+#: A path whose only candidate in a frame gains this much is not also continued without it.
+SURE_GAIN = 0.9
 #: Two paths within this score of each other are equally plausible.
 AMBIGUITY_MARGIN = 1.0
 
@@ -82,20 +84,20 @@ class Path:
     def last(self) -> tuple:
         return tuple(d.key for d in self.detections[-3:])
 
-    def median_speed(self) -> float:
-        """Median distance per frame unit between consecutive detections."""
+    def net_speed(self) -> float:
+        """From the first detection to the last, per frame unit: a blob jittering in place (a walker's
+        limbs, a branch) has little of it however much it jumps from frame to frame."""
         if len(self.detections) < 2:
             return 0.0
-        steps = [math.dist(a.xy, b.xy) / max(b.t - a.t, 1e-9)
-                 for a, b in zip(self.detections, self.detections[1:], strict=False)]
-        return float(np.median(steps))
+        first, last = self.detections[0], self.detections[-1]
+        return math.dist(first.xy, last.xy) / max(last.t - first.t, 1e-9)
 
     def median_extent(self) -> float:
         return float(np.median([max(d.candidate.width, d.candidate.height) for d in self.detections]))
 
     @property
     def fast(self) -> bool:
-        return len(self.detections) >= 2 and self.median_speed() >= FAST_RATIO * self.median_extent()
+        return len(self.detections) >= 2 and self.net_speed() >= FAST_RATIO * self.median_extent()
 
     def candidate_score(self) -> float:
         return float(np.mean([d.candidate.score for d in self.detections]))
@@ -158,9 +160,13 @@ class Linker:
         grown: dict[tuple, Path] = {}
         points = np.array([d.xy for d in detections]).reshape(-1, 2)
         for path in self.paths:
+            best_gain = 0.0
             for detection, gain in self._gated(path, detections, points):
+                best_gain = max(best_gain, gain)
                 self._keep(grown, Path((*path.detections, detection), (*path.gains, gain),
                                        path.score + gain - self._area_cost(path, detection)))
+            if best_gain >= SURE_GAIN and len(detections) == 1:
+                continue  # the only candidate, on the prediction: passing it by is not worth a path
             if path.misses < self.settings.max_bridge:
                 self._keep(grown, Path(path.detections, path.gains, path.score - MISS_COST, path.misses + 1))
             else:
@@ -301,7 +307,8 @@ class Linker:
 
     @staticmethod
     def _area_cost(path: Path, detection) -> float:
-        areas = [d.candidate.area for d in path.detections[-9:]]
-        reference = float(np.median(areas))
+        areas = sorted(d.candidate.area for d in path.detections[-9:])
+        middle = len(areas) // 2
+        reference = areas[middle] if len(areas) % 2 else 0.5 * (areas[middle - 1] + areas[middle])
         ratio = abs(math.log(max(detection.candidate.area, 1) / max(reference, 1)))
         return AREA_COST * min(1.0, ratio / math.log(4))

@@ -131,9 +131,12 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
     thresholds = Thresholds.from_noise(model.noise, threshold)
     coarse = CoarseBackground(model) if isinstance(model, MedianBackground) else None
     options = {"colour": prior, "min_area": min_area}
-    done, seen, windows = count, [], {}
+    done, seen, windows, matrices = count, [], {}, {}
+    steadier = model.steadier
     for frame in reader.frames(start, end):
         model.update(frame)
+        if steadier is not None:  # a moving camera or exposure: the frame brought onto the reference
+            frame, matrices[frame.index] = steadier.steady(frame, region)
         t_s = _time_of(frame, info)
         t = t_s * info.frame_rate_hz  # frame units: the motion model's px/frame keep their meaning
         window = _window(linker, t, region)
@@ -153,6 +156,9 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
             report(done + frame.index - start + 1)
     choice = linker.finish()
     rows = rows_of(choice, seen, settings, roi_box, diagonal)
+    candidates = _candidates(choice)
+    if steadier is not None and steadier.moving:
+        rows, candidates = _to_frames(rows, candidates, matrices)
     recorded = {
         "start_frame": start, "end_frame": end, "roi": list(roi_box.as_roi()),
         "first": None if first is None else [float(v) for v in first],
@@ -162,8 +168,10 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
         "noise": model.noise,
         "min_area": min_area, "gate": settings.gate, "max_bridge": settings.max_bridge,
         **_linking(choice),
+        "camera_moves": bool(steadier is not None and steadier.moving),
+        "exposure_changes": bool(steadier is not None and steadier.exposure),
     }
-    result = VideoTrack.from_rows(rows, info, recorded, _candidates(choice), windows)
+    result = VideoTrack.from_rows(rows, info, recorded, candidates, windows)
     if not result.found.any():
         raise NoObjectFound(
             f"{info.path}: no moving object found in frames {start} to {end} inside "
@@ -280,6 +288,19 @@ def _candidates(choice) -> dict:
     return {frame: [(d.candidate.x, d.candidate.y, d.candidate.box.x0, d.candidate.box.y0, d.candidate.box.x1,
                      d.candidate.box.y1, d.key in taken) for d in detections]
             for frame, detections in choice.candidates.items()}
+
+
+def _to_frames(rows, candidates, matrices):
+    """Positions linked on the reference brought back into each frame's own image coordinates."""
+    from .steady import inverse_point
+
+    for row in rows:
+        if math.isfinite(row["x_px"]):
+            row["x_px"], row["y_px"] = inverse_point(matrices[row["frame"]], row["x_px"], row["y_px"])
+    moved = {}
+    for frame, listed in candidates.items():
+        moved[frame] = [(*inverse_point(matrices[frame], x, y), *box) for x, y, *box in listed]
+    return rows, moved
 
 
 def _check_hint(settings, roi) -> None:
