@@ -38,19 +38,19 @@ def measure(name: str) -> dict:
             else float("inf"), "wrong": int(wrong.sum()), "result": result, "truth": truth}
 
 
-MISSED = {  # measured 2026-12-21: found fraction, RMS over the found, frames on a distractor
-    "toss15": "ball white on the bright road, blurred: 0-1 of 11 frames detected; a walker is tracked",
-    "toss15_heavy": "as toss15, crf 38",
-    "grey30": "the ball crosses the walkers and merges with them; a walker is tracked",
-    "fast15": "a 7 px ball in a 25 px streak is under the detection thresholds (13 levels of contrast)",
-    "shake30": "the ball is missed after the alignment; a walker is tracked",
-    "vfr30": "the footage's own exposure changes; the ball is not detected",
-    "short10": "the ball over the road is not detected; a walker is tracked",
-    "two_balls30": "neither white ball over the road is detected",
+MISSED = {  # measured 2026-12-21 when written: on-ball fraction, RMS, frames on a distractor
+    "toss15": "10 of 11 in-flight frames (91 %), 0.21 px RMS: in frame 11 the ball's region is merged "
+              "with another (its centroid 6 px off), so the frame is bridged (0.2 px off), not found",
+    "toss15_heavy": "9 of 11 (82 %), 0.73 px RMS: merged regions in frames 3 (with the hand) and 11",
+    "grey30": "13 of 13 but 1.33 px RMS: the grey ball is found through the smoothed difference only, "
+              "and its coverage weights are noisy at 8 levels of contrast",
+    "shake30": "17 of 18 (94 %), 0.17 px RMS: frame 15 (after the exposure step) has no region on the "
+               "ball and is bridged (0.6 px off)",
 }
+PASSING = ["tree_vfr", "fast15", "vfr30", "short10"]
 
 
-@pytest.mark.parametrize("name", ["tree_vfr", *(
+@pytest.mark.parametrize("name", [*PASSING, *(
     pytest.param(n, marks=pytest.mark.xfail(strict=True, reason=r)) for n, r in MISSED.items())])
 def test_composited_real_clip_targets(name):
     got = measure(name)
@@ -58,6 +58,20 @@ def test_composited_real_clip_targets(name):
     assert got["found"] >= 0.98 and got["rms"] <= limit and got["wrong"] == 0, (
         f"{name}: {100 * got['found']:.0f} % found, {got['rms']:.3f} px RMS (target {limit} px), "
         f"{got['wrong']} frames on a distractor")
+
+
+def test_two_equally_plausible_balls_are_reported_and_a_hint_chooses():
+    """two_balls30: two balls thrown at once from either side.  Without a hint the result says it
+    was ambiguous (and takes one of them, to the targets); --first at either ball's start takes
+    that one, without ambiguity."""
+    truth = pd.read_csv(REAL / "two_balls30.csv")
+    plain = video.track(REAL / "two_balls30.mp4")
+    assert plain.ambiguous and plain.settings["rival_frames"]
+    for first, (x, y) in (((truth.x_px[0], truth.y_px[0]), ("x_px", "y_px")),
+                          ((truth.x2_px[0], truth.y2_px[0]), ("x2_px", "y2_px"))):
+        result = video.track(REAL / "two_balls30.mp4", first=first)
+        error = np.hypot(result.x_px - truth[x].to_numpy(), result.y_px - truth[y].to_numpy())
+        assert result.found.sum() >= 0.98 * len(truth) and np.sqrt(np.mean(error[result.found] ** 2)) < 0.5, x
 
 
 def test_variable_frame_rate_times_are_the_timestamps():

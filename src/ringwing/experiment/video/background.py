@@ -31,7 +31,7 @@ CHI3_Q99 = 3.3682
 #: The noise is measured on every n-th pixel of the samples (in both directions): plenty of pixels.
 NOISE_STRIDE = 4
 #: The noise quantile is taken in this many tiles across and down, and their median kept.
-NOISE_TILES = 4
+NOISE_TILES = 8
 
 
 def chroma_box(window: Region) -> tuple[slice, slice]:
@@ -91,6 +91,41 @@ def _noise_of_d(lumas, cbs, crs, luma, cb, cr) -> float:
     return float(np.median(tiles) / CHI3_Q99)
 
 
+def smoothed_d(d_luma, d_cb, d_cr, sigma_px: float) -> np.ndarray:
+    """``d`` of the differences smoothed by a Gaussian of ``sigma_px`` before they are combined.
+
+    The signed differences are smoothed (luma at full resolution, chroma at half with half the
+    sigma), so that noise averages out over the object's area while the object's own difference,
+    of one sign, does not: a matched filter for a blob of about that size.
+    """
+    cv2 = require("cv2")
+    s_luma = cv2.GaussianBlur(d_luma, (0, 0), sigma_px)
+    s_cb = cv2.GaussianBlur(d_cb, (0, 0), sigma_px / 2)
+    s_cr = cv2.GaussianBlur(d_cr, (0, 0), sigma_px / 2)
+    s_chroma = upsample(np.sqrt(s_cb * s_cb + s_cr * s_cr), s_luma.shape)
+    return np.sqrt(s_luma * s_luma + s_chroma * s_chroma)
+
+
+def noise_of_smoothed_d(lumas, cbs, crs, luma, cb, cr, sigma_px: float, count: int = 5) -> float:
+    """The noise scale of :func:`smoothed_d` (as :func:`_noise_of_d`, on ``count`` of the samples).
+
+    Compression noise comes in blocks and falls less under smoothing than white noise would, so
+    it is measured, not derived.
+    """
+    picks = np.linspace(0, len(lumas) - 1, min(count, len(lumas))).round().astype(int)
+    values = []
+    for i in picks:
+        d = smoothed_d(lumas[i].astype(np.float32) - luma, cbs[i].astype(np.float32) - cb,
+                       crs[i].astype(np.float32) - cr, sigma_px)
+        values.append(d[::NOISE_STRIDE, ::NOISE_STRIDE])
+    stack = np.stack(values)
+    rows = np.array_split(np.arange(stack.shape[1]), NOISE_TILES)
+    cols = np.array_split(np.arange(stack.shape[2]), NOISE_TILES)
+    tiles = [np.percentile(stack[:, r[0]:r[-1] + 1, c[0]:c[-1] + 1], 99) for r in rows for c in cols
+             if r.size and c.size]
+    return float(np.median(tiles) / CHI3_Q99)
+
+
 def upsample(plane: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
     """A half-resolution plane brought to ``shape`` (rows, columns) by bilinear interpolation."""
     cv2 = require("cv2")
@@ -123,6 +158,8 @@ class MedianBackground:
         self.noise, self.samples = noise, tuple(samples)
         #: A :class:`~.steady.Steadier` when the camera moves or its exposure changes, else None.
         self.steadier = None
+        #: Noise of d smoothed at the object's scale (:func:`noise_of_smoothed_d`), None: not measured.
+        self.smooth_noise = None
 
     @classmethod
     def from_video(cls, reader, start: int, end: int, region: Region, *, samples: int = 15,
@@ -170,6 +207,9 @@ class MedianBackground:
                      for y in lumas]
         luma, cb, cr = median_network(lumas), median_network(cbs), median_network(crs)
         model = cls(region, luma, cb, cr, _noise_of_d(lumas, cbs, crs, luma, cb, cr), picks)
+        from .locate import SMOOTH_SIGMA_PX
+
+        model.smooth_noise = noise_of_smoothed_d(lumas, cbs, crs, luma, cb, cr, SMOOTH_SIGMA_PX)
         model.steadier = steadier if (steadier.moving or steadier.exposure) else None
         return model
 
@@ -188,6 +228,15 @@ class MedianBackground:
         d_chroma = np.sqrt(d_cb * d_cb + d_cr * d_cr)
         return d_luma, upsample(d_chroma, luma.shape)
 
+    def smoothed(self, frame, window: Region, sigma_px: float) -> np.ndarray:
+        """:func:`smoothed_d` of ``frame`` inside ``window`` (float32)."""
+        luma, cb, cr = crop(frame, window)
+        local = Region(window.x0 - self.region.x0, window.y0 - self.region.y0,
+                       window.x1 - self.region.x0, window.y1 - self.region.y0)
+        bg_luma, bg_cb, bg_cr = crop(self, local)
+        return smoothed_d(luma.astype(np.float32) - bg_luma, cb.astype(np.float32) - bg_cb,
+                          cr.astype(np.float32) - bg_cr, sigma_px)
+
     def foreground(self, frame, window: Region):
         """No separate mask: the thresholds of :func:`~.locate.locate` decide."""
         return None
@@ -201,8 +250,9 @@ class SubtractorBackground:
     """
 
     binary = True
-    #: The adaptive models follow slow changes themselves; no alignment.
+    #: The adaptive models follow slow changes themselves; no alignment, no smoothed detection.
     steadier = None
+    smooth_noise = None
 
     def __init__(self, region: Region, kind: str = "mog2", history: int = 100):
         cv2 = require("cv2")

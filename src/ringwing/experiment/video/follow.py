@@ -84,7 +84,7 @@ class FollowSettings:
     sigma_v: float | None = None
     sigma_a: float = 2.0
     jerk: float = 1.0
-    max_accel: float = 25.0
+    max_accel: float = 10.0
     max_speed: float | None = None
 
     def __post_init__(self):

@@ -8,6 +8,14 @@ the low threshold keeps the object's faint edges, the high one rejects noise), a
 (``LOW_SIGMAS`` and ``HIGH_SIGMAS`` times the noise of ``d``) with floors for compression
 artefacts, which are not Gaussian.
 
+**Faint objects.**  A small grey or white ball blurred over a bright background may differ by
+fewer levels than the floors.  With the background's smoothed noise measured
+(:func:`~.background.noise_of_smoothed_d`), ``d`` of the differences smoothed by a Gaussian of
+``SMOOTH_SIGMA_PX`` (signed differences averaged before they are combined: a matched filter of
+the object's scale) is thresholded too, at 4 and 8 times its own noise (floors 4 and 8 levels);
+its regions that touch no region found as above and cover at least ``SMOOTH_MIN_AREA`` pixels
+are candidates as well.  The regions found as above stay exactly as they were.
+
 **Sub-pixel centroid.**  Each pixel of a candidate is weighted by the fraction of it the object
 covers: a pixel a fraction c covered shows B + c (P - B) (B the background there, P the object's
 luma, the median over the candidate's core, the pixels above the high threshold), so c = dY /
@@ -38,6 +46,15 @@ from .region import Region
 #: Hysteresis thresholds in multiples of the noise of d, and their floors (8-bit levels).
 LOW_SIGMAS, HIGH_SIGMAS = 4.0, 8.0
 LOW_FLOOR, HIGH_FLOOR = 8.0, 18.0
+#: Faint objects: d of the differences smoothed by a Gaussian of this sigma (px) is thresholded
+#: too, at these multiples of its own noise, with these floors (levels): a blurred grey ball a few
+#: levels above a bright background stands out of noise averaged over its area (a matched filter,
+#: :func:`~.background.smoothed_d`).
+SMOOTH_SIGMA_PX = 1.5
+SMOOTH_LOW_SIGMAS, SMOOTH_HIGH_SIGMAS = 4.0, 8.0
+SMOOTH_LOW_FLOOR, SMOOTH_HIGH_FLOOR = 4.0, 8.0
+#: A region found only through the smoothing has at least the area of a disk of 2 sigma radius.
+SMOOTH_MIN_AREA = math.ceil(math.pi * (2 * SMOOTH_SIGMA_PX) ** 2)
 #: A candidate whose median luma contrast is below this (levels) is weighted by d instead.
 LUMA_CONTRAST = 12.0
 #: Pixels covered at least this much count for a candidate's brightness.
@@ -109,19 +126,26 @@ def chroma_of(colour) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Thresholds:
-    """The low and high thresholds on ``d`` (8-bit levels)."""
+    """The low and high thresholds on ``d`` (8-bit levels), and on ``d`` smoothed (None: not used)."""
 
     low: float
     high: float
+    smooth_low: float | None = None
+    smooth_high: float | None = None
 
     @classmethod
-    def from_noise(cls, noise: float, low: float | None = None) -> Thresholds:
-        """From the background's noise (one channel of d), or ``low`` given (the high one twice it)."""
+    def from_noise(cls, noise: float, low: float | None = None,
+                   smooth_noise: float | None = None) -> Thresholds:
+        """From the background's noise (one channel of d), or ``low`` given (the high one twice it);
+        with ``smooth_noise`` (the smoothed d's) the faint-object thresholds too."""
         if low is not None:
             if not (isinstance(low, (int, float)) and math.isfinite(low) and low > 0):
                 raise ValueError(f"threshold: {low!r} must be a number > 0 (8-bit levels)")
             return cls(float(low), 2.0 * float(low))
-        return cls(max(LOW_FLOOR, LOW_SIGMAS * noise), max(HIGH_FLOOR, HIGH_SIGMAS * noise))
+        smooth = (None, None) if smooth_noise is None else (
+            max(SMOOTH_LOW_FLOOR, SMOOTH_LOW_SIGMAS * smooth_noise),
+            max(SMOOTH_HIGH_FLOOR, SMOOTH_HIGH_SIGMAS * smooth_noise))
+        return cls(max(LOW_FLOOR, LOW_SIGMAS * noise), max(HIGH_FLOOR, HIGH_SIGMAS * noise), *smooth)
 
 
 def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=None,
@@ -147,13 +171,29 @@ def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=
         return []
     d_luma, d_chroma = background.difference(frame, window)
     d = np.sqrt(d_luma * d_luma + d_chroma * d_chroma)
-    low = (d > thresholds.low).astype(np.uint8)
-    count, labels, stats, _ = cv2.connectedComponentsWithStats(low, connectivity=8)
-    if count <= 1:
-        return []
+    low = d > thresholds.low
     high = d > thresholds.high
+    count, labels, stats, _ = cv2.connectedComponentsWithStats(low.astype(np.uint8), connectivity=8)
     keep = np.unique(labels[high])
     keep = keep[(keep > 0) & (stats[keep, cv2.CC_STAT_AREA] >= min_area)]
+    if thresholds.smooth_low is not None and hasattr(background, "smoothed"):
+        # faint objects, above the noise averaged over their area: regions of the smoothed d that
+        # touch no region found as above, of the filter's scale at least; the others stay as they are
+        smoothed = background.smoothed(frame, window, SMOOTH_SIGMA_PX)
+        s_low, s_high = smoothed > thresholds.smooth_low, smoothed > thresholds.smooth_high
+        _, s_labels, s_stats, _ = cv2.connectedComponentsWithStats(s_low.astype(np.uint8), connectivity=8)
+        taken = np.unique(s_labels[np.isin(labels, keep)])
+        faint = np.unique(s_labels[s_high])
+        big = s_stats[faint, cv2.CC_STAT_AREA] >= SMOOTH_MIN_AREA
+        faint = faint[(faint > 0) & ~np.isin(faint, taken) & big]
+        if faint.size:
+            offset = count  # the faint regions' labels after the others'
+            labels = np.where(np.isin(s_labels, faint), s_labels + offset, labels)
+            stats = np.concatenate([stats, s_stats])
+            high = high | (np.isin(s_labels, faint) & s_high)
+            keep = np.concatenate([keep, faint + offset])
+    if keep.size == 0:
+        return []
     luma = frame.luma[window.y0:window.y1, window.x0:window.x1]
     chroma = _chroma_vectors(frame, window, luma.shape) if colour is not None else None
     found = []

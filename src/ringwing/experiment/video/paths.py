@@ -49,6 +49,8 @@ MAX_CANDIDATES = 48
 BEAM, PER_DETECTION, KEPT = 480, 3, 48
 #: Score terms (see the module docstring).
 MISS_COST, AREA_COST = 0.5, 0.5
+#: The smallest object's area (px): a disk 5 px across, the smallest of issue 15's list.
+MIN_OBJECT_AREA = 20.0
 #: A path moving at least this many times its size per frame is a flying object.
 FAST_RATIO = 1.0
 #: A path whose only candidate in a frame gains this much is not also continued without it.
@@ -93,11 +95,26 @@ class Path:
         return math.dist(first.xy, last.xy) / max(last.t - first.t, 1e-9)
 
     def median_extent(self) -> float:
-        return float(np.median([max(d.candidate.width, d.candidate.height) for d in self.detections]))
+        # the square root of the area: a blurred streak is long along the motion, but its area grows
+        # only as the object's size times the streak
+        return float(np.median([math.sqrt(d.candidate.area) for d in self.detections]))
 
     @property
     def fast(self) -> bool:
-        return len(self.detections) >= 2 and self.net_speed() >= FAST_RATIO * self.median_extent()
+        return self.motion_term() >= 1.0
+
+    def motion_term(self) -> float:
+        """How much it moves like a thrown object, 0 to 1: its net speed over ``FAST_RATIO`` times its
+        size (the square root of its area, at least the smallest object's) per frame."""
+        if len(self.detections) < 2:
+            return 0.0
+        size = max(self.median_extent(), math.sqrt(MIN_OBJECT_AREA))
+        return min(1.0, self.net_speed() / (FAST_RATIO * size))
+
+    @property
+    def plausibility(self) -> float:
+        """The score weighed by the motion term: what the choice ranks by."""
+        return self.score * self.motion_term()
 
     def candidate_score(self) -> float:
         return float(np.mean([d.candidate.score for d in self.detections]))
@@ -218,17 +235,13 @@ class Linker:
         if not pool:
             return Choice(None, candidates=self.frames)
 
-        def rank(p):
-            return (p.fast, p.score)
-
-        pool.sort(key=rank, reverse=True)
+        pool.sort(key=lambda p: p.plausibility, reverse=True)
         best = pool[0]
         keys = best.keys()
         rivals = [p for p in pool[1:] if len(p.keys() & keys) < 0.5 * len(keys)]
         rival = rivals[0] if rivals else None
-        ambiguous = (rival is not None and rival.fast == best.fast
-                     and rival.score >= best.score - AMBIGUITY_MARGIN)
-        if ambiguous and rival.candidate_score() > best.candidate_score():
+        ambiguous = rival is not None and rival.plausibility >= best.plausibility - AMBIGUITY_MARGIN
+        if ambiguous and (rival.fast, rival.candidate_score()) > (best.fast, best.candidate_score()):
             best, rival = rival, best
         return Choice(best, ambiguous, rival, self.frames)
 
@@ -251,7 +264,7 @@ class Linker:
     def _prune(self) -> None:
         """Keep the best of each family of finished paths (those sharing half their detections)."""
         kept: list[Path] = []
-        for path in sorted(self.finished, key=lambda p: p.score, reverse=True):
+        for path in sorted(self.finished, key=lambda p: p.plausibility, reverse=True):
             keys = path.keys()
             if all(len(keys & other.keys()) < 0.5 * min(len(keys), len(other.keys())) for other in kept):
                 kept.append(path)
@@ -302,8 +315,14 @@ class Linker:
         out = []
         for i in np.flatnonzero((d2 <= gate) | (distance <= floor)):
             gain = 0.5 if len(path.detections) < 2 else 1.0 - min(float(d2[i]), gate) / (2 * gate)
-            out.append((detections[i], gain))
+            out.append((detections[i], gain * self._size_term(detections[i])))
         return out
+
+    @staticmethod
+    def _size_term(detection) -> float:
+        """A detection smaller than the smallest object tracked counts in part: fragments of
+        walkers, leaves and compression noise are that small."""
+        return min(1.0, detection.candidate.area / MIN_OBJECT_AREA)
 
     @staticmethod
     def _area_cost(path: Path, detection) -> float:

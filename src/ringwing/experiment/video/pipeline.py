@@ -128,7 +128,7 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
     report = _progress(progress, 2 * count)  # the background's pass, then the tracking pass
     model = make_background(background, reader, start, end, region, samples=samples,
                             progress=None if report is None else report)
-    thresholds = Thresholds.from_noise(model.noise, threshold)
+    thresholds = Thresholds.from_noise(model.noise, threshold, model.smooth_noise)
     coarse = CoarseBackground(model) if isinstance(model, MedianBackground) else None
     options = {"colour": prior, "min_area": min_area}
     done, seen, windows, matrices = count, [], {}, {}
@@ -201,7 +201,7 @@ def batch(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
     region = even(roi_box, roi_region(None, info.width, info.height))
     prior = chroma_of(colour) if colour is not None else None
     model = make_background("median", reader, start, end, region, samples=samples)
-    thresholds = Thresholds.from_noise(model.noise, threshold)
+    thresholds = Thresholds.from_noise(model.noise, threshold, model.smooth_noise)
     coarse = CoarseBackground(model)
     rows, times = [], {}
     for frame in reader.frames(start, end):

@@ -7,8 +7,9 @@ picture differ from a median background.  The background's first sample is the r
   resolution) are followed into a frame by pyramidal Lucas-Kanade (``calcOpticalFlowPyrLK``) and
   a rotation, uniform scale and translation is fitted to them with RANSAC
   (``estimateAffinePartial2D``): the object and other small movers are outliers.  The frame's
-  planes are then warped into the reference (``warpAffine``, bilinear; the chroma with the
-  same transform at half scale) before they are compared with the background.
+  planes are then warped into the reference (``warpAffine``, bicubic: it smooths a textured
+  background less than bilinear; the chroma with the same transform at half scale) before they
+  are compared with the background.
 * **Exposure.**  The gain of a frame (aligned) is the median of its luma over the reference's,
   on a sparse grid of pixels; the frame's luma is divided by it.
 
@@ -103,7 +104,7 @@ class Steadier:
         m = matrix.copy()
         if half:  # the same motion on a plane of half the resolution (full index p = 2 h + 0.5)
             m[:, 2] = 0.5 * matrix[:, 2] + 0.25 * (matrix[:, :2] @ np.ones(2)) - 0.25
-        return cv2.warpAffine(plane, m, (plane.shape[1], plane.shape[0]), flags=cv2.INTER_LINEAR,
+        return cv2.warpAffine(plane, m, (plane.shape[1], plane.shape[0]), flags=cv2.INTER_CUBIC,
                               borderMode=cv2.BORDER_REPLICATE)
 
     def image_matrix(self, local: np.ndarray) -> np.ndarray:
