@@ -21,6 +21,8 @@ sqrt(dCb^2 + dCr^2) brought to full resolution (bilinear), both float32 in 8-bit
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ._deps import require
@@ -106,23 +108,37 @@ def smoothed_d(d_luma, d_cb, d_cr, sigma_px: float) -> np.ndarray:
     return np.sqrt(s_luma * s_luma + s_chroma * s_chroma)
 
 
-def noise_of_smoothed_d(lumas, cbs, crs, luma, cb, cr, sigma_px: float, count: int = 5) -> float:
+def noise_of_smoothed_d(lumas, cbs, crs, luma, cb, cr, sigma_px: float, count: int = 5,
+                        patch: int = 64) -> float:
     """The noise scale of :func:`smoothed_d` (as :func:`_noise_of_d`, on ``count`` of the samples).
 
     Compression noise comes in blocks and falls less under smoothing than white noise would, so
-    it is measured, not derived.
+    it is measured, not derived: in a ``patch`` x ``patch`` square at the centre of each of the
+    ``NOISE_TILES`` x ``NOISE_TILES`` tiles (smoothed with a margin, so that its edges are not
+    the blur's), the 99th percentile over the samples, and the median over the tiles.
     """
+    height, width = luma.shape
+    margin = 2 * math.ceil(1.5 * sigma_px + 1)
     picks = np.linspace(0, len(lumas) - 1, min(count, len(lumas))).round().astype(int)
-    values = []
-    for i in picks:
-        d = smoothed_d(lumas[i].astype(np.float32) - luma, cbs[i].astype(np.float32) - cb,
-                       crs[i].astype(np.float32) - cr, sigma_px)
-        values.append(d[::NOISE_STRIDE, ::NOISE_STRIDE])
-    stack = np.stack(values)
-    rows = np.array_split(np.arange(stack.shape[1]), NOISE_TILES)
-    cols = np.array_split(np.arange(stack.shape[2]), NOISE_TILES)
-    tiles = [np.percentile(stack[:, r[0]:r[-1] + 1, c[0]:c[-1] + 1], 99) for r in rows for c in cols
-             if r.size and c.size]
+    tiles = []
+    for row in range(NOISE_TILES):
+        for col in range(NOISE_TILES):
+            cy, cx = (row + 0.5) * height / NOISE_TILES, (col + 0.5) * width / NOISE_TILES
+            y0 = max(0, int(cy - patch / 2 - margin) // 2 * 2)
+            x0 = max(0, int(cx - patch / 2 - margin) // 2 * 2)
+            y1, x1 = min(height, y0 + patch + 2 * margin), min(width, x0 + patch + 2 * margin)
+            if y1 - y0 <= 2 * margin or x1 - x0 <= 2 * margin:
+                continue
+            rows, cols = slice(y0 // 2, (y1 + 1) // 2), slice(x0 // 2, (x1 + 1) // 2)
+            values = []
+            for i in picks:
+                d = smoothed_d(lumas[i][y0:y1, x0:x1].astype(np.float32) - luma[y0:y1, x0:x1],
+                               cbs[i][rows, cols].astype(np.float32) - cb[rows, cols],
+                               crs[i][rows, cols].astype(np.float32) - cr[rows, cols], sigma_px)
+                values.append(d[margin:-margin, margin:-margin].ravel())
+            tiles.append(np.percentile(np.concatenate(values), 99))
+    if not tiles:
+        return None
     return float(np.median(tiles) / CHI3_Q99)
 
 

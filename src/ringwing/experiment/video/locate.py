@@ -149,7 +149,7 @@ class Thresholds:
 
 
 def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=None,
-           min_area: int = 4) -> list[Candidate]:
+           min_area: int = 4, faint: bool = True) -> list[Candidate]:
     """The candidates of one frame inside ``window``, largest score first.
 
     Parameters
@@ -165,6 +165,8 @@ def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=
         The colour prior's (Cb, Cr) direction (:func:`chroma_of`).
     min_area : int
         Fewest pixels of a candidate.
+    faint : bool
+        Look for faint objects too (the smoothed difference, when the thresholds have it).
     """
     cv2 = require("cv2")
     if window.width <= 0 or window.height <= 0:
@@ -176,7 +178,7 @@ def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=
     count, labels, stats, _ = cv2.connectedComponentsWithStats(low.astype(np.uint8), connectivity=8)
     keep = np.unique(labels[high])
     keep = keep[(keep > 0) & (stats[keep, cv2.CC_STAT_AREA] >= min_area)]
-    if thresholds.smooth_low is not None and hasattr(background, "smoothed"):
+    if faint and thresholds.smooth_low is not None and hasattr(background, "smoothed"):
         # faint objects, above the noise averaged over their area: regions of the smoothed d that
         # touch no region found as above, of the filter's scale at least; the others stay as they are
         smoothed = background.smoothed(frame, window, SMOOTH_SIGMA_PX)

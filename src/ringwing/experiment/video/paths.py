@@ -81,6 +81,7 @@ class Path:
     gains: tuple
     score: float
     misses: int = 0
+    _plausibility: float | None = field(default=None, repr=False, compare=False)
 
     @property
     def last(self) -> tuple:
@@ -113,8 +114,10 @@ class Path:
 
     @property
     def plausibility(self) -> float:
-        """The score weighed by the motion term: what the choice ranks by."""
-        return self.score * self.motion_term()
+        """The score weighed by the motion term: what the choice ranks by (computed once)."""
+        if self._plausibility is None:
+            self._plausibility = self.score * self.motion_term()
+        return self._plausibility
 
     def candidate_score(self) -> float:
         return float(np.mean([d.candidate.score for d in self.detections]))
@@ -161,7 +164,7 @@ class Linker:
         self.finished: list[Path] = []
         self.frames: dict[int, list[Detection]] = {}
         self._next_key = 0
-        self.last_count = 0
+        self.last_frame = None
 
     # ---------------------------------------------------------------- per frame
 
@@ -173,12 +176,11 @@ class Linker:
             detections.append(Detection(self._next_key, frame, t, c))
             self._next_key += 1
         self.frames[frame] = detections
-        self.last_count = len(detections)
+        self.last_frame = frame
         grown: dict[tuple, Path] = {}
-        points = np.array([d.xy for d in detections]).reshape(-1, 2)
         for path in self.paths:
             best_gain = 0.0
-            for detection, gain in self._gated(path, detections, points):
+            for detection, gain in self._gated(path, detections):
                 best_gain = max(best_gain, gain)
                 self._keep(grown, Path((*path.detections, detection), (*path.gains, gain),
                                        path.score + gain - self._area_cost(path, detection)))
@@ -207,14 +209,19 @@ class Linker:
     def following(self):
         """The path to search around in the next frame, or None (search everywhere).
 
-        Only when the last frame held exactly one candidate and the best path, of at least two
-        detections, ends on it: then nothing else moves and a window around the prediction is
-        enough (the fast path of :func:`~.pipeline.track`).
+        The best path, of at least two detections, ending on a detection of the last frame: a
+        window around its prediction is searched (the fast path of :func:`~.pipeline.track`) when
+        it also holds every other candidate of the last frame (:meth:`last_points`), so that the
+        window loses nothing that was seen.
         """
-        if self.last_count != 1 or not self.paths:
+        if not self.paths:
             return None
         best = self.paths[0]
         return best if best.misses == 0 and len(best.detections) >= 2 else None
+
+    def last_points(self) -> list[tuple[float, float]]:
+        """The candidates' positions in the last frame taken."""
+        return [d.xy for d in self.frames.get(self.last_frame, [])]
 
     def predict(self, path: Path, t: float) -> tuple[float, float, float]:
         """``(x, y, reach)``: the path's prediction at ``t`` and how far a gated candidate may be (px)."""
@@ -277,11 +284,11 @@ class Linker:
         return hint is None or math.dist(detection.xy, hint) <= self.settings.first_radius_px
 
     def _prediction(self, path: Path, t: float):
-        """(x, y, sigma, floor) of the path at ``t``."""
+        """(x, y, sigma, floor) of the path at ``t`` (plain floats: a few of them, many times)."""
         s = self.settings
         recent = path.detections[-3:]
         times = [d.t for d in recent]
-        points = np.array([d.xy for d in recent])
+        points = [d.xy for d in recent]
         if len(recent) == 1:
             x, y = points[0]
             span = max(t - times[0], 1.0)
@@ -294,28 +301,29 @@ class Linker:
                 if j != i:
                     w *= (t - tj) / (ti - tj)
             weights.append(w)
-        weights = np.array(weights)
-        x, y = weights @ points
-        spread = s.r * s.r * (1.0 + float(weights @ weights))
+        x = sum(w * p[0] for w, p in zip(weights, points, strict=True))
+        y = sum(w * p[1] for w, p in zip(weights, points, strict=True))
+        spread = s.r * s.r * (1.0 + sum(w * w for w in weights))
         product = abs(math.prod(t - ti for ti in times))
         if len(recent) == 2:
             # an unknown acceleration: the deviation from the line is up to max_accel (t-t1)(t-t2)/2
             allowance = s.max_accel * product / 2 / math.sqrt(s.gate)
         else:
             allowance = s.jerk * product / 6
-        return float(x), float(y), math.sqrt(spread + allowance * allowance), s.gate_floor_px
+        return x, y, math.sqrt(spread + allowance * allowance), s.gate_floor_px
 
-    def _gated(self, path: Path, detections: list, points: np.ndarray):
+    def _gated(self, path: Path, detections: list):
         if not detections:
             return []
         x, y, sigma, floor = self._prediction(path, detections[0].t)
-        distance = np.hypot(points[:, 0] - x, points[:, 1] - y)
-        d2 = (distance / sigma) ** 2
         gate = self.settings.gate
         out = []
-        for i in np.flatnonzero((d2 <= gate) | (distance <= floor)):
-            gain = 0.5 if len(path.detections) < 2 else 1.0 - min(float(d2[i]), gate) / (2 * gate)
-            out.append((detections[i], gain * self._size_term(detections[i])))
+        for detection in detections:
+            distance = math.hypot(detection.candidate.x - x, detection.candidate.y - y)
+            d2 = (distance / sigma) ** 2
+            if d2 <= gate or distance <= floor:
+                gain = 0.5 if len(path.detections) < 2 else 1.0 - min(d2, gate) / (2 * gate)
+                out.append((detection, gain * self._size_term(detection)))
         return out
 
     @staticmethod

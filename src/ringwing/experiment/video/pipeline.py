@@ -143,7 +143,10 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
         if window == region:
             candidates = locate_everywhere(frame, model, coarse, thresholds, **options)
         else:
-            candidates = locate(frame, model, window, thresholds, **options)
+            # in the window the strong regions first; the faint ones only if there are none
+            candidates = locate(frame, model, window, thresholds, faint=False, **options)
+            if not candidates:
+                candidates = locate(frame, model, window, thresholds, **options)
             if any(cut(c.box, window, region) for c in candidates):
                 # the window cut a candidate (the object moved further than predicted): look everywhere
                 window = region
@@ -272,8 +275,11 @@ def _window(linker, t: float, region):
     if 2 * half >= max(region.width, region.height):
         return region
     window = window_around(x, y, half, half, region)
-    # a prediction that left the region leaves nothing to search near it: search everywhere
-    return window if window.width > 0 and window.height > 0 else region
+    # a prediction that left the region leaves nothing to search near it, and a window that does
+    # not hold all that the last frame showed would lose it: search everywhere
+    if window.width <= 0 or window.height <= 0 or not all(window.contains(*p) for p in linker.last_points()):
+        return region
+    return window
 
 
 def _linking(choice) -> dict:

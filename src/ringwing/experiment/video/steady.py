@@ -86,12 +86,22 @@ class Steadier:
         return float(np.median(cur[use] / ref[use]))
 
     def learn(self, lumas: list) -> list:
-        """Look at the samples: decide whether to align and correct; return their matrices."""
-        matrices = [self.matrix(luma) for luma in lumas]
+        """Look at the samples: decide whether to align and correct; return their matrices.
+
+        Four samples spread over the clip are looked at first; only if one of them moved are the
+        others aligned too (a camera on a tripod costs four optical flows)."""
         h, w = self.reference.shape
         corners = np.array([[0, 0, 1], [w, 0, 1], [0, h, 1], [w, h, 1]], float)
-        shifts = [np.abs(corners @ m.T - corners[:, :2]).max() for m in matrices]
-        self.moving = max(shifts) > MOTION_PX
+        identity = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+        probes = sorted({round(v) for v in np.linspace(1, len(lumas) - 1, min(4, len(lumas) - 1))})
+        matrices = [identity] * len(lumas)
+        for i in probes:
+            matrices[i] = self.matrix(lumas[i])
+        self.moving = max((np.abs(corners @ matrices[i].T - corners[:, :2]).max() for i in probes),
+                          default=0.0) > MOTION_PX
+        if self.moving:
+            matrices = [identity] + [matrices[i] if i in probes else self.matrix(luma)
+                                     for i, luma in enumerate(lumas) if i > 0]
         gains = [self.gain(self.warp_plane(luma, m) if self.moving else luma) for luma, m in
                  zip(lumas, matrices, strict=True)]
         self.exposure = max(abs(g - 1.0) for g in gains) > GAIN_TOLERANCE
