@@ -42,8 +42,8 @@ MISSED = {  # measured 2026-12-21 when written: on-ball fraction, RMS, frames on
     "toss15": "10 of 11 in-flight frames (91 %), 0.21 px RMS: in frame 11 the ball's region is merged "
               "with another (its centroid 6 px off), so the frame is bridged (0.2 px off), not found",
     "toss15_heavy": "9 of 11 (82 %), 0.73 px RMS: merged regions in frames 3 (with the hand) and 11",
-    "grey30": "13 of 13 but 1.33 px RMS: the grey ball is found through the smoothed difference only, "
-              "and its coverage weights are noisy at 8 levels of contrast",
+    "grey30": "12 of 12 but 0.73 px RMS: 0.1-0.6 px in frames 0-10, 2.3 px in frame 11 beside the walkers "
+              "at the right edge",
     "shake30": "17 of 18 (94 %), 0.17 px RMS: frame 15 (after the exposure step) has no region on the "
                "ball and is bridged (0.6 px off)",
 }

@@ -18,17 +18,19 @@ averaged over 9 instants spread over the exposure (motion blur: a streak), smoot
 of 0.7 px (the lens: the footage's own edges are that soft) and given sensor noise where it covers
 the picture (3 levels, about the footage's own).  Its path is a throw: gravity (``g_px``,
 px/s^2) and a light quadratic drag, integrated every 0.5 ms, so the image acceleration is nearly
-but not exactly constant.  Times are the frames' presentation timestamps: the source's own for
+but not exactly constant.  The balls fly below the walkers (over the lawn, or the bright road for
+``grey30``): a ball merged with a walker's region is another problem (its centroid is the merged
+region's), not the one these clips measure.  Times are the frames' presentation timestamps: the source's own for
 ``tree`` (its variable rate kept), uniform at ``fps`` otherwise, or a phone's jittered intervals
 with a dropped frame (``vfr30``).
 
 Truth (``<clip>.csv``): per frame ``frame, t_s, x_px, y_px, in_flight, hand, x2_px, y2_px``:
 the centroid of the ball's drawn coverage (the mean of its instants: what a centroid measures
-on a streak), whether it flies free (not yet released by the hand, or outside the picture:
-``in_flight`` 0), and where the distractors are (``x2_px, y2_px``: the second ball, NaN when
-none).  Distractors: the walkers of ``vtest`` (real), a hand (a darker blob) that carries the ball
-and releases it, a second grey ball rolling slowly along the road, a second thrown ball
-(``two_balls30``: two equally plausible paths), the swaying tree (real), hand-held camera shake
+on a streak), whether it flies free and wholly in the picture (``in_flight`` 0 while the hand
+holds it, or when any of its coverage reaches the frame's edge pixels), and where the
+distractors are (``x2_px, y2_px``: the second ball, NaN when none).  Distractors: the walkers of
+``vtest`` (real), a hand (a pale blob) that carries the ball and releases it, a second grey ball
+rolling slowly along the road, a second thrown ball (``two_balls30``: two equally plausible paths), the swaying tree (real), hand-held camera shake
 (a random walk of translation and rotation applied to whole frames, sub-pixel, bicubic) and an
 auto-exposure step (the gain of the whole picture eases from 1 to 0.8 over 6 frames).
 
@@ -97,9 +99,9 @@ CLIPS = [
     Clip("toss15_heavy", first_frame=200, frames=14, fps=15, start_px=(170, 320), velocity_px_s=(680, -380),
          g_px=1500, release_frame=3, roller=(560, 330, -70, 4, 6, 150), crf=38,
          notes="toss15 with heavy compression (crf 38)"),
-    Clip("grey30", first_frame=320, frames=14, fps=30, start_px=(230, 290), velocity_px_s=(950, -120),
+    Clip("grey30", first_frame=320, frames=12, fps=30, start_px=(270, 165), velocity_px_s=(950, 280),
          g_px=800, radius_px=4.0, luma=140.0, exposure=0.5,
-         notes="a small grey ball (8 px, no hue) over the bright road at 30 fps, blurred, below the walkers"),
+         notes="a small grey ball (8 px, no hue) over the bright road (luma 180-200) at 30 fps, blurred"),
     Clip("fast15", first_frame=420, frames=8, fps=15, start_px=(30, 380), velocity_px_s=(1450, -300),
          g_px=1500, radius_px=3.5, luma=245.0, exposure=0.25,
          notes="100 px per frame, a 7 px ball blurred into a 25 px streak"),
@@ -289,8 +291,9 @@ def make(clip: Clip, source_dir: Path, out_dir: Path) -> dict:
         if clip.exposure_step is not None:
             start, length, gain = clip.exposure_step
             image = image * (1 + (gain - 1) * min(1.0, max(0.0, (n - start) / length)))
-        inside = 2 * clip.radius_px <= truth[0] <= width - 2 * clip.radius_px and \
-            2 * clip.radius_px <= truth[1] <= height - 2 * clip.radius_px
+        # wholly in the picture: nothing of the ball's drawn coverage on the frame's edge pixels
+        edges = max(cover[0].max(), cover[-1].max(), cover[:, 0].max(), cover[:, -1].max())
+        inside = bool(cover.max() > 0.05 and edges < 0.01)
         rows.append({"frame": n, "t_s": round(float(times[n]), 6), "x_px": truth[0], "y_px": truth[1],
                      "in_flight": int(inside and not held), "hand": int(held),
                      "x2_px": x2, "y2_px": y2})

@@ -14,7 +14,9 @@ fewer levels than the floors.  With the background's smoothed noise measured
 ``SMOOTH_SIGMA_PX`` (signed differences averaged before they are combined: a matched filter of
 the object's scale) is thresholded too, at 4 and 8 times its own noise (floors 4 and 8 levels);
 its regions that touch no region found as above and cover at least ``SMOOTH_MIN_AREA`` pixels
-are candidates as well.  The regions found as above stay exactly as they were.
+are candidates as well, and one replaces a weak region found as above (its largest ``d`` under
+``FAINT_CONTRAST`` high thresholds) that it holds and outgrows: the tip of a faint streak.  Other
+regions stay exactly as they were.
 
 **Sub-pixel centroid.**  Each pixel of a candidate is weighted by the fraction of it the object
 covers: a pixel a fraction c covered shows B + c (P - B) (B the background there, P the object's
@@ -53,6 +55,9 @@ LOW_FLOOR, HIGH_FLOOR = 8.0, 18.0
 SMOOTH_SIGMA_PX = 1.5
 SMOOTH_LOW_SIGMAS, SMOOTH_HIGH_SIGMAS = 4.0, 8.0
 SMOOTH_LOW_FLOOR, SMOOTH_HIGH_FLOOR = 4.0, 8.0
+#: A region whose largest d is under this many high thresholds is weak: its smoothed region is
+#: taken instead if larger (the part of a faint streak above the plain thresholds).
+FAINT_CONTRAST = 1.5
 #: A region found only through the smoothing has at least the area of a disk of 2 sigma radius.
 SMOOTH_MIN_AREA = math.ceil(math.pi * (2 * SMOOTH_SIGMA_PX) ** 2)
 #: A candidate whose median luma contrast is below this (levels) is weighted by d instead.
@@ -176,6 +181,7 @@ def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=
     low = d > thresholds.low
     high = d > thresholds.high
     count, labels, stats, _ = cv2.connectedComponentsWithStats(low.astype(np.uint8), connectivity=8)
+    faint_from = count  # labels from here on are faint regions
     keep = np.unique(labels[high])
     keep = keep[(keep > 0) & (stats[keep, cv2.CC_STAT_AREA] >= min_area)]
     if faint and thresholds.smooth_low is not None and hasattr(background, "smoothed"):
@@ -184,7 +190,16 @@ def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=
         smoothed = background.smoothed(frame, window, SMOOTH_SIGMA_PX)
         s_low, s_high = smoothed > thresholds.smooth_low, smoothed > thresholds.smooth_high
         _, s_labels, s_stats, _ = cv2.connectedComponentsWithStats(s_low.astype(np.uint8), connectivity=8)
-        taken = np.unique(s_labels[np.isin(labels, keep)])
+        # a weak region (its largest d under FAINT_CONTRAST times the high threshold) is the part
+        # of a faint object above the plain thresholds: its smoothed region, if larger, replaces it
+        weak = [k for k in keep if d[labels == k].max() < FAINT_CONTRAST * thresholds.high]
+        for k in weak:
+            under = np.unique(s_labels[labels == k])
+            under = under[under > 0]
+            if under.size == 1 and s_stats[under[0], cv2.CC_STAT_AREA] > stats[k, cv2.CC_STAT_AREA]:
+                keep = keep[keep != k]
+                labels = np.where(labels == k, 0, labels)
+        taken = np.unique(s_labels[np.isin(labels, keep) & (labels > 0)])
         faint = np.unique(s_labels[s_high])
         big = s_stats[faint, cv2.CC_STAT_AREA] >= SMOOTH_MIN_AREA
         faint = faint[(faint > 0) & ~np.isin(faint, taken) & big]
@@ -204,8 +219,14 @@ def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=
         box = (slice(y, y + h), slice(x, x + w))
         member = labels[box] == label
         core = member & high[box]
-        weights = member.astype(float) if background.binary else _coverage(luma[box], d_luma[box], d[box],
-                                                                            member, core)
+        if background.binary:
+            weights = member.astype(float)
+        elif label >= faint_from:
+            # a faint region: its smoothed difference above the low threshold (smoothing keeps the
+            # centroid of what it smooths; the per-pixel coverage is noise at a few levels)
+            weights = np.where(member, np.maximum(smoothed[box] - thresholds.smooth_low, 0.0), 0.0)
+        else:
+            weights = _coverage(luma[box], d_luma[box], d[box], member, core)
         total = float(weights.sum())
         if total <= 0:
             continue
