@@ -20,9 +20,9 @@ the picture (3 levels, about the footage's own).  Its path is a throw: gravity (
 px/s^2) and a light quadratic drag, integrated every 0.5 ms, so the image acceleration is nearly
 but not exactly constant.  The balls fly below the walkers (over the lawn, or the bright road for
 ``grey30``): a ball merged with a walker's region is another problem (its centroid is the merged
-region's), not the one these clips measure.  Times are the frames' presentation timestamps: the source's own for
-``tree`` (its variable rate kept), uniform at ``fps`` otherwise, or a phone's jittered intervals
-with a dropped frame (``vfr30``).
+region's), not the one these clips measure.  Times are the frames' presentation timestamps: the
+source's own for ``tree`` (its variable rate kept), uniform at ``fps`` otherwise, or a phone's
+jittered intervals with a dropped frame (``vfr30``).
 
 Truth (``<clip>.csv``): per frame ``frame, t_s, x_px, y_px, in_flight, hand, x2_px, y2_px``:
 the centroid of the ball's drawn coverage (the mean of its instants: what a centroid measures
@@ -30,9 +30,9 @@ on a streak), whether it flies free and wholly in the picture (``in_flight`` 0 w
 holds it, or when any of its coverage reaches the frame's edge pixels), and where the
 distractors are (``x2_px, y2_px``: the second ball, NaN when none).  Distractors: the walkers of
 ``vtest`` (real), a hand (a pale blob) that carries the ball and releases it, a second grey ball
-rolling slowly along the road, a second thrown ball (``two_balls30``: two equally plausible paths), the swaying tree (real), hand-held camera shake
-(a random walk of translation and rotation applied to whole frames, sub-pixel, bicubic) and an
-auto-exposure step (the gain of the whole picture eases from 1 to 0.8 over 6 frames).
+rolling slowly along the road, a second thrown ball (``two_balls30``: two equally plausible
+paths), the swaying tree (real), hand-held camera shake (a random walk of translation and
+rotation applied to whole frames, sub-pixel, bicubic) and an auto-exposure step (the gain of the whole picture eases from 1 to 0.8 over 6 frames).
 
     apt-get download opencv-doc && dpkg -x opencv-doc_*.deb deb
     python tests/data/real/make_composites.py --source deb/usr/share/doc/opencv-doc/examples/data
