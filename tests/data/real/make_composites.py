@@ -32,7 +32,8 @@ distractors are (``x2_px, y2_px``: the second ball, NaN when none).  Distractors
 ``vtest`` (real), a hand (a pale blob) that carries the ball and releases it, a second grey ball
 rolling slowly along the road, a second thrown ball (``two_balls30``: two equally plausible
 paths), the swaying tree (real), hand-held camera shake (a random walk of translation and
-rotation applied to whole frames, sub-pixel, bicubic) and an auto-exposure step (the gain of the whole picture eases from 1 to 0.8 over 6 frames).
+rotation applied to whole frames, sub-pixel, bicubic) and an auto-exposure step (the gain of the
+whole picture eases from 1 to 0.8 over 6 frames).
 
     apt-get download opencv-doc && dpkg -x opencv-doc_*.deb deb
     python tests/data/real/make_composites.py --source deb/usr/share/doc/opencv-doc/examples/data
