@@ -49,8 +49,7 @@ def seeds(frame, coarse: CoarseBackground, thresholds) -> list[Region] | None:
     largest = cv2.max(cv2.absdiff(small, coarse.luma),
                       cv2.max(cv2.absdiff(frame.cb[y0:y0 + rows, x0:x0 + cols], model.cb),
                               cv2.absdiff(frame.cr[y0:y0 + rows, x0:x0 + cols], model.cr)))
-    high = thresholds.high if thresholds.smooth_high is None else min(thresholds.high, thresholds.smooth_high)
-    level = high / (2 * math.sqrt(3))
+    level = thresholds.high / (2 * math.sqrt(3))
     _, mask = cv2.threshold(largest, level, 1, cv2.THRESH_BINARY)
     count, _, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
     if count - 1 > MAX_SEEDS:

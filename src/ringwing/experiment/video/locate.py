@@ -15,7 +15,8 @@ fewer levels than the floors.  With the background's smoothed noise measured
 the object's scale) is thresholded too, at 4 and 8 times its own noise (floors 4 and 8 levels);
 its regions that touch no region found as above and cover at least ``SMOOTH_MIN_AREA`` pixels
 are candidates as well, and one replaces a weak region found as above (its largest ``d`` under
-``FAINT_CONTRAST`` high thresholds) that it holds and outgrows: the tip of a faint streak.  Other
+``FAINT_CONTRAST`` high thresholds, at least ``SMOOTH_MIN_AREA`` pixels) that it holds and
+outgrows: the tip of a faint streak.  Other
 regions stay exactly as they were.
 
 **Sub-pixel centroid.**  Each pixel of a candidate is weighted by the fraction of it the object
@@ -190,9 +191,11 @@ def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=
         smoothed = background.smoothed(frame, window, SMOOTH_SIGMA_PX)
         s_low, s_high = smoothed > thresholds.smooth_low, smoothed > thresholds.smooth_high
         _, s_labels, s_stats, _ = cv2.connectedComponentsWithStats(s_low.astype(np.uint8), connectivity=8)
-        # a weak region (its largest d under FAINT_CONTRAST times the high threshold) is the part
-        # of a faint object above the plain thresholds: its smoothed region, if larger, replaces it
-        weak = [k for k in keep if d[labels == k].max() < FAINT_CONTRAST * thresholds.high]
+        # a weak region (its largest d under FAINT_CONTRAST times the high threshold) of the filter's
+        # scale is the part of a faint streak above the plain thresholds: its smoothed region, if
+        # larger, replaces it (a weak region smaller than that is a small object: it stays)
+        weak = [k for k in keep if stats[k, cv2.CC_STAT_AREA] >= SMOOTH_MIN_AREA
+                and d[labels == k].max() < FAINT_CONTRAST * thresholds.high]
         for k in weak:
             under = np.unique(s_labels[labels == k])
             under = under[under > 0]

@@ -18,7 +18,7 @@ import math
 from .background import MedianBackground, make_background
 from .coarse import CoarseBackground, locate_everywhere
 from .follow import FollowSettings
-from .locate import FAINT_CONTRAST, Thresholds, chroma_of, locate
+from .locate import FAINT_CONTRAST, SMOOTH_MIN_AREA, Thresholds, chroma_of, locate
 from .paths import Linker
 from .reader import VideoReader
 from .region import cut, even, roi_region, window_around
@@ -143,9 +143,10 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
         if window == region:
             candidates = locate_everywhere(frame, model, coarse, thresholds, **options)
         else:
-            # in the window the plain regions first; the faint ones too only if none is strong
+            # in the window the plain regions first; the faint ones too only if there are none, or
+            # all are weak and large enough for their smoothed region to replace them (locate)
             candidates = locate(frame, model, window, thresholds, faint=False, **options)
-            if all(c.contrast < FAINT_CONTRAST for c in candidates):
+            if all(c.contrast < FAINT_CONTRAST and c.area >= SMOOTH_MIN_AREA for c in candidates):
                 candidates = locate(frame, model, window, thresholds, **options)
             if any(cut(c.box, window, region) for c in candidates):
                 # the window cut a candidate (the object moved further than predicted): look everywhere
