@@ -8,10 +8,13 @@ trackpy does it:
 * :func:`locate` (:mod:`.locate`): the candidates of one frame against a background model
   (:mod:`.background`: the median of sampled frames, or OpenCV's MOG2/KNN), with an optional
   colour prior and a sub-pixel centroid;
-* :func:`track` (:mod:`.pipeline`): every frame, streaming with bounded memory, followed by a
-  constant-acceleration Kalman filter (:mod:`.kalman`, :mod:`.follow`) that gates the candidates
-  and bridges the frames where the object is hidden; :func:`batch` and :func:`link` are the same
-  two steps apart;
+* :func:`track` (:mod:`.pipeline`): every frame, streaming with bounded memory, its candidates
+  linked over the whole clip into the physically plausible path (:mod:`.paths`: a Viterbi pass
+  with a constant-acceleration model in the frames' own times, reporting when two paths are
+  equally plausible), the frames where the object is hidden bridged by the smoother
+  (:mod:`.verdict`, :mod:`.kalman`); a moving camera or exposure is compensated (:mod:`.steady`);
+  :func:`batch` and :func:`link` are the same two steps apart;
+* :func:`write_overlay` (:mod:`.overlay`): the clip with what was tracked drawn on it;
 * world coordinates (:mod:`.calibration`): a Tracker project's coordinate system, an origin,
   angle and scale, or two calibration points;
 * :func:`write_video_trk` (:mod:`.trk`): a Tracker project with the track on the video;
@@ -29,6 +32,7 @@ from . import calibration
 from .background import MedianBackground, SubtractorBackground
 from .follow import BRIDGED, FOUND, MISSING, Follower, FollowSettings
 from .locate import Candidate, Thresholds, locate
+from .overlay import write_overlay
 from .pipeline import NoObjectFound, batch, frame_range, link, track
 from .reader import Frame, VideoInfo, VideoReader, open_video
 from .region import Region, roi_region
@@ -64,5 +68,6 @@ __all__ = [
     "spin_from_signal",
     "spin_rate",
     "track",
+    "write_overlay",
     "write_video_trk",
 ]

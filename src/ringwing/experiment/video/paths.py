@@ -17,22 +17,26 @@ bend it) and the deviation from that prediction measures the jerk.
   candidate within ``max_speed`` per frame.  A candidate is in the gate within ``gate`` squared
   standard deviations, or ``gate_floor_px``.
 * **Score.**  Each detection of a path adds ``1 - d^2 / (2 gate)`` (1 on the prediction, 1/2 at
-  the gate's edge; 1/2 for the first two, which nothing confirms yet) less ``AREA_COST`` times
-  how far its area is from the path's recent areas (log ratio over log 4), and each frame the path
-  passes without a detection costs ``MISS_COST``.  A path ends after ``max_bridge`` frames in a row
-  without a detection.  Paths whose last three detections agree have the same future, so only the
-  best of them is kept (the Viterbi step), and at most ``BEAM`` paths are kept per frame.
-* **Choice.**  A thrown object moves: paths that move at least their own size per frame (from
-  their first detection to their last, over the median extent, ``FAST_RATIO``) come before slower
-  ones (walkers, a swaying branch, a hand that stops), and among those the highest score wins.  With a hint of
+  the gate's edge; 1/2 for the first two, which nothing confirms yet), times its area over
+  ``MIN_OBJECT_AREA`` up to 1 (fragments of walkers, leaves and compression noise are smaller
+  than the smallest object tracked, and count in part), less ``AREA_COST`` times how far its area
+  is from the path's recent areas (log ratio over log 4); each frame the path passes without a
+  detection costs ``MISS_COST`` (not counted after its last detection: it may have ended).  A path
+  ends after ``max_bridge`` frames in a row without a detection.  Paths whose last three
+  detections agree have the same future, so only the best of them is kept (the Viterbi step);
+  at most ``PER_DETECTION`` paths through each detection and ``BEAM`` in all are kept per frame.
+* **Choice.**  A thrown object moves: each path's score is weighed by a motion term, its net
+  speed (first detection to last) over ``FAST_RATIO`` times its size (the square root of its
+  median area) per frame, up to 1, so that walkers, a swaying branch, a hand that stops or a
+  fragment jittering in place rank low however long they last; the highest wins.  With a hint of
   the first position only paths that begin within ``first_radius_px`` of it count.  When the best
-  path that shares less than half of its detections with the winner scores within
-  ``AMBIGUITY_MARGIN`` of it, the two are equally plausible: the one with the larger candidates
-  (area x contrast x colour, the follower's old rule) is taken and the choice is **reported**
-  (:attr:`Choice.ambiguous`), never made silently.
+  path that shares less than half of its detections with the winner ranks within
+  ``AMBIGUITY_MARGIN`` of it, the two are equally plausible: the moving one, then the one with
+  the larger candidates (area x contrast x colour, the follower's old rule), is taken and the
+  choice is **reported** (:attr:`Choice.ambiguous`), never made silently.
 
 Nothing is invented: the chosen path's detections are the found frames, the frames it passes
-between them are bridged by the smoother (:mod:`.follow`), and the frames before its first or
+between them are bridged by the smoother (:mod:`.verdict`), and the frames before its first or
 after its last detection are missing.
 """
 
@@ -55,7 +59,7 @@ MIN_OBJECT_AREA = 20.0
 FAST_RATIO = 1.0
 #: A path whose only candidate in a frame gains this much is not also continued without it.
 SURE_GAIN = 0.9
-#: Two paths within this score of each other are equally plausible.
+#: Two paths ranking within this of each other are equally plausible.
 AMBIGUITY_MARGIN = 1.0
 
 

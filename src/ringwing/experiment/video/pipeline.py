@@ -1,14 +1,17 @@
-"""Tracking a clip: background, then every frame located and followed, streaming (trackpy's ``batch``).
+"""Tracking a clip: background, then every frame located and linked, streaming (trackpy's ``batch``).
 
-:func:`track` is the whole pipeline and the fast path: the follower's prediction narrows the
-search to a window around the object, so a 1920x1080 frame costs little more than its decoding;
-frames searched whole (no track yet, or the object gone) take the coarse path of :mod:`.coarse`.
-:func:`batch` locates candidates in every frame of the region without a motion model (a table, to
-inspect or to link yourself), and :func:`link` follows the object through such a table; they
-give the same track as :func:`track` where the windows do not cut a candidate.
+:func:`track` is the whole pipeline and the fast path: every frame's candidates go to the
+linking over the clip (:mod:`.paths`), and while the best path's prediction holds all that the
+last frame showed, the next frame is searched in a window around it, so a 1920x1080 frame costs
+little more than its decoding; frames searched whole take the coarse path of :mod:`.coarse`.
+A camera that moves or changes its exposure is brought onto the background's reference first
+(:mod:`.steady`); the positions are reported in each frame's own pixels.  :func:`batch` locates
+candidates in every frame of the region without a motion model (a table, to inspect or to link
+yourself; no camera compensation), and :func:`link` links such a table; they give the same track
+as :func:`track` where the windows do not cut a candidate.
 
 Memory is bounded whatever the clip's length: one decoded frame at a time, the background's
-samples while it is built, and a few numbers per frame.
+samples while it is built, and a few numbers per candidate.
 """
 
 from __future__ import annotations
