@@ -172,6 +172,18 @@ def upload_observations(filename, contents, camera, offset_text, length_unit) ->
     return observed, {"observations": f"{filename}: {count} points ({names}), plane {observed['plane']}"}
 
 
+def upload_video(filename, contents) -> tuple[object, str, list]:
+    """Track an uploaded video: ``(PNG data URL of frames drawn, message, rows)``; bad input keeps the
+    frames shown and says why."""
+    from .video import tracked_video
+
+    try:
+        tracked = tracked_video(filename, contents)
+    except FieldError as exc:
+        return KEEP, str(exc), KEEP
+    return tracked["image"], tracked["summary"], tracked["rows"]
+
+
 def download_csv(spec) -> object:
     """The nominal flight with its corridor as CSV, for ``dcc.Download`` (``KEEP`` before any flight)."""
     if spec is None:

@@ -247,6 +247,28 @@ def _study_tab():
     )
 
 
+def _video_tab():
+    return dcc.Tab(
+        label="Video",
+        value="video",
+        children=[
+            html.P(
+                "A video of a throw, tracked as ringwing track-video tracks it: on the frames shown, "
+                "the search window (grey), the candidates rejected (orange), the one taken (green), "
+                "the track and each frame's status (found, bridged, missing)."
+            ),
+            _upload("video-upload", "a video (MP4, MOV, AVI, MKV)"),
+            html.Div(id="video-msg", className="field-msg"),
+            dcc.Loading(
+                [
+                    html.Img(id="video-frames", className="video-frames", alt="frames of the tracked video"),
+                    html.Table(id="video-table", className="summary"),
+                ]
+            ),
+        ],
+    )
+
+
 def build() -> html.Div:
     """The page."""
     return html.Div(
@@ -284,6 +306,7 @@ def build() -> html.Div:
                                         ],
                                     ),
                                     _study_tab(),
+                                    _video_tab(),
                                 ],
                             ),
                         ],

@@ -132,6 +132,21 @@ def register(app) -> None:
         return _out(observed), "; ".join(messages.values())
 
     @app.callback(
+        Output("video-frames", "src"),
+        Output("video-msg", "children"),
+        Output("video-table", "children"),
+        Input("video-upload", "contents"),
+        State("video-upload", "filename"),
+        prevent_initial_call=True,
+    )
+    def _video(contents, filename):
+        image, message, rows = cb.upload_video(filename, contents)
+        header = ["frame", "t (s)", "status", "x (px)", "y (px)"]
+        cells = [] if rows is cb.KEEP else [["" if v is None else v for v in row] for row in rows]
+        table = no_update if rows is cb.KEEP else summary_table((header, cells))
+        return _out(image), message, table
+
+    @app.callback(
         Output("csv-file", "data"),
         Input("download-csv", "n_clicks"),
         State("spec", "data"),

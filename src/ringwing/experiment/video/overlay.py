@@ -24,6 +24,23 @@ GREEN, ORANGE, YELLOW = (40, 220, 60), (255, 140, 0), (255, 230, 0)
 GREY, WHITE = (160, 160, 160), (255, 255, 255)
 
 
+def drawn_frames(result, only=None):
+    """Yield ``(frame, rgb)`` for the frames of ``result``'s range (or only those in ``only``), each
+    decoded again and drawn on as in the overlay (RGB ``uint8``, even width and height)."""
+    cv2 = require("cv2")
+    reader = VideoReader(result.video.path, frame_rate_hz=result.video.frame_rate_hz)
+    start, end = int(result.frame[0]), int(result.frame[-1])
+    row_of = {int(f): i for i, f in enumerate(result.frame)}
+    height, width = result.video.height // 2 * 2, result.video.width // 2 * 2
+    trail: list[tuple[int, int]] = []
+    for frame in reader.frames(start, end):
+        i = row_of[frame.index]
+        image = _rgb(cv2, frame)[:height, :width].copy()
+        _draw(cv2, image, result, i, frame.index, trail)  # the trail grows on every frame
+        if only is None or frame.index in only:
+            yield frame.index, image
+
+
 def write_overlay(path, result, *, crf: int = 20) -> Path:
     """Write ``result``'s clip with its track drawn to ``path`` (MP4); returns the path.
 
@@ -36,26 +53,20 @@ def write_overlay(path, result, *, crf: int = 20) -> Path:
     crf : int
         libx264 quality (lower is better).
     """
-    av, cv2 = require("av"), require("cv2")
+    av = require("av")
     from ...analysis.io import atomic_path
 
     path = Path(path)
-    reader = VideoReader(result.video.path, frame_rate_hz=result.video.frame_rate_hz)
-    start, end = int(result.frame[0]), int(result.frame[-1])
     row_of = {int(f): i for i, f in enumerate(result.frame)}
     base = Fraction(1, 90000)
     rate = Fraction(result.video.frame_rate_hz).limit_denominator(1000)
     with atomic_path(path) as tmp, av.open(str(tmp), "w", format="mp4") as container:
         stream = container.add_stream("libx264", rate=rate)
-        stream.width, stream.height = result.video.width - result.video.width % 2, \
-            result.video.height - result.video.height % 2
+        stream.width, stream.height = result.video.width // 2 * 2, result.video.height // 2 * 2
         stream.pix_fmt, stream.time_base, stream.codec_context.time_base = "yuv420p", base, base
         stream.options = {"crf": str(int(crf))}
-        trail: list[tuple[int, int]] = []
-        for frame in reader.frames(start, end):
-            i = row_of[frame.index]
-            image = _rgb(cv2, frame)[: stream.height, : stream.width].copy()
-            _draw(cv2, image, result, i, frame.index, trail)
+        for index, image in drawn_frames(result):
+            i = row_of[index]
             video_frame = av.VideoFrame.from_ndarray(image, format="rgb24")
             video_frame.pts = round(float(result.t_s[i] - result.t_s[0]) / base)
             video_frame.time_base = base
