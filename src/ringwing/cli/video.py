@@ -233,6 +233,11 @@ def _summary(result, coords) -> str:
     lines = [f"{info.path}: {info.width}x{info.height}, {plain(round(info.frame_rate_hz, 3))} fps, "
              f"frames {result.settings['start_frame']} to {result.settings['end_frame']}",
              f"found {counts['found']}, bridged {counts['bridged']} (estimated), missing {counts['missing']}"]
+    notes = (("the camera moves (frames aligned on the first sampled)", "camera_moves"),
+             ("the exposure changes (corrected)", "exposure_changes"))
+    camera = [what for what, key in notes if result.settings.get(key)]
+    if camera:
+        lines.append("; ".join(camera))
     found = result.found
     if found.any():
         first, last = result.frame[found][[0, -1]]

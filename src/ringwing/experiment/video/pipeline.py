@@ -165,7 +165,7 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
     rows = rows_of(choice, seen, settings, roi_box, diagonal)
     candidates = _candidates(choice)
     if steadier is not None and steadier.moving:
-        rows, candidates = _to_frames(rows, candidates, matrices)
+        rows, candidates, windows = _to_frames(rows, candidates, windows, matrices)
     recorded = {
         "start_frame": start, "end_frame": end, "roi": list(roi_box.as_roi()),
         "first": None if first is None else [float(v) for v in first],
@@ -300,17 +300,21 @@ def _candidates(choice) -> dict:
             for frame, detections in choice.candidates.items()}
 
 
-def _to_frames(rows, candidates, matrices):
-    """Positions linked on the reference brought back into each frame's own image coordinates."""
+def _to_frames(rows, candidates, windows, matrices):
+    """Positions, boxes and windows linked on the reference brought back into each frame's own
+    image coordinates (a box or window: the bounding rectangle of its corners, whole pixels)."""
     from .steady import inverse_point
+
+    def box_back(matrix, x0, y0, x1, y1):
+        xs, ys = zip(*(inverse_point(matrix, x, y) for x in (x0, x1) for y in (y0, y1)), strict=True)
+        return math.floor(min(xs)), math.floor(min(ys)), math.ceil(max(xs)), math.ceil(max(ys))
 
     for row in rows:
         if math.isfinite(row["x_px"]):
             row["x_px"], row["y_px"] = inverse_point(matrices[row["frame"]], row["x_px"], row["y_px"])
-    moved = {}
-    for frame, listed in candidates.items():
-        moved[frame] = [(*inverse_point(matrices[frame], x, y), *box) for x, y, *box in listed]
-    return rows, moved
+    moved = {frame: [(*inverse_point(matrices[frame], x, y), *box_back(matrices[frame], *box[:4]), box[4])
+                     for x, y, *box in listed] for frame, listed in candidates.items()}
+    return rows, moved, {frame: box_back(matrices[frame], *w) for frame, w in windows.items()}
 
 
 def _check_hint(settings, roi) -> None:
