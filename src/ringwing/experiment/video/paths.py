@@ -216,7 +216,7 @@ class Linker:
         The best path, of at least two detections, ending on a detection of the last frame: a
         window around its prediction is searched (the fast path of :func:`~.pipeline.track`) when
         it also holds every other candidate of the last frame (:meth:`last_points`), so that the
-        window loses nothing that was seen.
+        window loses nothing that was seen but specks.
         """
         if not self.paths:
             return None
@@ -224,8 +224,9 @@ class Linker:
         return best if best.misses == 0 and len(best.detections) >= 2 else None
 
     def last_points(self) -> list[tuple[float, float]]:
-        """The candidates' positions in the last frame taken."""
-        return [d.xy for d in self.frames.get(self.last_frame, [])]
+        """The positions of the last frame's candidates, but specks (under half the smallest
+        object's area, counting a quarter or less in a path's score) that no window need hold."""
+        return [d.xy for d in self.frames.get(self.last_frame, []) if d.candidate.area >= MIN_OBJECT_AREA / 2]
 
     def predict(self, path: Path, t: float) -> tuple[float, float, float]:
         """``(x, y, reach)``: the path's prediction at ``t`` and how far a gated candidate may be (px)."""
