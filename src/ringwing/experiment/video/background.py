@@ -108,7 +108,7 @@ def smoothed_d(d_luma, d_cb, d_cr, sigma_px: float) -> np.ndarray:
     return np.sqrt(s_luma * s_luma + s_chroma * s_chroma)
 
 
-def noise_of_smoothed_d(lumas, cbs, crs, luma, cb, cr, sigma_px: float, count: int = 5,
+def noise_of_smoothed_d(lumas, cbs, crs, luma, cb, cr, sigma_px: float, count: int = 3,
                         patch: int = 64) -> float:
     """The noise scale of :func:`smoothed_d` (as :func:`_noise_of_d`, on ``count`` of the samples).
 
