@@ -3,7 +3,8 @@
 The clips (tests/data/real, made by tests/data/real/make_composites.py from OpenCV's sample
 videos vtest.avi and tree.avi, Apache-2.0; see tests/data/real/README.md) keep the camera's own
 noise, compression and blur; the ball's true sub-pixel centroid is known because it was drawn.
-Targets of the issue, in pixels: >= 98 % of the in-flight frames found, <= 0.5 px RMS (1.5 px
+Too short a video or range (a single frame included) is refused in one line.  Targets of the
+issue, in pixels: >= 98 % of the in-flight frames found, <= 0.5 px RMS (1.5 px
 with heavy compression), no frame assigned to a distractor (a found position more than 3 px
 from the ball).  Clips where the tracker misses the targets are marked xfail (strict, so that a
 fix shows) with the figures measured when they were written.
@@ -99,3 +100,17 @@ def test_overlay_is_written_whole_with_every_frame(tmp_path, capsys):
     assert main(["track-video", str(REAL / "tree_vfr.mp4"), "--overlay", str(tmp_path / "x.avi")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "--overlay" in err[0] and ".avi is not allowed" in err[0]
+
+
+@pytest.mark.parametrize(("frames", "argv", "fragment"), [
+    (1, [], "the video holds a single frame; tracking needs at least 3"),
+    (2, [], "the video holds 2 frames; tracking needs at least 3"),
+    (5, ["--start-frame", "3"], "--start-frame, --end-frame: frames 3 to 4 are 2 frames; tracking needs"),
+])
+def test_too_few_frames_are_one_line_and_exit_2(tmp_path, capsys, frames, argv, fragment):
+    from tests import _render as render
+
+    path = render.encode([render.background_image(320, 180)] * frames, tmp_path / "short.mp4", 30, 18)
+    assert main(["track-video", str(path), *argv]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and fragment in err[0], err

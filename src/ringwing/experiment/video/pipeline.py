@@ -60,6 +60,30 @@ def frame_range(info, start_frame: int = 0, end_frame: int | None = None) -> tup
     return start_frame, end
 
 
+#: Fewest frames a range may hold: a path is three detections (:mod:`.paths`).
+MIN_FRAMES = 3
+
+
+def check_length(info, start: int, end: int) -> None:
+    """Refuse a range too short to track (a single-frame video included), naming it.
+
+    Raises
+    ------
+    ValueError
+        ``clip.mp4: the video holds a single frame; tracking needs at least 3``.
+    """
+    count = end - start + 1
+    if count >= MIN_FRAMES:
+        return
+    if info.frame_count < MIN_FRAMES:
+        held = "a single frame" if info.frame_count == 1 else f"{info.frame_count} frames"
+        raise ValueError(f"{info.path}: the video holds {held}; tracking needs at least {MIN_FRAMES} "
+                         "(a path is three detections)")
+    raise ValueError(f"start_frame, end_frame: frames {start} to {end} are {count} frame"
+                     f"{'' if count == 1 else 's'}; tracking needs at least {MIN_FRAMES} (a path is three "
+                     "detections)")
+
+
 def reader_of(video, frame_rate_hz: float | None = None) -> VideoReader:
     """``video`` opened (a path) or as given (a reader), with ``frame_rate_hz`` if given."""
     if isinstance(video, VideoReader):
@@ -110,13 +134,14 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
     Raises
     ------
     ValueError
-        Not a video, an empty one, a frame range or region that does not fit the video, a hint
-        outside the region; :class:`NoObjectFound` when nothing moving is found (naming the frames
-        searched).
+        Not a video, an empty one, one or a range of fewer than 3 frames, a frame range or region
+        that does not fit the video, a hint outside the region; :class:`NoObjectFound` when
+        nothing moving is found (naming the frames searched).
     """
     reader = reader_of(video, frame_rate_hz)
     info = reader.info
     start, end = frame_range(info, start_frame, end_frame)
+    check_length(info, start, end)
     roi_box = roi_region(roi, info.width, info.height)
     frame_box = roi_region(None, info.width, info.height)
     region = even(roi_box, frame_box)
