@@ -14,15 +14,25 @@ so ``import ringwing`` stays fast.
 
 from importlib import import_module
 
+from ._version import __version__
 from .bodies import Body, Ring
 from .flight import Flight, simulate
 from .launch import Environment, Launch
-
-__version__ = "0.2.0"
+from .scenario import Scenario
 
 _LAZY_MODULES = ("aero", "analysis", "experiment", "plotting", "results", "core")
 
-__all__ = ["Body", "Environment", "Flight", "Launch", "Ring", "__version__", "simulate", *_LAZY_MODULES]
+__all__ = [
+    "Body",
+    "Environment",
+    "Flight",
+    "Launch",
+    "Ring",
+    "Scenario",
+    "__version__",
+    "simulate",
+    *_LAZY_MODULES,
+]
 
 
 def __getattr__(name):

@@ -18,6 +18,12 @@ import numpy as np
 from . import _validation as check
 from ._validation import show
 from .core import layout as lay
+from .errors import InputError
+
+# SCALE_NAMES: the multipliers of the aerodynamic model a flight can carry (lift, drag,
+# centre-of-pressure distance, wall shear stress; 1 = the model as is), with their slots in the
+# parameter vector, come from the registry
+from .parameters import PARAMETERS, SCALE_NAMES
 
 #: Default relative tolerance of the adaptive method; the benchmark
 #: ``benchmarks/flight.py`` measures the landing error it gives.
@@ -32,12 +38,6 @@ DEFAULT_T_MAX = 120.0
 #: Step budget of one flight (accepted and rejected steps); then ``"max_steps"``.
 DEFAULT_MAX_STEPS = 1_000_000
 
-#: Multipliers of the aerodynamic model a flight can carry: lift, drag,
-#: centre-of-pressure distance and wall shear stress (1 = the model as is).
-SCALE_NAMES = ("cl", "cd", "cop", "shear")
-_SCALE_INDEX = dict(
-    zip(SCALE_NAMES, (lay.CL_SCALE, lay.CD_SCALE, lay.COP_SCALE, lay.SHEAR_SCALE), strict=True)
-)
 
 
 def parameter_vectors(
@@ -53,6 +53,7 @@ def parameter_vectors(
     spin_sign,
     scales: dict,
     aero_on: bool,
+    wind=(0.0, 0.0, 0.0),
 ) -> np.ndarray:
     """The per-flight parameter vectors of :mod:`ringwing.core.layout`, one row per flight.
 
@@ -83,6 +84,10 @@ def parameter_vectors(
         others are 1.
     aero_on : bool
         False for the reference parabola.
+    wind : sequence of 3 (scalar or array), optional
+        Velocity of the air over the ground, m/s (x downrange, y left, z up); still air by
+        default.  The extension point of the wind (:data:`ringwing.core.layout.WIND_X`): the
+        core reads it where the air velocity is formed; no public input sets it yet.
 
     Returns
     -------
@@ -100,9 +105,12 @@ def parameter_vectors(
         lay.GRAVITY: gravity,
         lay.SPIN_SIGN: spin_sign,
         lay.AERO_ON: 1.0 if aero_on else 0.0,
+        lay.WIND_X: wind[0],
+        lay.WIND_Y: wind[1],
+        lay.WIND_Z: wind[2],
     }
-    for name, index in _SCALE_INDEX.items():
-        columns[index] = scales.get(name, 1.0)
+    for name in SCALE_NAMES:
+        columns[PARAMETERS[name].slot] = scales.get(name, 1.0)
     shape = np.broadcast_shapes(*(np.shape(v) for v in columns.values()))
     p = np.zeros((int(np.prod(shape)), lay.N_PARAMS))
     for index, value in columns.items():
@@ -154,8 +162,9 @@ def integration_settings(
     # an option the method does not use would be ignored without a word: refuse it instead
     fixed = ", ".join(lay.FIXED_STEP_METHODS)
     if method == "rk45" and dt is not None:
-        raise ValueError(
-            f"dt: {show(dt)} s applies only to the fixed-step methods ({fixed}); "
+        raise InputError(
+            "dt",
+            f"{show(dt)} s applies only to the fixed-step methods ({fixed}); "
             "method 'rk45' chooses its own steps: give rtol (and max_step) instead, or a fixed-step method"
         )
     for name, value in (("rtol", rtol), ("max_step", max_step)):
@@ -171,7 +180,7 @@ def integration_settings(
     if isinstance(max_steps, bool) or not isinstance(max_steps, int) or max_steps < 1:
         raise ValueError(f"max_steps: {show(max_steps)} is not allowed; it must be a whole number >= 1")
     if dt > t_max:
-        raise ValueError(f"dt: {show(dt)} s is longer than t_max {show(t_max)} s")
+        raise InputError("dt", f"{show(dt)} s is longer than t_max {show(t_max)} s")
     return {
         "method": method,
         "dt": dt,

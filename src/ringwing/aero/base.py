@@ -37,6 +37,7 @@ from __future__ import annotations
 import copy
 import math
 from abc import ABC, abstractmethod
+from typing import NamedTuple
 
 import numpy as np
 
@@ -49,6 +50,21 @@ from ringwing.core.aerokernel import (
     SPIN_COP,
     AeroKernel,
 )
+from ringwing.errors import InputError
+
+
+class FamilyParameter(NamedTuple):
+    """One parameter of an aerodynamic model's family of member tables.
+
+    The family protocol is described in :mod:`ringwing.analysis.parameters`.
+    """
+
+    nominal: float
+    low: float  #: allowed values are >= low
+    high: float  #: and <= high
+    unit: str
+    description: str
+
 
 #: Kinematic viscosity of air at 20 degC (m^2/s), section 'Theoretical
 #: Approximations' (printed there with the wrong unit kg/m^2).
@@ -233,7 +249,7 @@ class AeroModel(ABC):
         if speed is not None and self.cd_viscous_coef > 0.0:
             v = np.asarray(speed, dtype=np.float64)
             if not np.all(np.isfinite(v)) or np.any(v <= 0):
-                raise ValueError(f"speed: {show(speed)} is not allowed; finite speeds > 0 m/s are required")
+                raise InputError("speed", f"{show(speed)} is not allowed; finite speeds > 0 m/s are required")
             value = value + self.cd_viscous_coef * np.sqrt(check.positive("nu", nu) / v)
         return value * self._spin_factor(SPIN_CD, spin)
 

@@ -15,23 +15,22 @@ run again from its output (:func:`rerun_command`).  CSV files of ringwing
 ``# ringwing_study: {json}``; :func:`load_table` still reads them.
 
 Every file is written through a temporary file in the same folder that is
-renamed over the target when complete (:func:`atomic_path`): a crash or an
+renamed over the target when complete (:func:`ringwing._io.atomic_path`): a crash or an
 interrupt leaves the previous file, never half a new one.
 """
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import json
-import os
 import platform
-import secrets
 from pathlib import Path
 
 import numpy as np
 
-from .. import __version__
+from .._io import atomic_path, atomic_paths
+from .._version import __version__
+from ..errors import MissingExtra
 
 METADATA_KEY = "ringwing_study"
 FORMATS = (".parquet", ".csv")
@@ -45,38 +44,6 @@ def sidecar_path(path) -> Path:
     """The file holding the study definition of the CSV study file ``path``."""
     path = Path(path)
     return path.with_name(path.name + SIDECAR_SUFFIX)
-
-
-@contextlib.contextmanager
-def atomic_path(path):
-    """A temporary path beside ``path``; renamed onto ``path`` when the block ends without error.
-
-    The temporary name keeps the suffix of ``path`` (writers that infer a
-    format or a compression from it see the same one) and lies in the same
-    folder, so that the final :func:`os.replace` is a rename on one file
-    system: readers see either the old file or the complete new one.
-
-    Parameters
-    ----------
-    path : str or path-like
-        The file to write.
-
-    Yields
-    ------
-    pathlib.Path
-        Where the block writes the file (it does not exist yet).  If the
-        block raises, or is interrupted, the temporary file is removed and
-        ``path`` is left as it was.
-    """
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.{secrets.token_hex(4)}.tmp{path.suffix}")
-    try:
-        yield tmp
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            tmp.unlink()
-        raise
 
 
 def _plain(value):
@@ -113,9 +80,9 @@ def study_definition(kind: str, **fields) -> dict:
 def save_table(table, path, study: dict) -> Path:
     """Write ``table`` (a DataFrame) with ``study`` to ``path`` (.parquet or .csv).
 
-    A CSV gets its definition in :func:`sidecar_path` (``x.csv.ringwing.json``);
-    a Parquet file in its schema metadata.  Both are written atomically
-    (:func:`atomic_path`); an existing file is replaced.
+    A CSV gets its definition in :func:`sidecar_path` (``x.csv.ringwing.json``), written with
+    the table as a pair: both or neither (:func:`ringwing._io.atomic_paths`); a Parquet file
+    gets it in its schema metadata.  An existing file is replaced.
 
     Returns
     -------
@@ -132,18 +99,17 @@ def save_table(table, path, study: dict) -> Path:
             import pyarrow as pa
             import pyarrow.parquet as pq
         except ImportError:  # pragma: no cover - depends on the environment
-            raise RuntimeError('Parquet needs pyarrow: pip install "ringwing[parquet]"') from None
+            raise MissingExtra('Parquet needs pyarrow: pip install "ringwing[parquet]"') from None
         arrow = pa.Table.from_pandas(table, preserve_index=False)
         metadata = dict(arrow.schema.metadata or {})
         metadata[METADATA_KEY.encode()] = text.encode()
         with atomic_path(path) as tmp:
             pq.write_table(arrow.replace_schema_metadata(metadata), tmp)
         return path
-    # The definition first: a table on disk then always has the definition it was saved with.
-    with atomic_path(sidecar_path(path)) as tmp:
-        tmp.write_text(text + "\n", encoding="utf-8")
-    with atomic_path(path) as tmp:
-        table.to_csv(tmp, index=False, float_format="%.12g")
+    # the table and its definition as a pair: both written, or neither (a full disk keeps the old pair)
+    with atomic_paths(path, sidecar_path(path)) as (table_tmp, sidecar_tmp):
+        sidecar_tmp.write_text(text + "\n", encoding="utf-8")
+        table.to_csv(table_tmp, index=False, float_format="%.12g")
     return path
 
 
@@ -285,7 +251,6 @@ def rerun_command(path) -> list[str]:
 
 
 __all__ = [
-    "atomic_path",
     "flown_aero",
     "flown_table",
     "load_table",

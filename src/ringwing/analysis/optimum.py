@@ -19,16 +19,19 @@ import math
 
 import numpy as np
 
+from ..errors import InputError
+from ..scenario import study_arguments
 from .batch import part_of, simulate_many
 from .parameters import PARAMETERS, parameter
-from .uncertainty import _perturbed_values, check_uncertainties, rss_bounds, study_inputs
+from .uncertainty import check_uncertainties, perturbed_values, rss_bounds, study_inputs
 
 OBJECTIVES = ("distance_m", "time_aloft_s")
 #: Golden-section iterations: the bracket shrinks by 0.618 each (40: by 4e-9).
 GOLDEN_ITERATIONS = 40
 _INVPHI = (math.sqrt(5.0) - 1.0) / 2.0
-#: Default search bounds per parameter (its units).
-DEFAULT_BOUNDS = {"angle": (0.0, 45.0), "aoa": (-10.0, 20.0), "speed": (5.0, 30.0), "spin": (5.0, 100.0)}
+#: Default search intervals (in each parameter's unit): the registry's ``search``
+#: (:mod:`ringwing.parameters`).
+DEFAULT_BOUNDS = {name: p.search for name, p in PARAMETERS.items() if p.search is not None}
 
 
 @dataclasses.dataclass
@@ -130,12 +133,16 @@ def optimize(
     grid_points : int
         Points of the first, coarse search.
     """
+    # a Scenario in place of ring, launch, aero, env, method and the integration settings
+    ring, launch, aero, env, method, batch_kwargs = study_arguments(
+        ring, launch, aero, env, method, batch_kwargs
+    )
     import pandas as pd
 
     if objective not in OBJECTIVES:
         raise ValueError(f"objective: {objective!r} is not allowed; choose one of {', '.join(OBJECTIVES)}")
     if not 0.0 < fraction < 1.0:
-        raise ValueError(f"fraction: {fraction!r} must lie in (0, 1)")
+        raise InputError("fraction", f"{fraction!r} must lie in (0, 1)")
     if isinstance(grid_points, bool) or not isinstance(grid_points, int) or grid_points < 5:
         raise ValueError(f"grid_points: {grid_points!r} must be a whole number >= 5")
     nominal, uncertainties, known = study_inputs(ring, launch, aero, env, uncertainties)
@@ -144,7 +151,7 @@ def optimize(
         bounds = _default_bounds(chosen, nominal[param])
     low, high = (float(b) for b in bounds)
     if not low < high:
-        raise ValueError(f"bounds: {bounds!r} must be (low, high) with low < high")
+        raise InputError("bounds", f"{bounds!r} must be (low, high) with low < high")
     chosen.check(np.array([low, high]))
     uncertainties.pop(param, None)  # the optimised parameter is chosen, not uncertain
     for edge in (low, high):
@@ -155,8 +162,8 @@ def optimize(
     def evaluate(points: np.ndarray) -> np.ndarray:
         """Objective for ``points`` of shape (variants, m): variant v uses the v-th +-delta run."""
         m = points.shape[1]
-        values, _, runs = _perturbed_values(nominal, uncertainties, base={param: np.zeros(m)}, points=m)
-        values[param] = points.ravel()  # run-major, as _perturbed_values lays out
+        values, _, runs = perturbed_values(nominal, uncertainties, base={param: np.zeros(m)}, points=m)
+        values[param] = points.ravel()  # run-major, as perturbed_values lays out
         calls.append(m)  # one checkpoint sub-folder per evaluation, in the order they happen
         part = part_of(batch_kwargs, f"evaluation-{len(calls):03d}")
         batch = simulate_many(ring, launch, aero, env, method, values=values, **part)
@@ -267,12 +274,16 @@ def optimize_many(
     dict
         ``best`` (parameter -> value), the objective value, evaluations.
     """
+    # a Scenario in place of ring, launch, aero, env, method and the integration settings
+    ring, launch, aero, env, method, batch_kwargs = study_arguments(
+        ring, launch, aero, env, method, batch_kwargs
+    )
     from scipy.optimize import differential_evolution
 
     if objective not in OBJECTIVES:
         raise ValueError(f"objective: {objective!r} is not allowed; choose one of {', '.join(OBJECTIVES)}")
     if not bounds:
-        raise ValueError("bounds: name at least one parameter")
+        raise InputError("bounds", "name at least one parameter")
     names = list(bounds)
     _, _, known = study_inputs(ring, launch, aero, env, {})
     for name in names:

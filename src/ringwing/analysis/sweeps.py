@@ -17,14 +17,16 @@ import dataclasses
 import numpy as np
 
 from ..bodies import Ring
+from ..errors import InputError
 from ..launch import Launch
+from ..scenario import study_arguments
 from .batch import MAX_FLIGHTS, BatchResult, part_of, simulate_many
 from .parameters import PARAMETERS, paper_uncertainties, parameter
 from .uncertainty import (
     NORMAL_SIGMAS,
-    _perturbed_values,
     check_uncertainties,
     draw,
+    perturbed_values,
     rss_bounds,
     study_inputs,
 )
@@ -136,6 +138,10 @@ def sweep(
     n, seed
         Monte Carlo draws per point and their seed.
     """
+    # a Scenario in place of ring, launch, aero, env, method and the integration settings
+    ring, launch, aero, env, method, batch_kwargs = study_arguments(
+        ring, launch, aero, env, method, batch_kwargs
+    )
     import pandas as pd
 
     if band not in BANDS:
@@ -152,8 +158,9 @@ def sweep(
         check_uncertainties(local, uncertainties, sigmas=sigmas, known=known)
     if band == "montecarlo":
         if isinstance(n, bool) or not isinstance(n, int) or n < 2 or (n + 1) * points > MAX_FLIGHTS:
-            raise ValueError(
-                f"n: {n!r} is not allowed; need a whole number >= 2 draws per point and at most "
+            raise InputError(
+                "n",
+                f"{n!r} is not allowed; need a whole number >= 2 draws per point and at most "
                 f"{MAX_FLIGHTS} flights in all ({points} points)"
             )
         offsets = (
@@ -170,7 +177,7 @@ def sweep(
                 column[1:] += offsets[name][:, None]
             values_all[name] = column.ravel()
     else:
-        values_all, _, runs = _perturbed_values(nominal, uncertainties, base=base, points=points)
+        values_all, _, runs = perturbed_values(nominal, uncertainties, base=base, points=points)
     batch = simulate_many(ring, launch, aero, env, method, values=values_all, **batch_kwargs)
     table = pd.DataFrame({known[k].column: v for k, v in base.items()})
     # the body each point flew, when it follows the swept geometry (BatchResult.body)

@@ -24,7 +24,9 @@ import math
 import numpy as np
 
 from ..core import summary as cs
+from ..errors import InputError
 from ..launch import Environment
+from ..scenario import study_arguments
 from .batch import MAX_FLIGHTS, MAX_GRID_POINTS, BatchResult, part_of, simulate_many
 from .outcome import FlightsDidNotLand
 from .parameters import PARAMETERS, SCALE_PARAMETERS, aero_parameters, nominal_values, paper_uncertainties
@@ -207,7 +209,7 @@ class CorridorResult:
         return out
 
 
-def _perturbed_values(nominal: dict, uncertainties: dict, base: dict | None = None, points: int = 1):
+def perturbed_values(nominal: dict, uncertainties: dict, base: dict | None = None, points: int = 1):
     """Values for the nominal and the +-delta flights (per point when ``base`` varies)."""
     base = {k: np.broadcast_to(np.asarray(v, float), (points,)) for k, v in (base or {}).items()}
     names = list(uncertainties)
@@ -282,12 +284,16 @@ def corridor(
     -------
     CorridorResult
     """
+    # a Scenario in place of ring, launch, aero, env, method and the integration settings
+    ring, launch, aero, env, method, batch_kwargs = study_arguments(
+        ring, launch, aero, env, method, batch_kwargs
+    )
     import pandas as pd
 
     nominal, uncertainties, known = study_inputs(ring, launch, aero, env, uncertainties)
     uncertainties = check_uncertainties(nominal, uncertainties, known=known)
     _check_output_dt(output_dt)
-    values, names, _ = _perturbed_values(nominal, uncertainties)
+    values, names, _ = perturbed_values(nominal, uncertainties)
     first = simulate_many(ring, launch, aero, env, method, values=values, **part_of(batch_kwargs, "landings"))
     if not first.landed.all():
         run = int(np.argmin(first.landed))
@@ -559,13 +565,19 @@ def monte_carlo(
         Passed to :func:`~ringwing.analysis.batch.simulate_many` (``client``,
         ``scheduler``, ``checkpoint``, ``progress``, ``chunk_size``...).
     """
+    # a Scenario in place of ring, launch, aero, env, method and the integration settings
+    ring, launch, aero, env, method, batch_kwargs = study_arguments(
+        ring, launch, aero, env, method, batch_kwargs
+    )
     import pandas as pd
 
     if isinstance(n, bool) or not isinstance(n, int) or not 2 <= n <= MAX_FLIGHTS:
-        raise ValueError(f"n: {n!r} is not allowed; Monte Carlo needs a whole number from 2 to {MAX_FLIGHTS}")
+        raise InputError(
+            "n", f"{n!r} is not allowed; Monte Carlo needs a whole number from 2 to {MAX_FLIGHTS}"
+        )
     _check_output_dt(output_dt)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise ValueError(f"seed: {seed!r} is not allowed; it must be a whole number >= 0")
+        raise InputError("seed", f"{seed!r} is not allowed; it must be a whole number >= 0")
     if isinstance(confidence, bool) or not isinstance(confidence, int | float) or not 0 < confidence < 1:
         raise ValueError(
             f"confidence: {confidence!r} is not allowed; it must be a number in (0, 1), e.g. 0.95"

@@ -7,17 +7,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .. import separation
 from .forces import TrigQuadratic
 from .geometry import RingGeometry
-from .viscous import friction_drag
 
 #: Angle (rad) at which the small-angle limits are evaluated (the coefficients are exact closed
 #: forms in the angle, so the limit is reached to ~1e-8 relative).
 SMALL_ANGLE = 1e-4
-#: Separated branch of the solver's tables: onset, width (deg) and CN90, the version-2 X-Zylo
-#: values (docs/aero.md; assumptions for any other ring).
-SEPARATION_DEFAULTS = {"onset_deg": 10.0, "width_deg": 6.0, "cn90": 1.2, "cop90": 0.5}
 
 
 @dataclass(frozen=True)
@@ -200,21 +195,9 @@ class RingSolution:
             "seconds": self.seconds,
         }
 
-    def with_viscous(self, speed: float, nu: float, friction: str) -> RingSolution:
-        """The same potential flow with another viscous part."""
-        cd0 = friction_drag(self.geometry, speed, nu, friction)
-        return RingSolution(self.potential, float(speed), float(nu), friction, cd0)
-
     # -- the table ------------------------------------------------------------------------------
     def table(self, *, separation_model: bool = True, name: str | None = None, **separation_options):
         """A flyable :class:`~ringwing.aero.table.AeroTable` over 0 to 90 deg (see :func:`build_table`)."""
         from .table import build_table
 
         return build_table(self, separation_model=separation_model, name=name, **separation_options)
-
-
-def attached_curves(solution: RingSolution):
-    """Attached lift and drag of the solution as :class:`ringwing.aero.separation.Curve` objects."""
-    lift = separation.Curve(solution.cl, solution.cl_slope)
-    drag = separation.Curve(solution.cd, solution.cd_induced_slope)
-    return lift, drag

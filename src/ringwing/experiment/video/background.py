@@ -34,6 +34,8 @@ CHI3_Q99 = 3.3682
 NOISE_STRIDE = 4
 #: The noise quantile is taken in this many tiles across and down, and their median kept.
 NOISE_TILES = 8
+#: The faint objects' smoothing (px, :func:`smoothed_d`; :mod:`.locate` thresholds it).
+SMOOTH_SIGMA_PX = 1.5
 
 
 def chroma_box(window: Region) -> tuple[slice, slice]:
@@ -223,8 +225,6 @@ class MedianBackground:
                      for y in lumas]
         luma, cb, cr = median_network(lumas), median_network(cbs), median_network(crs)
         model = cls(region, luma, cb, cr, _noise_of_d(lumas, cbs, crs, luma, cb, cr), picks)
-        from .locate import SMOOTH_SIGMA_PX
-
         model.smooth_noise = noise_of_smoothed_d(lumas, cbs, crs, luma, cb, cr, SMOOTH_SIGMA_PX)
         model.steadier = steadier if (steadier.moving or steadier.exposure) else None
         return model

@@ -44,16 +44,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._deps import require
+from .background import SMOOTH_SIGMA_PX
 from .region import Region
 
 #: Hysteresis thresholds in multiples of the noise of d, and their floors (8-bit levels).
 LOW_SIGMAS, HIGH_SIGMAS = 4.0, 8.0
 LOW_FLOOR, HIGH_FLOOR = 8.0, 18.0
-#: Faint objects: d of the differences smoothed by a Gaussian of this sigma (px) is thresholded
+#: Faint objects: d of the differences smoothed by a Gaussian of SMOOTH_SIGMA_PX (px) is thresholded
 #: too, at these multiples of its own noise, with these floors (levels): a blurred grey ball a few
 #: levels above a bright background stands out of noise averaged over its area (a matched filter,
 #: :func:`~.background.smoothed_d`).
-SMOOTH_SIGMA_PX = 1.5
 SMOOTH_LOW_SIGMAS, SMOOTH_HIGH_SIGMAS = 4.0, 8.0
 SMOOTH_LOW_FLOOR, SMOOTH_HIGH_FLOOR = 4.0, 8.0
 #: A region whose largest d is under this many high thresholds is weak: its smoothed region is

@@ -54,7 +54,7 @@ def write_overlay(path, result, *, crf: int = 20) -> Path:
         libx264 quality (lower is better).
     """
     av = require("av")
-    from ...analysis.io import atomic_path
+    from ..._io import atomic_path
 
     path = Path(path)
     row_of = {int(f): i for i, f in enumerate(result.frame)}
