@@ -8,6 +8,17 @@ the low threshold keeps the object's faint edges, the high one rejects noise), a
 (``LOW_SIGMAS`` and ``HIGH_SIGMAS`` times the noise of ``d``) with floors for compression
 artefacts, which are not Gaussian.
 
+**Faint objects.**  A small grey or white ball blurred over a bright background may differ by
+fewer levels than the floors.  With the background's smoothed noise measured
+(:func:`~.background.noise_of_smoothed_d`), ``d`` of the differences smoothed by a Gaussian of
+``SMOOTH_SIGMA_PX`` (signed differences averaged before they are combined: a matched filter of
+the object's scale) is thresholded too, at 4 and 8 times its own noise (floors 4 and 8 levels);
+its regions that touch no region found as above and cover at least ``SMOOTH_MIN_AREA`` pixels
+are candidates as well, and one replaces a weak region found as above (its largest ``d`` under
+``FAINT_CONTRAST`` high thresholds, at least ``SMOOTH_MIN_AREA`` pixels) that it holds and
+outgrows: the tip of a faint streak.  Other
+regions stay exactly as they were.
+
 **Sub-pixel centroid.**  Each pixel of a candidate is weighted by the fraction of it the object
 covers: a pixel a fraction c covered shows B + c (P - B) (B the background there, P the object's
 luma, the median over the candidate's core, the pixels above the high threshold), so c = dY /
@@ -33,11 +44,23 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._deps import require
+from .background import SMOOTH_SIGMA_PX
 from .region import Region
 
 #: Hysteresis thresholds in multiples of the noise of d, and their floors (8-bit levels).
 LOW_SIGMAS, HIGH_SIGMAS = 4.0, 8.0
 LOW_FLOOR, HIGH_FLOOR = 8.0, 18.0
+#: Faint objects: d of the differences smoothed by a Gaussian of SMOOTH_SIGMA_PX (px) is thresholded
+#: too, at these multiples of its own noise, with these floors (levels): a blurred grey ball a few
+#: levels above a bright background stands out of noise averaged over its area (a matched filter,
+#: :func:`~.background.smoothed_d`).
+SMOOTH_LOW_SIGMAS, SMOOTH_HIGH_SIGMAS = 4.0, 8.0
+SMOOTH_LOW_FLOOR, SMOOTH_HIGH_FLOOR = 4.0, 8.0
+#: A region whose largest d is under this many high thresholds is weak: its smoothed region is
+#: taken instead if larger (the part of a faint streak above the plain thresholds).
+FAINT_CONTRAST = 1.5
+#: A region found only through the smoothing has at least the area of a disk of 2 sigma radius.
+SMOOTH_MIN_AREA = math.ceil(math.pi * (2 * SMOOTH_SIGMA_PX) ** 2)
 #: A candidate whose median luma contrast is below this (levels) is weighted by d instead.
 LUMA_CONTRAST = 12.0
 #: Pixels covered at least this much count for a candidate's brightness.
@@ -109,23 +132,30 @@ def chroma_of(colour) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Thresholds:
-    """The low and high thresholds on ``d`` (8-bit levels)."""
+    """The low and high thresholds on ``d`` (8-bit levels), and on ``d`` smoothed (None: not used)."""
 
     low: float
     high: float
+    smooth_low: float | None = None
+    smooth_high: float | None = None
 
     @classmethod
-    def from_noise(cls, noise: float, low: float | None = None) -> Thresholds:
-        """From the background's noise (one channel of d), or ``low`` given (the high one twice it)."""
+    def from_noise(cls, noise: float, low: float | None = None,
+                   smooth_noise: float | None = None) -> Thresholds:
+        """From the background's noise (one channel of d), or ``low`` given (the high one twice it);
+        with ``smooth_noise`` (the smoothed d's) the faint-object thresholds too."""
         if low is not None:
             if not (isinstance(low, (int, float)) and math.isfinite(low) and low > 0):
                 raise ValueError(f"threshold: {low!r} must be a number > 0 (8-bit levels)")
             return cls(float(low), 2.0 * float(low))
-        return cls(max(LOW_FLOOR, LOW_SIGMAS * noise), max(HIGH_FLOOR, HIGH_SIGMAS * noise))
+        smooth = (None, None) if smooth_noise is None else (
+            max(SMOOTH_LOW_FLOOR, SMOOTH_LOW_SIGMAS * smooth_noise),
+            max(SMOOTH_HIGH_FLOOR, SMOOTH_HIGH_SIGMAS * smooth_noise))
+        return cls(max(LOW_FLOOR, LOW_SIGMAS * noise), max(HIGH_FLOOR, HIGH_SIGMAS * noise), *smooth)
 
 
 def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=None,
-           min_area: int = 4) -> list[Candidate]:
+           min_area: int = 4, faint: bool = True) -> list[Candidate]:
     """The candidates of one frame inside ``window``, largest score first.
 
     Parameters
@@ -141,19 +171,49 @@ def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=
         The colour prior's (Cb, Cr) direction (:func:`chroma_of`).
     min_area : int
         Fewest pixels of a candidate.
+    faint : bool
+        Look for faint objects too (the smoothed difference, when the thresholds have it).
     """
     cv2 = require("cv2")
     if window.width <= 0 or window.height <= 0:
         return []
     d_luma, d_chroma = background.difference(frame, window)
     d = np.sqrt(d_luma * d_luma + d_chroma * d_chroma)
-    low = (d > thresholds.low).astype(np.uint8)
-    count, labels, stats, _ = cv2.connectedComponentsWithStats(low, connectivity=8)
-    if count <= 1:
-        return []
+    low = d > thresholds.low
     high = d > thresholds.high
+    count, labels, stats, _ = cv2.connectedComponentsWithStats(low.astype(np.uint8), connectivity=8)
+    faint_from = count  # labels from here on are faint regions
     keep = np.unique(labels[high])
     keep = keep[(keep > 0) & (stats[keep, cv2.CC_STAT_AREA] >= min_area)]
+    if faint and thresholds.smooth_low is not None and hasattr(background, "smoothed"):
+        # faint objects, above the noise averaged over their area: regions of the smoothed d that
+        # touch no region found as above, of the filter's scale at least; the others stay as they are
+        smoothed = background.smoothed(frame, window, SMOOTH_SIGMA_PX)
+        s_low, s_high = smoothed > thresholds.smooth_low, smoothed > thresholds.smooth_high
+        _, s_labels, s_stats, _ = cv2.connectedComponentsWithStats(s_low.astype(np.uint8), connectivity=8)
+        # a weak region (its largest d under FAINT_CONTRAST times the high threshold) of the filter's
+        # scale is the part of a faint streak above the plain thresholds: its smoothed region, if
+        # larger, replaces it (a weak region smaller than that is a small object: it stays)
+        weak = [k for k in keep if stats[k, cv2.CC_STAT_AREA] >= SMOOTH_MIN_AREA
+                and d[labels == k].max() < FAINT_CONTRAST * thresholds.high]
+        for k in weak:
+            under = np.unique(s_labels[labels == k])
+            under = under[under > 0]
+            if under.size == 1 and s_stats[under[0], cv2.CC_STAT_AREA] > stats[k, cv2.CC_STAT_AREA]:
+                keep = keep[keep != k]
+                labels = np.where(labels == k, 0, labels)
+        taken = np.unique(s_labels[np.isin(labels, keep) & (labels > 0)])
+        faint = np.unique(s_labels[s_high])
+        big = s_stats[faint, cv2.CC_STAT_AREA] >= SMOOTH_MIN_AREA
+        faint = faint[(faint > 0) & ~np.isin(faint, taken) & big]
+        if faint.size:
+            offset = count  # the faint regions' labels after the others'
+            labels = np.where(np.isin(s_labels, faint), s_labels + offset, labels)
+            stats = np.concatenate([stats, s_stats])
+            high = high | (np.isin(s_labels, faint) & s_high)
+            keep = np.concatenate([keep, faint + offset])
+    if keep.size == 0:
+        return []
     luma = frame.luma[window.y0:window.y1, window.x0:window.x1]
     chroma = _chroma_vectors(frame, window, luma.shape) if colour is not None else None
     found = []
@@ -162,8 +222,14 @@ def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=
         box = (slice(y, y + h), slice(x, x + w))
         member = labels[box] == label
         core = member & high[box]
-        weights = member.astype(float) if background.binary else _coverage(luma[box], d_luma[box], d[box],
-                                                                            member, core)
+        if background.binary:
+            weights = member.astype(float)
+        elif label >= faint_from:
+            # a faint region: its smoothed difference above the low threshold (smoothing keeps the
+            # centroid of what it smooths; the per-pixel coverage is noise at a few levels)
+            weights = np.where(member, np.maximum(smoothed[box] - thresholds.smooth_low, 0.0), 0.0)
+        else:
+            weights = _coverage(luma[box], d_luma[box], d[box], member, core)
         total = float(weights.sum())
         if total <= 0:
             continue

@@ -1,14 +1,17 @@
-"""Tracking a clip: background, then every frame located and followed, streaming (trackpy's ``batch``).
+"""Tracking a clip: background, then every frame located and linked, streaming (trackpy's ``batch``).
 
-:func:`track` is the whole pipeline and the fast path: the follower's prediction narrows the
-search to a window around the object, so a 1920x1080 frame costs little more than its decoding;
-frames searched whole (no track yet, or the object gone) take the coarse path of :mod:`.coarse`.
-:func:`batch` locates candidates in every frame of the region without a motion model (a table, to
-inspect or to link yourself), and :func:`link` follows the object through such a table; they
-give the same track as :func:`track` where the windows do not cut a candidate.
+:func:`track` is the whole pipeline and the fast path: every frame's candidates go to the
+linking over the clip (:mod:`.paths`), and while the best path's prediction holds all that the
+last frame showed, the next frame is searched in a window around it, so a 1920x1080 frame costs
+little more than its decoding; frames searched whole take the coarse path of :mod:`.coarse`.
+A camera that moves or changes its exposure is brought onto the background's reference first
+(:mod:`.steady`); the positions are reported in each frame's own pixels.  :func:`batch` locates
+candidates in every frame of the region without a motion model (a table, to inspect or to link
+yourself; no camera compensation), and :func:`link` links such a table; they give the same track
+as :func:`track` where the windows do not cut a candidate.
 
 Memory is bounded whatever the clip's length: one decoded frame at a time, the background's
-samples while it is built, and a few numbers per frame.
+samples while it is built, and a few numbers per candidate.
 """
 
 from __future__ import annotations
@@ -17,15 +20,17 @@ import math
 
 from .background import MedianBackground, make_background
 from .coarse import CoarseBackground, locate_everywhere
-from .follow import Follower, FollowSettings
-from .locate import Thresholds, chroma_of, locate
+from .follow import FollowSettings
+from .locate import FAINT_CONTRAST, SMOOTH_MIN_AREA, Thresholds, chroma_of, locate
+from .paths import Linker
 from .reader import VideoReader
-from .region import even, roi_region
+from .region import cut, even, roi_region, window_around
 from .result import VideoTrack
+from .verdict import rows_of
 
 #: Columns of :func:`batch`'s table.
 BATCH_COLUMNS = ["frame", "x_px", "y_px", "area_px", "contrast", "colour", "brightness", "width_px",
-                 "height_px"]
+                 "height_px", "t_s"]
 
 
 class NoObjectFound(ValueError):
@@ -53,6 +58,30 @@ def frame_range(info, start_frame: int = 0, end_frame: int | None = None) -> tup
         raise ValueError(f"start_frame: {start_frame} is after end_frame {end}; the start must not "
                          "come after the end")
     return start_frame, end
+
+
+#: Fewest frames a range may hold: a path is three detections (:mod:`.paths`).
+MIN_FRAMES = 3
+
+
+def check_length(info, start: int, end: int) -> None:
+    """Refuse a range too short to track (a single-frame video included), naming it.
+
+    Raises
+    ------
+    ValueError
+        ``clip.mp4: the video holds a single frame; tracking needs at least 3``.
+    """
+    count = end - start + 1
+    if count >= MIN_FRAMES:
+        return
+    if info.frame_count < MIN_FRAMES:
+        held = "a single frame" if info.frame_count == 1 else f"{info.frame_count} frames"
+        raise ValueError(f"{info.path}: the video holds {held}; tracking needs at least {MIN_FRAMES} "
+                         "(a path is three detections)")
+    raise ValueError(f"start_frame, end_frame: frames {start} to {end} are {count} frame"
+                     f"{'' if count == 1 else 's'}; tracking needs at least {MIN_FRAMES} (a path is three "
+                     "detections)")
 
 
 def reader_of(video, frame_rate_hz: float | None = None) -> VideoReader:
@@ -105,18 +134,21 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
     Raises
     ------
     ValueError
-        Not a video, an empty one, a frame range or region that does not fit the video, a hint
-        outside the region; :class:`NoObjectFound` when nothing moving is found (naming the frames
-        searched).
+        Not a video, an empty one, one or a range of fewer than 3 frames, a frame range or region
+        that does not fit the video, a hint outside the region; :class:`NoObjectFound` when
+        nothing moving is found (naming the frames searched).
     """
     reader = reader_of(video, frame_rate_hz)
     info = reader.info
     start, end = frame_range(info, start_frame, end_frame)
+    check_length(info, start, end)
     roi_box = roi_region(roi, info.width, info.height)
     frame_box = roi_region(None, info.width, info.height)
     region = even(roi_box, frame_box)
     settings = _with_hint(settings or FollowSettings(), first)
-    follower = Follower(region, settings, roi_box)
+    _check_hint(settings, roi_box)
+    diagonal = math.hypot(region.width, region.height)
+    linker = Linker(settings, diagonal)
     prior = chroma_of(colour) if colour is not None else None
     if not isinstance(min_area, int) or isinstance(min_area, bool) or min_area < 1:
         raise ValueError(f"min_area: {min_area!r} must be a whole number >= 1 (pixels)")
@@ -124,25 +156,41 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
     report = _progress(progress, 2 * count)  # the background's pass, then the tracking pass
     model = make_background(background, reader, start, end, region, samples=samples,
                             progress=None if report is None else report)
-    thresholds = Thresholds.from_noise(model.noise, threshold)
+    thresholds = Thresholds.from_noise(model.noise, threshold, model.smooth_noise)
     coarse = CoarseBackground(model) if isinstance(model, MedianBackground) else None
     options = {"colour": prior, "min_area": min_area}
-    done = count
+    done, seen, windows, matrices = count, [], {}, {}
+    steadier = model.steadier
     for frame in reader.frames(start, end):
         model.update(frame)
-        window = follower.window()
+        if steadier is not None:  # a moving camera or exposure: the frame brought onto the reference
+            frame, matrices[frame.index] = steadier.steady(frame, region)
+        t_s = _time_of(frame, info)
+        t = t_s * info.frame_rate_hz  # frame units: the motion model's px/frame keep their meaning
+        window = _window(linker, t, region)
         if window == region:
             candidates = locate_everywhere(frame, model, coarse, thresholds, **options)
         else:
-            candidates = locate(frame, model, window, thresholds, **options)
-            if any(follower.cut_by(c, window) for c in candidates):
+            # in the window the plain regions first; the faint ones too only if there are none, or
+            # all are weak and large enough for their smoothed region to replace them (locate)
+            candidates = locate(frame, model, window, thresholds, faint=False, **options)
+            if all(c.contrast < FAINT_CONTRAST and c.area >= SMOOTH_MIN_AREA for c in candidates):
+                candidates = locate(frame, model, window, thresholds, **options)
+            if any(cut(c.box, window, region) for c in candidates):
                 # the window cut a candidate (the object moved further than predicted): look everywhere
+                window = region
                 candidates = locate_everywhere(frame, model, coarse, thresholds, **options)
         candidates = _inside(candidates, roi_box)
-        follower.take(frame.index, candidates)
+        linker.take(frame.index, t, candidates)
+        seen.append((frame.index, t, t_s))
+        windows[frame.index] = (window.x0, window.y0, window.x1, window.y1)
         if report is not None:
             report(done + frame.index - start + 1)
-    rows = follower.finish()
+    choice = linker.finish()
+    rows = rows_of(choice, seen, settings, roi_box, diagonal)
+    candidates = _candidates(choice)
+    if steadier is not None and steadier.moving:
+        rows, candidates, windows = _to_frames(rows, candidates, windows, matrices)
     recorded = {
         "start_frame": start, "end_frame": end, "roi": list(roi_box.as_roi()),
         "first": None if first is None else [float(v) for v in first],
@@ -151,8 +199,11 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
         "threshold_low": thresholds.low, "threshold_high": thresholds.high,
         "noise": model.noise,
         "min_area": min_area, "gate": settings.gate, "max_bridge": settings.max_bridge,
+        **_linking(choice),
+        "camera_moves": bool(steadier is not None and steadier.moving),
+        "exposure_changes": bool(steadier is not None and steadier.exposure),
     }
-    result = VideoTrack.from_rows(rows, info, recorded)
+    result = VideoTrack.from_rows(rows, info, recorded, candidates, windows)
     if not result.found.any():
         raise NoObjectFound(
             f"{info.path}: no moving object found in frames {start} to {end} inside "
@@ -169,8 +220,9 @@ def batch(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
           frame_rate_hz: float | None = None):
     """Every candidate of every frame, without a motion model: a DataFrame with a ``frame`` column.
 
-    Columns ``frame, x_px, y_px, area_px, contrast, colour, brightness, width_px, height_px``.  Each
-    frame is searched whole (inside ``roi``), which is slower than :func:`track` on large video.
+    Columns ``frame, x_px, y_px, area_px, contrast, colour, brightness, width_px, height_px, t_s``
+    (``t_s``: the frame's presentation time).  Each frame is searched whole (inside ``roi``), which
+    is slower than :func:`track` on large video.
     """
     import pandas as pd
 
@@ -181,16 +233,18 @@ def batch(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
     region = even(roi_box, roi_region(None, info.width, info.height))
     prior = chroma_of(colour) if colour is not None else None
     model = make_background("median", reader, start, end, region, samples=samples)
-    thresholds = Thresholds.from_noise(model.noise, threshold)
+    thresholds = Thresholds.from_noise(model.noise, threshold, model.smooth_noise)
     coarse = CoarseBackground(model)
-    rows = []
+    rows, times = [], {}
     for frame in reader.frames(start, end):
+        t_s = _time_of(frame, info)
+        times[frame.index] = t_s
         found = locate_everywhere(frame, model, coarse, thresholds, colour=prior, min_area=min_area)
         for c in _inside(found, roi_box):
             rows.append((frame.index, c.x, c.y, c.area, c.contrast, c.colour, c.brightness, c.width,
-                         c.height))
+                         c.height, t_s))
     table = pd.DataFrame(rows, columns=BATCH_COLUMNS)
-    table.attrs.update(video=info, start_frame=start, end_frame=end, roi=list(roi_box.as_roi()))
+    table.attrs.update(video=info, start_frame=start, end_frame=end, roi=list(roi_box.as_roi()), t_s=times)
     return table
 
 
@@ -205,17 +259,26 @@ def link(candidates, *, first=None, settings: FollowSettings | None = None) -> V
 
     info, start, end = (candidates.attrs[k] for k in ("video", "start_frame", "end_frame"))
     x, y, w, h = candidates.attrs["roi"]
-    follower = Follower(Region(x, y, x + w, y + h), _with_hint(settings or FollowSettings(), first))
+    roi = Region(x, y, x + w, y + h)
+    settings = _with_hint(settings or FollowSettings(), first)
+    _check_hint(settings, roi)
+    diagonal = math.hypot(w, h)
+    linker = Linker(settings, diagonal)
     by_frame = {frame: group for frame, group in candidates.groupby("frame")}
+    times = candidates.attrs.get("t_s", {})
+    seen = []
     for index in range(start, end + 1):
         group = by_frame.get(index)
         listed = [] if group is None else [
             Candidate(r.x_px, r.y_px, int(r.area_px), r.contrast, r.colour, r.brightness, int(r.width_px),
                       int(r.height_px), _box(r)) for r in group.itertuples()]
-        follower.window()
-        follower.take(index, listed)
-    return VideoTrack.from_rows(follower.finish(), info, {"start_frame": start, "end_frame": end,
-                                                          "roi": [x, y, w, h], "linked": True})
+        t_s = float(times.get(index, index / info.frame_rate_hz))
+        linker.take(index, t_s * info.frame_rate_hz, listed)
+        seen.append((index, t_s * info.frame_rate_hz, t_s))
+    choice = linker.finish()
+    rows = rows_of(choice, seen, settings, roi, diagonal)
+    return VideoTrack.from_rows(rows, info, {"start_frame": start, "end_frame": end, "roi": [x, y, w, h],
+                                             "linked": True, **_linking(choice)}, _candidates(choice))
 
 
 def _box(row):
@@ -223,6 +286,66 @@ def _box(row):
 
     x0, y0 = math.floor(row.x_px - row.width_px / 2), math.floor(row.y_px - row.height_px / 2)
     return Region(x0, y0, x0 + int(row.width_px), y0 + int(row.height_px))
+
+
+def _time_of(frame, info) -> float:
+    """The frame's presentation time (s), or ``index / fps`` without a timestamp."""
+    return frame.time_s if math.isfinite(frame.time_s) else frame.index / info.frame_rate_hz
+
+
+def _window(linker, t: float, region):
+    """Where to search the frame at ``t``: around the followed path's prediction, or everywhere."""
+    path = linker.following()
+    if path is None:
+        return region
+    x, y, reach = linker.predict(path, t)
+    last = path.detections[-1].candidate
+    half = reach + 1.5 * max(last.width, last.height) + 4.0
+    if 2 * half >= max(region.width, region.height):
+        return region
+    window = window_around(x, y, half, half, region)
+    # a prediction that left the region leaves nothing to search near it, and a window that does
+    # not hold all that the last frame showed would lose it: search everywhere
+    if window.width <= 0 or window.height <= 0 or not all(window.contains(*p) for p in linker.last_points()):
+        return region
+    return window
+
+
+def _linking(choice) -> dict:
+    rival = choice.rival
+    return {"linking": "paths", "ambiguous": bool(choice.ambiguous),
+            "rival_frames": [] if rival is None or not choice.ambiguous else
+            [int(d.frame) for d in rival.detections]}
+
+
+def _candidates(choice) -> dict:
+    taken = set() if choice.path is None else choice.path.keys()
+    return {frame: [(d.candidate.x, d.candidate.y, d.candidate.box.x0, d.candidate.box.y0, d.candidate.box.x1,
+                     d.candidate.box.y1, d.key in taken) for d in detections]
+            for frame, detections in choice.candidates.items()}
+
+
+def _to_frames(rows, candidates, windows, matrices):
+    """Positions, boxes and windows linked on the reference brought back into each frame's own
+    image coordinates (a box or window: the bounding rectangle of its corners, whole pixels)."""
+    from .steady import inverse_point
+
+    def box_back(matrix, x0, y0, x1, y1):
+        xs, ys = zip(*(inverse_point(matrix, x, y) for x in (x0, x1) for y in (y0, y1)), strict=True)
+        return math.floor(min(xs)), math.floor(min(ys)), math.ceil(max(xs)), math.ceil(max(ys))
+
+    for row in rows:
+        if math.isfinite(row["x_px"]):
+            row["x_px"], row["y_px"] = inverse_point(matrices[row["frame"]], row["x_px"], row["y_px"])
+    moved = {frame: [(*inverse_point(matrices[frame], x, y), *box_back(matrices[frame], *box[:4]), box[4])
+                     for x, y, *box in listed] for frame, listed in candidates.items()}
+    return rows, moved, {frame: box_back(matrices[frame], *w) for frame, w in windows.items()}
+
+
+def _check_hint(settings, roi) -> None:
+    if settings.first is not None and not roi.contains(*settings.first):
+        raise ValueError(f"first: {tuple(settings.first)!r} lies outside the region searched "
+                         f"(x {roi.x0}..{roi.x1}, y {roi.y0}..{roi.y1})")
 
 
 def _inside(candidates, roi_box):
