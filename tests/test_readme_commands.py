@@ -57,18 +57,20 @@ def clone(tmp_path_factory):
 def test_readme_command_runs(line, clone):
     args = shlex.split(line)[1:]
     if args[0] == "app":
-        process = subprocess.Popen(
+        with subprocess.Popen(
             [str(SCRIPT), *args, "--no-browser"], cwd=clone, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
             start_new_session=True, text=True,
-        )  # fmt: skip
-        try:
-            url = process.stdout.readline()
-            assert url.startswith("http://127.0.0.1:"), url
-            os.killpg(process.pid, signal.SIGINT)
-            assert process.wait(timeout=30) == 130
-        finally:
-            if process.poll() is None:
-                os.killpg(process.pid, signal.SIGKILL)
+        ) as process:  # fmt: skip
+            try:
+                url = process.stdout.readline()
+                assert url.startswith("http://127.0.0.1:"), url
+                os.killpg(process.pid, signal.SIGINT)
+                process.communicate(timeout=30)
+                assert process.returncode == 130
+            finally:
+                if process.poll() is None:
+                    os.killpg(process.pid, signal.SIGKILL)
+                    process.communicate()
         return
     # as pasted into a shell, with the environment active (its globs expanded by the shell)
     env = {**os.environ, "PATH": f"{SCRIPT.parent}{os.pathsep}{os.environ.get('PATH', '')}"}
