@@ -214,13 +214,16 @@ def test_cli_package_has_no_import_cycle():
 
 
 def test_entry_point_and_python_m_run_the_package():
-    """The `ringwing = "ringwing.cli:main"` entry point and `python -m ringwing` reach the package."""
+    """The `ringwing` entry point and `python -m ringwing` reach the package.
+
+    Since issue 17 the entry point is `_ringwing_entry:main`, which counts a Ctrl-C from before the
+    package's imports and then runs `ringwing.cli.main` (it was `ringwing.cli:main`)."""
     from importlib.metadata import entry_points
 
-    import ringwing.cli
+    import _ringwing_entry
 
     (script,) = [e for e in entry_points(group="console_scripts") if e.name == "ringwing"]
-    assert script.value == "ringwing.cli:main" and script.load() is ringwing.cli.main
+    assert script.value == "_ringwing_entry:main" and script.load() is _ringwing_entry.main
     result = run(["--version"])
     assert result.returncode == 0 and result.stdout.startswith("ringwing ")
 
