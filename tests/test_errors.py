@@ -79,3 +79,18 @@ def test_a_runtime_error_of_ringwing_itself_is_not_bad_input(monkeypatch, capsys
     monkeypatch.setitem(cli.COMMANDS, "models", broken)
     assert main(["models"]) == 3
     assert "internal error" in capsys.readouterr().err
+
+
+def test_an_opencv_failure_on_the_input_is_bad_input_not_a_bug(monkeypatch, capsys):
+    cv2 = pytest.importorskip("cv2")
+    import ringwing.cli as cli
+
+    def degenerate(args):
+        raise cv2.error("OpenCV(4.8.0) calib3d.cpp:1: error: (-215:Assertion failed) nimages > 0")
+
+    monkeypatch.setitem(cli.COMMANDS, "models", degenerate)
+    assert main(["models"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [
+        "ringwing: error: OpenCV: OpenCV(4.8.0) calib3d.cpp:1: error: (-215:Assertion failed) nimages > 0"
+    ]

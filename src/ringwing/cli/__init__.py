@@ -138,7 +138,13 @@ def main(argv=None) -> int:
             detail = getattr(exc, "message", None) or "interrupted"
             print(f"ringwing: {detail}", file=sys.stderr)
             return 130
-        except Exception as exc:
+        except Exception as exc:  # anything else is a fault of ringwing, not of the input
+            opencv = sys.modules.get("cv2")
+            if opencv is not None and isinstance(exc, opencv.error):
+                # OpenCV asserting on degenerate data (a board it cannot fit, a frame it cannot read)
+                lines = [line.strip() for line in str(exc).splitlines() if line.strip()]
+                print(f"ringwing: error: OpenCV: {lines[-1] if lines else 'failed'}", file=sys.stderr)
+                return 2
             return _internal_fault(exc)
 
 

@@ -181,25 +181,6 @@ def _opencv_errors(function, *args, **kwargs):
         raise ValueError(f"OpenCV: {lines[-1].strip() if lines else 'failed'}") from None
 
 
-def _opencv_as_input(command):
-    """A command whose OpenCV failures anywhere (degenerate data OpenCV asserts on) are one line."""
-    import functools
-    import sys
-
-    @functools.wraps(command)
-    def run(args):
-        try:
-            return command(args)
-        except Exception as error:
-            cv2 = sys.modules.get("cv2")
-            if cv2 is not None and isinstance(error, cv2.error):
-                lines = [line for line in str(error).splitlines() if line.strip()]
-                raise ValueError(f"OpenCV: {lines[-1].strip() if lines else 'failed'}") from None
-            raise
-
-    return run
-
-
 def _out(args, flag="--out"):
     value = getattr(args, flag.lstrip("-"))
     return check_file(value, flag, STORAGE_FORMATS, replace=True) if value is not None else None
@@ -218,7 +199,6 @@ def _summary(model, label="camera") -> list[str]:
     return lines
 
 
-@_opencv_as_input
 def cmd_calibrate(args) -> int:
     from ..experiment.camera import calibrate
     from ..experiment.camera.sources import read_all
@@ -239,7 +219,6 @@ def cmd_calibrate(args) -> int:
     return 0
 
 
-@_opencv_as_input
 def cmd_stereo(args) -> int:
     from ..experiment.camera import stereo_calibrate
     from ..experiment.camera.sources import read_views
@@ -283,7 +262,6 @@ def _csv_rows(path, header, rows) -> None:
         tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
 
 
-@_opencv_as_input
 def cmd_undistort(args) -> int:
     from ..experiment.camera.storage import read_camera
     from ..experiment.camera.tracks import read_pixel_track, undistort
@@ -315,7 +293,6 @@ def cmd_undistort(args) -> int:
     return 0
 
 
-@_opencv_as_input
 def cmd_triangulate(args) -> int:
     from ..experiment.camera.storage import read_stereo
     from ..experiment.camera.sync import find_time_offset, triangulate_tracks
