@@ -66,3 +66,50 @@ def test_panels_flag(capsys):
         main(["aero", "solve", "--diameter", "0.097", "--chord", "0.0545", "--panels", "40,4", "--json"]) == 0
     )
     assert json.loads(capsys.readouterr().out)["panels"] == [40, 4]
+
+
+# --- issue 17, item 4: what the solver takes, refused in one line before any work ---------------
+
+
+@pytest.mark.parametrize(
+    ("extra", "words"),
+    [
+        (["--panels", "10000,10000"], "--panels: 10000x10000 panels need about"),
+        (["--panels", "10000,8"], "give fewer panels"),
+        (["--te-waves", "1000", "--te-amplitude", "0.01"], "--te-waves: 1000 is not allowed"),
+        (
+            ["--te-waves", "30", "--te-amplitude", "0.01"],
+            "cannot resolve 30 trailing-edge waves; give at least 120",
+        ),
+        (["--speed", "1000"], "--speed: 1000.0 m/s is not allowed; the solver is incompressible"),
+        (["--camber-position", "0.3"], "--camber-position: applies only with --camber"),
+    ],
+)
+def test_aero_solve_refuses_work_it_cannot_do_before_solving(extra, words, capsys):
+    import time
+
+    start = time.monotonic()
+    assert main(["aero", "solve", "--diameter", "0.097", "--chord", "0.0545", *extra]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and words in err[0], err
+    assert time.monotonic() - start < 5  # refused before allocating or solving
+
+
+def test_aero_solve_refuses_a_ring_outside_its_range(capsys):
+    assert main(["aero", "solve", "--diameter", "1e6", "--chord", "0.05"]) == 2
+    assert "--diameter: 1000000.0 m is not allowed; the solver covers 0.01 to 3 m" in capsys.readouterr().err
+
+
+def test_the_solve_estimate_is_an_upper_bound_of_a_measured_solve():
+    """The estimate (used to refuse a mesh) is not below what a solve takes (its tracemalloc peak, bytes)."""
+    import tracemalloc
+
+    from ringwing.aero.solver.geometry import RingGeometry
+    from ringwing.aero.solver.solve import estimate_solve, solve_potential
+
+    geometry = RingGeometry(0.097, 0.0545, 5, 0.013)
+    tracemalloc.start()
+    solve_potential(geometry, (160, 8))
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert peak <= estimate_solve((160, 8))["bytes"]

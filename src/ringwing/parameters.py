@@ -37,6 +37,14 @@ from .errors import InputError
 
 _INF = math.inf
 
+#: Speed of sound in dry air at 20 C, m/s: ``sqrt(1.4 * 287.05 J/(kg K) * 293.15 K)``, the
+#: paper's air (rho = 1.204 kg/m^3 at 20 C).
+SPEED_OF_SOUND = math.sqrt(1.4 * 287.05 * 293.15)
+#: Largest Mach number of an incompressible model (Anderson, sec. 8.4: density changes < 5 %):
+#: the tables, the theories and the solver (the paper's CFD ran at Mach 0.05).  One limit for
+#: ``simulate``, the studies and ``aero solve``.
+MACH_LIMIT = 0.3
+
 
 @dataclass(frozen=True)
 class Parameter:
@@ -266,10 +274,12 @@ def nominal_values(ring, launch, env) -> dict[str, float]:
 
 __all__ = [
     "LAUNCH_FIELDS",
+    "MACH_LIMIT",
     "PAPER_CFD_UNCERTAINTY",
     "PAPER_UNCERTAINTY",
     "PARAMETERS",
     "SCALE_NAMES",
+    "SPEED_OF_SOUND",
     "Parameter",
     "nominal_values",
     "paper_uncertainties",

@@ -75,7 +75,10 @@ from ._validation import show
 from .core import aerokernel as ak
 from .core import layout as lay
 from .errors import FieldWarning, InputError
-from .parameters import PARAMETERS, SCALE_NAMES
+
+# the Mach limit and the speed of sound are the registry's: one limit for simulate, the studies and
+# aero solve
+from .parameters import MACH_LIMIT, PARAMETERS, SCALE_NAMES, SPEED_OF_SOUND
 
 
 class ValidityWarning(FieldWarning):
@@ -85,11 +88,6 @@ class ValidityWarning(FieldWarning):
     """
 
 
-#: Speed of sound in dry air at 20 C, m/s: ``sqrt(1.4 * 287.05 J/(kg K) * 293.15 K)``, the
-#: paper's air (rho = 1.204 kg/m^3 at 20 C).
-SPEED_OF_SOUND = math.sqrt(1.4 * 287.05 * 293.15)
-#: Largest Mach number of an incompressible model (Anderson, sec. 8.4: density changes < 5 %).
-MACH_LIMIT = 0.3
 #: Speed at which the paper's CFD tables were made, m/s (Mach 0.05, section 'Mesh Independence
 #: Study').
 PAPER_TABLE_SPEED = 17.35

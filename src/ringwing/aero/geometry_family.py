@@ -36,6 +36,7 @@ from .base import FamilyParameter
 
 #: Family parameters: name -> (low, high, unit, description); nominal from the ring.
 GEOMETRY_PARAMETERS = {
+    # inside the solver's own ranges (GEOMETRY_RANGES): the rings whose body the studies scale
     "diameter": (0.02, 0.5, "m", "ring diameter d of the solved table (its reference area d*l)"),
     "chord": (0.005, 0.3, "m", "mean chord l of the solved table (reference length; COP in metres)"),
     "te_amplitude": (0.0, 0.1, "m", "crest-to-trough height of the trailing-edge waves (< 2 chord)"),

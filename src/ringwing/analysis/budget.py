@@ -9,6 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 
+# the memory a batch may take is the machine's (ringwing._system); its name stays importable here
+from .._system import available_memory
+
 #: Flights per task (a chunk flown in one compiled call; one dask task each).
 DEFAULT_CHUNK = 2000
 
@@ -81,34 +84,6 @@ def estimate(n_flights, n_grid_points=0, n_codes=0, n_members=1, *, chunk_size=D
         "bytes_per_flight": per_flight,
         "bytes_fixed": member_bytes,
     }
-
-
-def available_memory() -> int | None:
-    """Bytes of memory this machine can still give without swapping, or None if unknown.
-
-    psutil's figure where psutil is installed (it comes with dask; it is not a
-    dependency of ringwing), else Linux's ``MemAvailable``, else the free pages
-    of ``os.sysconf`` (which leaves out the page cache, so it errs low).
-    """
-    try:
-        import psutil
-    except ImportError:
-        pass
-    else:
-        return int(psutil.virtual_memory().available)
-    try:
-        with open("/proc/meminfo") as fh:
-            for line in fh:
-                if line.startswith("MemAvailable:"):
-                    return int(line.split()[1]) * 1024
-    except (OSError, ValueError, IndexError):
-        pass
-    import os
-
-    try:
-        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
-    except (AttributeError, ValueError, OSError):
-        return None
 
 
 def _gib(n_bytes) -> str:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import json
 
+from ..errors import InputError
 from ._outputs import CSV_FORMATS, check_file, note_replaced
 from ._parser import UsageError, number, whole
 
@@ -92,9 +93,9 @@ def build(sub) -> None:
     geometry.add_argument(
         "--camber-position",
         type=number(),
-        default=0.5,
+        default=None,
         metavar="P",
-        help="chord position of the maximum camber, 0 < P < 1 (default: 0.5)",
+        help="chord position of the maximum camber, 0 < P < 1 (with --camber; default: 0.5)",
     )
     flow = solve.add_argument_group("flow and mesh")
     flow.add_argument(
@@ -131,20 +132,19 @@ def build(sub) -> None:
 def _solve(args):
     from ..aero import solve_ring
 
-    if args.speed <= 0:
-        raise UsageError(f"--speed: {args.speed:g} is not allowed; a speed > 0 m/s is required")
+    if args.camber_position is not None and args.camber == 0.0:
+        # a flag that changes nothing is an error, as elsewhere
+        raise UsageError("--camber-position: applies only with --camber (the mean line of a cambered wall)")
+    if args.camber_position is None:
+        args.camber_position = 0.5
     try:
         return solve_ring(
             args.diameter, args.chord, te_waves=args.te_waves, te_amplitude=args.te_amplitude,
             camber=args.camber, camber_position=args.camber_position, speed=args.speed,
             friction=args.friction, panels=args.panels,
         )  # fmt: skip
-    except ValueError as exc:
-        text = str(exc)
-        field, sep, rest = text.partition(":")
-        if sep and field in FLAGS:
-            text = FLAGS[field] + ":" + rest
-        raise UsageError(text) from None
+    except InputError as exc:  # the solver's field, named by its flag
+        raise UsageError(exc.words(FLAGS.get(exc.field))) from None
 
 
 def cmd_solve(args) -> int:

@@ -37,6 +37,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...errors import InputError
+
 
 def naca_camber_slope(s, camber: float, position: float):
     """Slope ``dz/dx`` of the NACA four-digit mean line at chord fractions ``s``.
@@ -50,6 +52,17 @@ def naca_camber_slope(s, camber: float, position: float):
     front = 2.0 * camber / position**2 * (position - s)
     back = 2.0 * camber / (1.0 - position) ** 2 * (position - s)
     return np.where(s < position, front, back)
+
+
+#: Diameters and mean chords (m) the solver takes: rings from toys to wind-tunnel models (NACA
+#: TN 4117's, 0.24 to 0.70 m), and chords down to the short-ring limit of Ribner's theory
+#: (``l/d = 0.005`` at ``d = 0.1 m``, tests/test_vlm.py).  The studies vary a narrower range
+#: (:data:`ringwing.aero.geometry_family.GEOMETRY_PARAMETERS`: the rings whose body they scale).
+GEOMETRY_RANGES = {"diameter": (0.01, 3.0), "chord": (1e-4, 3.0)}
+#: Most trailing-edge waves (a wave needs :data:`PANELS_PER_WAVE` panels around the ring).
+MAX_TE_WAVES = 64
+#: Panels around the ring each trailing-edge wave needs to be resolved.
+PANELS_PER_WAVE = 4
 
 
 @dataclass(frozen=True)
@@ -83,21 +96,39 @@ class RingGeometry:
     def __post_init__(self):
         for name in ("diameter", "chord"):
             value = getattr(self, name)
-            if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
-                raise ValueError(f"{name}: {value!r} is not allowed; a finite length > 0 m is required")
-        if not (isinstance(self.te_waves, int) and self.te_waves >= 0):
-            raise ValueError(f"te_waves: {self.te_waves!r} is not allowed; an integer >= 0 is required")
+            low, high = GEOMETRY_RANGES[name]
+            if not (isinstance(value, int | float) and math.isfinite(value) and low <= value <= high):
+                raise InputError(
+                    name,
+                    f"{value!r} m is not allowed; the solver covers {low:g} to {high:g} m",
+                    value=value,
+                    allowed=f"[{low:g}, {high:g}] m",
+                )
+        if not (isinstance(self.te_waves, int) and 0 <= self.te_waves <= MAX_TE_WAVES):
+            raise InputError(
+                "te_waves",
+                f"{self.te_waves!r} is not allowed; an integer from 0 to {MAX_TE_WAVES} is required",
+                value=self.te_waves,
+            )
         if not (math.isfinite(self.te_amplitude) and 0 <= self.te_amplitude < 2 * self.chord):
-            raise ValueError(
-                f"te_amplitude: {self.te_amplitude!r} m is not allowed; 0 <= h < 2 * chord "
-                f"({2 * self.chord!r} m) is required (crest-to-trough height)"
+            raise InputError(
+                "te_amplitude",
+                f"{self.te_amplitude!r} m is not allowed; 0 <= h < 2 * chord "
+                f"({2 * self.chord!r} m) is required (crest-to-trough height)",
+                value=self.te_amplitude,
             )
         if self.te_amplitude > 0 and self.te_waves == 0:
-            raise ValueError("te_amplitude: a wave height needs te_waves >= 1")
+            raise InputError("te_amplitude", "a wave height needs te_waves >= 1", value=self.te_amplitude)
         if not (math.isfinite(self.camber) and abs(self.camber) <= 0.2):
-            raise ValueError(f"camber: {self.camber!r} is not allowed; |camber| <= 0.2 (of the chord)")
+            raise InputError(
+                "camber", f"{self.camber!r} is not allowed; |camber| <= 0.2 (of the chord)", value=self.camber
+            )
         if not (0 < self.camber_position < 1):
-            raise ValueError(f"camber_position: {self.camber_position!r} is not allowed; 0 < p < 1")
+            raise InputError(
+                "camber_position",
+                f"{self.camber_position!r} is not allowed; 0 < p < 1",
+                value=self.camber_position,
+            )
 
     @property
     def radius(self) -> float:

@@ -6,9 +6,11 @@ import functools
 import math
 import time
 
+from ...errors import InputError
+from ...parameters import MACH_LIMIT, SPEED_OF_SOUND
 from ..base import NU_AIR
 from .forces import force_and_moment, trefftz_drag
-from .geometry import RingGeometry, build_lattice
+from .geometry import PANELS_PER_WAVE, RingGeometry, build_lattice
 from .lattice import bound_velocities, solve_dense, solve_mirror, solve_sectors
 from .solution import PotentialSolution, RingSolution
 from .viscous import CORRELATIONS, friction_drag
@@ -23,6 +25,46 @@ _LAM_PER_8_CHORDWISE = 0.75
 _KEY_DIGITS = 7
 #: Solved geometries kept.
 CACHE_SIZE = 128
+#: What a solve of ``N = n_circ * n_chord`` panels costs, for :func:`estimate_solve`: at most
+#: ``8 N^2`` bytes (a dense influence matrix; measured with tracemalloc: 3.2 N^2 at 5120 panels,
+#: the X-Zylo's 5 waves) and ``1e-7 N^2`` s (measured on this project's 2-core machine: 1.0 s at
+#: 5120 panels, 0.3 s at 640 with the waves; taken 2.5 times as long).
+BYTES_PER_PANEL_PAIR = 8.0
+SECONDS_PER_PANEL_PAIR = 1e-7
+#: Longest solve :func:`solve_ring` starts, s (a larger mesh is refused, with the fix in the message).
+MAX_SOLVE_SECONDS = 300.0
+
+
+def estimate_solve(panels) -> dict:
+    """Memory (bytes) and time (s) a solve of ``panels = (n_circ, n_chord)`` takes, an upper bound."""
+    n = int(panels[0]) * int(panels[1])
+    return {"bytes": BYTES_PER_PANEL_PAIR * n * n, "seconds": SECONDS_PER_PANEL_PAIR * n * n, "panels": n}
+
+
+def _check_work(panels, te_waves: int) -> None:
+    """Refuse a mesh that cannot resolve the waves, or whose solve would not fit, before solving."""
+    from ..._system import available_memory
+
+    n_circ, n_chord = panels
+    if te_waves and n_circ < PANELS_PER_WAVE * te_waves:
+        raise InputError(
+            "panels",
+            f"{n_circ} panels around the ring cannot resolve {te_waves} trailing-edge waves; "
+            f"give at least {PANELS_PER_WAVE * te_waves} ({PANELS_PER_WAVE} per wave)",
+            value=panels,
+        )
+    need = estimate_solve(panels)
+    available = available_memory()
+    fits = available is None or need["bytes"] <= available
+    if not fits or need["seconds"] > MAX_SOLVE_SECONDS:
+        have = "" if fits else f", but {available / 2**30:.1f} GiB are available"
+        raise InputError(
+            "panels",
+            f"{n_circ}x{n_chord} panels need about {need['bytes'] / 2**30:.1f} GiB and "
+            f"{need['seconds']:.0f} s{have} (at most {MAX_SOLVE_SECONDS:.0f} s); give fewer panels "
+            f"(the default {DEFAULT_PANELS[0]},{DEFAULT_PANELS[1]} is converged to 0.5 %)",
+            value=panels,
+        )
 
 
 def default_panels(lam: float) -> tuple[int, int]:
@@ -68,12 +110,14 @@ def _check_panels(panels) -> tuple[int, int]:
     try:
         n_circ, n_chord = (int(p) for p in panels)
     except (TypeError, ValueError):
-        raise ValueError(
-            f"panels: {panels!r} is not allowed; (n_circ, n_chord) integers are required"
+        raise InputError(
+            "panels", f"{panels!r} is not allowed; (n_circ, n_chord) integers are required", value=panels
         ) from None
     if n_circ != panels[0] or n_chord != panels[1] or n_circ < 8 or n_chord < 1:
-        raise ValueError(
-            f"panels: {panels!r} is not allowed; integers n_circ >= 8, n_chord >= 1 are required"
+        raise InputError(
+            "panels",
+            f"{panels!r} is not allowed; integers n_circ >= 8, n_chord >= 1 are required",
+            value=panels,
         )
     return n_circ, n_chord
 
@@ -141,7 +185,14 @@ def solve_ring(
     >>> table = xzylo.table()      # flies with ringwing.simulate(..., aero=table)
     """
     if friction not in CORRELATIONS:
-        raise ValueError(f"friction: {friction!r} is not allowed; one of {', '.join(CORRELATIONS)}")
+        raise InputError("friction", f"{friction!r} is not allowed; one of {', '.join(CORRELATIONS)}")
+    if not (math.isfinite(speed) and 0 < speed <= MACH_LIMIT * SPEED_OF_SOUND):
+        raise InputError(
+            "speed",
+            f"{speed!r} m/s is not allowed; the solver is incompressible: a speed > 0 m/s and at most "
+            f"Mach {MACH_LIMIT:g} ({MACH_LIMIT * SPEED_OF_SOUND:.0f} m/s), as for simulate",
+            value=speed,
+        )
     geometry = RingGeometry(
         float(diameter),
         float(chord),
@@ -151,6 +202,7 @@ def solve_ring(
         float(camber_position),
     )
     n_circ, n_chord = _check_panels(default_panels(geometry.aspect_ratio) if panels is None else panels)
+    _check_work((n_circ, n_chord), geometry.te_waves)
     if cache:
         key = (
             *(round(v, _KEY_DIGITS) for v in (geometry.diameter, geometry.chord)),
