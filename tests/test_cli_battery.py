@@ -260,3 +260,21 @@ def test_bad_command_line_is_one_line_and_exit_2(args, fragment, places, capsys)
     assert "Traceback" not in captured.err and "np.float" not in lines[0] and "np.int" not in lines[0]
     assert captured.out == ""  # nothing printed, so no "nan" either
     assert elapsed < 10.0, f"{elapsed:.1f} s"
+
+
+# --- issue 17, 'Messages in the wrong words' ---------------------------------------------------
+
+
+def test_a_long_echo_is_cut(capsys):
+    assert main(["simulate", "--ring", "x" * 100_000]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and len(err[0]) < 400 and "(100002 characters)" in err[0], err
+
+
+@pytest.mark.parametrize("value", ["-10,-10,50,50", "-1.5e1,2,3,4"])
+def test_a_value_that_starts_with_a_minus_is_a_value(value, tmp_path, capsys):
+    clip = tmp_path / "x.mp4"
+    clip.write_text("not a video")
+    assert main(["track-video", str(clip), "--roi", value]) == 2
+    err = capsys.readouterr().err
+    assert "expected one argument" not in err and "not a video file" in err

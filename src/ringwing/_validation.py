@@ -15,13 +15,16 @@ from .errors import InputError
 
 #: Most elements of an array shown in a message.
 SHOWN_ELEMENTS = 6
+#: Most characters of a value (its repr) shown in a message.
+SHOWN_CHARACTERS = 200
 
 
 def show(value) -> str:
     """``value`` for a message: numbers plain (``-5.0``, ``3``, ``nan``), sequences element by element.
 
     numpy scalars print as their Python number (numpy 2 writes ``np.float64(-5.0)``);
-    arrays and lists show at most :data:`SHOWN_ELEMENTS` elements; anything else is its ``repr``.
+    arrays and lists show at most :data:`SHOWN_ELEMENTS` elements; anything else is its ``repr``,
+    cut after :data:`SHOWN_CHARACTERS` characters (a 100,000-character ``--ring`` is not echoed whole).
     """
     if isinstance(value, bool):
         return repr(value)
@@ -36,7 +39,10 @@ def show(value) -> str:
         shown = ", ".join(show(v) for v in items[:SHOWN_ELEMENTS])
         more = f", ... ({len(items)} values)" if len(items) > SHOWN_ELEMENTS else ""
         return f"[{shown}{more}]"
-    return repr(value)
+    text = repr(value)
+    if len(text) > SHOWN_CHARACTERS:  # an echo of what was typed, not all of it
+        return f"{text[:SHOWN_CHARACTERS]}... ({len(text)} characters)"
+    return text
 
 
 def finite(name: str, value) -> float:

@@ -57,7 +57,9 @@ def resolve_ring(ring) -> tuple[Ring | None, Body]:
         return ring, _body_of(ring)
     if isinstance(ring, Body):
         return None, ring
-    raise InputError("ring", f"{ring!r} is not a Ring, a Body or one of the presets {Ring.preset_names()}")
+    raise InputError(
+        "ring", f"{show(ring)} is not a Ring, a Body or one of the presets {Ring.preset_names()}", value=ring
+    )
 
 
 class KernelModel:

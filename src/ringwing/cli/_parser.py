@@ -50,6 +50,10 @@ class OverviewFormatter(HelpFormatter, argparse.RawDescriptionHelpFormatter):
     """:class:`HelpFormatter` that keeps the description and epilog as written (the command list)."""
 
 
+#: A negative number or a comma-separated list of numbers starting with one (no flag looks so).
+NEGATIVE_VALUES = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?(,[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)*$")
+
+
 class Parser(argparse.ArgumentParser):
     """An argument parser whose mistakes raise :class:`UsageError` (one line) instead of exiting.
 
@@ -62,6 +66,9 @@ class Parser(argparse.ArgumentParser):
         kwargs.setdefault("allow_abbrev", False)  # a saved command line must mean the same later
         kwargs.setdefault("formatter_class", HelpFormatter)
         super().__init__(*args, **kwargs)
+        # a value that starts with a minus is a value, not a flag: "--roi -10,-10,50,50" and
+        # "--first -3,4" as well as "--angle -5" (argparse knows only single negative numbers)
+        self._negative_number_matcher = NEGATIVE_VALUES
 
     def error(self, message):
         raise UsageError(argparse_words(message))
