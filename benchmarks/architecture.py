@@ -22,14 +22,17 @@ from pathlib import Path
 #: Layers from the bottom up (docs/architecture.md): a module may import its own layer and those below.
 #: A module is placed by the longest prefix of its dotted name listed here.
 LAYERS = (
-    ("ringwing._version", "ringwing._validation", "ringwing.errors", "ringwing.core", "ringwing._io"),
+    (
+        "ringwing._version", "ringwing._validation", "ringwing.errors", "ringwing.core", "ringwing._io",
+        "ringwing._system",
+    ),
     ("ringwing.parameters", "ringwing.aero"),
     ("ringwing.bodies", "ringwing.launch"),
     ("ringwing._inputs", "ringwing.validity", "ringwing.results", "ringwing.scenario", "ringwing.flight"),
     ("ringwing.analysis",),
     ("ringwing.experiment",),
     ("ringwing.plotting",),
-    ("ringwing.app", "ringwing.cli", "ringwing.__main__", "ringwing"),
+    ("ringwing.app", "ringwing.cli", "ringwing.__main__", "ringwing", "_ringwing_entry"),
 )
 
 

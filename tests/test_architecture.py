@@ -56,6 +56,7 @@ def test_the_core_imports_only_itself_and_no_pandas_plotting_or_io():
 def test_the_layers_place_every_module():
     # a module the layers do not list falls in the top layer; only the interfaces may
     tops = {m for m in (MODULE.module_name(p, SRC) for p in SRC.rglob("*.py")) if MODULE.layer_of(m) == 7}
+    interfaces = ("ringwing.cli", "ringwing.app", "ringwing.__main__")
     assert all(
-        m.startswith(("ringwing.cli", "ringwing.app", "ringwing.__main__")) or m == "ringwing" for m in tops
+        m.startswith(interfaces) or m in ("ringwing", "_ringwing_entry") for m in tops
     ), tops

@@ -32,6 +32,22 @@ COMMANDS = {
     "aero solve": ["aero", "solve", "--out", "{tmp}/table.csv"],
 }
 DELAYS_S = (0.3, 1.0)
+#: A Ctrl-C that lands while numba compiles takes effect when the compilation ends (it runs in
+#: LLVM, which Python cannot interrupt): the core is warmed first (below), and a child that still
+#: compiles something is given this long.
+EXIT_TIMEOUT_S = 240
+
+
+@pytest.fixture(scope="module", autouse=True)
+def warm_core():
+    """Compile (or load) what the commands fly, in this process, before any child runs.
+
+    The children then load the machine code from numba's cache, and a SIGINT lands in their work,
+    not in a compilation (the explorer's warm-up flies a corridor and draws it).
+    """
+    from ringwing.app import server
+
+    server.warm()
 
 
 def interrupted(args, delay, cwd) -> tuple[bool, int, list[str]]:
@@ -51,11 +67,12 @@ def interrupted(args, delay, cwd) -> tuple[bool, int, list[str]]:
         running = process.poll() is None
         if running:
             os.killpg(process.pid, signal.SIGINT)
-        _, err = process.communicate(timeout=60)
+        _, err = process.communicate(timeout=EXIT_TIMEOUT_S)
         return running, process.returncode, err.decode(errors="replace").strip().splitlines()
     finally:
         if process.poll() is None:
             os.killpg(process.pid, signal.SIGKILL)
+        process.communicate()  # the pipe closed, whatever happened
         os.close(master)
 
 
