@@ -81,8 +81,10 @@ def test_spin_rate_of_noise_says_no_spin_found(tmp_path, capsys):
     rng = np.random.default_rng(4)
     frames = (rng.integers(0, 256, (240, 320, 3), dtype=np.uint8) for _ in range(90))
     path = render.encode(frames, tmp_path / "noise.mp4", 30.0, 23)
-    assert main(["spin-rate", str(path)]) == 2
-    assert "no spin found" in capsys.readouterr().err
+    assert main(["spin-rate", str(path)]) == 2  # 89 Hz on main: now no frequency, one line
+    captured = capsys.readouterr()
+    assert captured.out == "" and len(captured.err.strip().splitlines()) == 1
+    assert "no spin found" in captured.err or "frames with a brightness" in captured.err
 
 
 # -- launches files ---------------------------------------------------------------------------------
