@@ -1,9 +1,13 @@
-"""Writing files whole or not at all: the one helper that the CLI, plotting and analysis share.
+"""Writing files whole or not at all, and reading them within a size limit.
 
 Every output of ringwing (study tables, figures, trajectory CSVs, Tracker projects, solver
 tables) is written through :func:`atomic_path`: a temporary file in the same folder, renamed
 onto the target only when it is complete, so that a crash, a full disk or an interrupt leaves
 the previous file (or none), never half a new one.
+
+Every reader of a user's file reads it through :func:`read_limited`: a file larger than its
+format's limit (docs/validity.md, "Files from elsewhere") is refused before it is read,
+and never more than the limit is read (a file that grows, a FIFO, ``/dev/zero``).
 """
 
 from __future__ import annotations
@@ -14,7 +18,7 @@ import secrets
 import threading
 from pathlib import Path
 
-__all__ = ["atomic_path", "atomic_paths", "written_together"]
+__all__ = ["FileTooLarge", "atomic_path", "atomic_paths", "json_text", "read_limited", "written_together"]
 
 
 @contextlib.contextmanager
@@ -133,3 +137,68 @@ def _named(exc: OSError, temps, targets) -> OSError:
     if not exc.errno:
         named.filename = name
     return named
+
+
+class FileTooLarge(ValueError):
+    """A file larger than its format's size limit (a ``ValueError``: bad input)."""
+
+
+def read_limited(path, limit_bytes: int, what: str) -> bytes:
+    """The bytes of ``path``, refused if it holds more than ``limit_bytes``.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The file.
+    limit_bytes : int
+        The most bytes the format may have (docs/validity.md).
+    what : str
+        The format in words, for the message (``"a Tracker project"``).
+
+    Raises
+    ------
+    FileTooLarge
+        ``"<path>: more than <limit> bytes, the limit for <what> (docs/validity.md)"``, before
+        more than ``limit_bytes + 1`` bytes are read.
+    ValueError
+        When the file cannot be opened or read (naming it and the system's reason).
+    """
+    path = Path(path)
+    try:
+        with path.open("rb") as stream:
+            # a regular file says its size before it is read; a FIFO or a device is read up to the limit
+            too_large = os.fstat(stream.fileno()).st_size > limit_bytes
+            data = b"" if too_large else stream.read(limit_bytes + 1)
+    except OSError as exc:
+        raise ValueError(f"{path}: cannot be read ({exc.strerror or exc}); {what} is expected") from None
+    if too_large or len(data) > limit_bytes:
+        raise FileTooLarge(
+            f"{path}: more than {limit_bytes:,} bytes, the limit for {what} (docs/validity.md)"
+        )
+    return data
+
+
+def json_text(value, **options) -> str:
+    """``value`` as strict JSON: a NaN or an infinity becomes ``null`` (JSON has neither).
+
+    ``json.dumps`` writes ``NaN`` and ``Infinity``, which no other JSON reader accepts; here every
+    non-finite float (numpy's too) in dicts, lists and tuples is ``None`` first, and the text is
+    made with ``allow_nan=False`` so that nothing else can slip through.  ``options`` go to
+    ``json.dumps`` (``indent``, ``sort_keys``).
+    """
+    import json
+    import math
+
+    def finite(item):
+        if isinstance(item, dict):
+            return {k: finite(v) for k, v in item.items()}
+        if isinstance(item, list | tuple):
+            return [finite(v) for v in item]
+        if isinstance(item, float) or (type(item).__module__ == "numpy" and hasattr(item, "dtype")):
+            number = item.item() if hasattr(item, "item") else item
+            if isinstance(number, float) and not math.isfinite(number):
+                return None
+            return number
+        return item
+
+    return json.dumps(finite(value), allow_nan=False, **options)

@@ -16,11 +16,13 @@ puts that centre at (0, 0) (its calibration's principal point and every function
 
 from __future__ import annotations
 
+import io
 from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 
+from ..tables import read_text
 from .intrinsics import CameraModel, undistort_points
 
 #: Tracker's (and ``track-video``'s) pixel coordinates minus OpenCV's: half a pixel.
@@ -88,12 +90,25 @@ class PixelTrack:
             )
 
 
+def _frames(frame: np.ndarray, path) -> np.ndarray:
+    """Frame numbers as integers (-1 where missing); a number that is not a frame is an error."""
+    known = np.isfinite(frame)
+    bad = known & ((frame < 0) | (frame > 1e9) | (frame != np.round(frame)))
+    if bad.any():
+        raise ValueError(
+            f"{path}: column 'frame': {float(frame[np.argmax(bad)])!r} is not a frame number "
+            "(an integer 0 to 1,000,000,000)"
+        )
+    return np.where(known, frame, -1).astype(int)
+
+
 def _from_csv(path: Path) -> PixelTrack:
     import pandas as pd
 
+    text = read_text(path, "a pixel track")
     try:
-        table = pd.read_csv(path)
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as error:
+        table = pd.read_csv(io.StringIO(text))
+    except (pd.errors.ParserError, pd.errors.EmptyDataError) as error:
         raise ValueError(f"{path}: not a CSV track ({str(error).splitlines()[0]})") from None
     missing = [c for c in ("t_s", "x_px", "y_px") if c not in table.columns]
     if missing:
@@ -120,7 +135,7 @@ def _from_csv(path: Path) -> PixelTrack:
     return PixelTrack(
         path.stem,
         str(path),
-        np.where(np.isfinite(frame), frame, -1).astype(int),
+        _frames(frame, path),
         table["t_s"].to_numpy(dtype=float),
         table["x_px"].to_numpy(dtype=float),
         table["y_px"].to_numpy(dtype=float),
@@ -131,7 +146,9 @@ def _from_tracker(path: Path, name: str | None) -> PixelTrack:
     from ..tracker import read_trk, read_trz
     from ..units import length_factor
 
-    project = read_trz(path) if path.suffix.lower() in (".trz", ".zip") else read_trk(path)
+    # pixels are what is wanted here: a project without a calibration is read as it is
+    read = read_trz if path.suffix.lower() in (".trz", ".zip") else read_trk
+    project = read(path, uncalibrated="pixels")
     track = project.track(name)
     data = track.data
     if data["frame"].isna().any():
@@ -199,9 +216,10 @@ def read_world_points(path) -> tuple[np.ndarray, np.ndarray]:
     path = Path(path)
     if not path.is_file():
         raise ValueError(f"{path}: no such file")
+    text = read_text(path, "a table of known points")
     try:
-        table = pd.read_csv(path)
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as error:
+        table = pd.read_csv(io.StringIO(text))
+    except (pd.errors.ParserError, pd.errors.EmptyDataError) as error:
         raise ValueError(f"{path}: not a CSV table ({str(error).splitlines()[0]})") from None
     columns = ("x_m", "y_m", "z_m", "x_px", "y_px")
     missing = [c for c in columns if c not in table.columns]
