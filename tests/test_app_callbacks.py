@@ -195,7 +195,7 @@ def test_uploaded_observations_with_error_bars(spec):
     for filename, data, words in [
         ("bad.trk", b"garbage<xml", "malformed XML"),
         ("bad.trz", b"PK\x03\x04junk", "not a zip file"),
-        ("bin.csv", b"\xff\xfe\x00bin", "not a text file"),
+        ("bin.csv", b"\xff\xfe\x00bin", "not a UTF-8 text file"),  # the reader's words since issue 17
         ("table.csv", b"a,b\n1,2\n", "length unit"),
         ("movie.mp4", b"x", "not a file this field reads"),
     ]:

@@ -151,7 +151,9 @@ def test_bad_input_is_one_line_and_exit_2_before_any_flight(
     args, fragment, places, tmp_path, capsys, monkeypatch
 ):
     _fly_never(monkeypatch)
-    argv = ["figures", "--out", str(tmp_path / "out"), *[a.format(**places) for a in args]]
+    # a case that names its own --out gives it once (a flag given twice is an error of its own)
+    default = [] if "--out" in args else ["--out", str(tmp_path / "out")]
+    argv = ["figures", *default, *[a.format(**places) for a in args]]
     code = main(argv)
     captured = capsys.readouterr()
     lines = captured.err.strip().splitlines()

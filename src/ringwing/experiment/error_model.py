@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._validation import show
 from ..errors import InputError
 from .observation import ErrorRates
 
@@ -85,9 +86,20 @@ def position_uncertainty(
     for name, number, low in (("tracking_m", tracking_m, 0.0), ("depth_fraction", depth_fraction, 0.0),
                               ("camera_coordinate", camera_coordinate, None),
                               ("scale_reference_m", scale_reference_m, None)):
-        if not (isinstance(number, int | float) and np.isfinite(number) and (low is None or number >= low)):
+        # a number, or one per sample (a camera whose coordinate follows the track, say)
+        try:
+            values = np.asarray(number, dtype=float)
+        except (TypeError, ValueError):
+            values = None
+        good = (
+            values is not None
+            and not isinstance(number, bool | str)
+            and bool(np.all(np.isfinite(values)))
+            and (low is None or bool(np.all(values >= low)))
+        )
+        if not good:
             allowed = "a finite number" + ("" if low is None else " >= 0")
-            raise InputError(name, f"{number!r} is not allowed; {allowed}", value=number, allowed=allowed)
+            raise InputError(name, f"{show(number)} is not allowed; {allowed}", value=number, allowed=allowed)
     if distance_m is not None and not (np.isfinite(distance_m) and distance_m > 0):
         raise InputError("distance_m", f"{distance_m!r} is not allowed; a finite distance > 0 m",
                          value=distance_m, allowed="a finite number > 0 m")
