@@ -365,16 +365,18 @@ def integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps):
             status = s_new
             break
         # --- accept
-        for i in range(n_state):
-            f_prev2[i] = f_prev[i]
-            f_prev[i] = fc[i]
+        if method == lay.AB2 or method == lay.AB3:  # their history of derivatives
+            for i in range(n_state):
+                f_prev2[i] = f_prev[i]
+                f_prev[i] = fc[i]
         step += 1
         t_cur = t_cur + h if adaptive else step * dt
         t[n] = t_cur
         y[n] = y_new
         f[n] = f_new
-        for i in range(lay.N_DIAG):
-            diag_cur[i] = diag[i]
+        if method == lay.EULER:  # the torques at the new state, for the next Euler update
+            for i in range(lay.N_DIAG):
+                diag_cur[i] = diag[i]
         n += 1
         g_old = g_new
         if adaptive:
