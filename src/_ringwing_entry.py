@@ -47,17 +47,35 @@ def main() -> int:
         if not seen:
             raise
         code = None  # an import broken by the interrupt (a C extension half loaded)
-    # from here on an interrupt is only counted, then ignored: the decision is ours
+    # from here on an interrupt is only counted: the decision is ours
     signal.signal(signal.SIGINT, lambda signum, frame: seen.append(signum))
     for stream in (sys.stdout, sys.stderr):
         with contextlib.suppress(OSError, ValueError):  # a closed pipe: nothing more to say
             stream.flush()
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if late_interrupt():
+        seen.append(signal.SIGINT)
     if code is None or (seen and code != INTERRUPTED):
         with contextlib.suppress(OSError, ValueError):
             print("ringwing: interrupted", file=sys.stderr, flush=True)
         code = INTERRUPTED
     os._exit(code if isinstance(code, int) else 1)
+
+
+def late_interrupt() -> bool:
+    """Whether a SIGINT is waiting to be handled, with SIGINT blocked from now to the process's end.
+
+    Blocking closes the last window: a Ctrl-C that arrives after this call stays pending (seen
+    here) instead of being lost while the process ends (a clean-clone CI run once saw
+    ``launches`` exit 0 after a Ctrl-C that landed in its last milliseconds).  One arrived just
+    before the block has already run the counting handler at the call's return, or is pending.
+    """
+    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    _ = _nothing()  # a Python call: the interpreter runs handlers of signals caught before the block
+    return signal.SIGINT in signal.sigpending()
+
+
+def _nothing() -> None:
+    return None
 
 
 if __name__ == "__main__":

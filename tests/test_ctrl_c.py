@@ -2,12 +2,16 @@
 
 Each command runs as a user runs it: the installed ``ringwing`` script under a pseudo-terminal, in
 a session of its own, and gets a SIGINT to its process group after a delay, as a terminal's Ctrl-C
-sends it.  A command that finished before the delay is not interrupted (nothing to check).  The
-window before the interpreter runs the entry point (its own start-up, about 40 ms) is not covered.
+sends it.  The signal lands at 0.3 s and half-way through the command's own run time, measured
+first in the same test: a Ctrl-C in the command's last milliseconds, after its work, may find the
+process already ending, and is not what this checks (a clean-clone CI run once sent one to
+``launches`` at 1.0 s of its 1.2 s and saw exit 0).  The window before the interpreter runs the
+entry point (its own start-up, about 40 ms) is not covered.
 """
 
 from __future__ import annotations
 
+import math
 import os
 import shutil
 import signal
@@ -24,16 +28,23 @@ COMMANDS = {
     "simulate": ["simulate"],
     "launches": ["launches"],
     "calibrate": ["calibrate"],
-    # montecarlo is left out: once in about 40 runs a Ctrl-C 1 s into its parallel batch ended it with
-    # SIGSEGV (-11) instead of 130 (seen in a clean-clone run on 2026-12-21; under investigation,
-    # issue 17's closing note); sweep flies the same batch engine and is kept
+    # montecarlo once ended with SIGSEGV here (a Ctrl-C while numba boxed the batch's returned
+    # tuple; the batch now fills arrays it is given, ringwing.core.batch.fly_batch)
+    "montecarlo": ["montecarlo", "--no-progress"],
     "sweep": ["sweep", "--param", "angle", "--from", "0", "--to", "40", "--step", "0.5", "--no-progress"],
     "app": ["app", "--no-browser"],
     "demo": ["demo", "--out", "{tmp}/demo"],
     "figures": ["figures", "--out", "{tmp}/figures", "--only", "trajectory-3d", "launch-angle"],
-    "aero solve": ["aero", "solve", "--out", "{tmp}/table.csv"],
+    "aero solve": [
+        *("aero", "solve", "--diameter", "0.097", "--chord", "0.0545", "--panels", "200,40"),
+        *("--te-waves", "5", "--te-amplitude", "0.006", "--out", "{tmp}/table.csv"),
+    ],
 }
-DELAYS_S = (0.3, 1.0)
+#: The first signal's delay, and the least time left to the command's natural end at a signal.
+FIRST_DELAY_S = 0.3
+MARGIN_S = 0.3
+#: A command still running this long (the explorer's server) counts as endless.
+LONGEST_RUN_S = 30
 #: A Ctrl-C that lands while numba compiles takes effect when the compilation ends (it runs in
 #: LLVM, which Python cannot interrupt): the core is warmed first (below), and a child that still
 #: compiles something is given this long.
@@ -50,6 +61,34 @@ def warm_core():
     from ringwing.app import server
 
     server.warm()
+
+
+def run_time(args, cwd) -> float:
+    """Seconds ``ringwing args`` runs uninterrupted (infinity past :data:`LONGEST_RUN_S`)."""
+    start = time.perf_counter()
+    process = subprocess.Popen(
+        [str(SCRIPT), *args],
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+        cwd=cwd,
+    )
+    try:
+        process.wait(timeout=LONGEST_RUN_S)
+        return time.perf_counter() - start
+    except subprocess.TimeoutExpired:
+        return float("inf")
+    finally:
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.wait()
+
+
+def delays_s(duration_s: float) -> list[float]:
+    """The moments to signal a command that runs ``duration_s``: early, and half-way (1 s if endless)."""
+    candidates = (FIRST_DELAY_S, duration_s / 2 if math.isfinite(duration_s) else 1.0)
+    return sorted({d for d in candidates if d >= FIRST_DELAY_S and d <= duration_s - MARGIN_S})
 
 
 def interrupted(args, delay, cwd) -> tuple[bool, int, list[str]]:
@@ -81,11 +120,18 @@ def interrupted(args, delay, cwd) -> tuple[bool, int, list[str]]:
 @pytest.mark.skipif(not SCRIPT.is_file(), reason=f"no installed ringwing script beside {sys.executable}")
 @pytest.mark.parametrize("name", sorted(COMMANDS))
 def test_ctrl_c_is_one_line_and_exit_130(name, tmp_path):
-    for delay in DELAYS_S:
-        args = [a.format(tmp=tmp_path) for a in COMMANDS[name]]
+    args = [a.format(tmp=tmp_path) for a in COMMANDS[name]]
+    duration = run_time(args, tmp_path)
+    for folder in ("demo", "figures"):
+        shutil.rmtree(tmp_path / folder, ignore_errors=True)
+    delays = delays_s(duration)
+    assert delays, f"{name} runs {duration:.2f} s: too short to be interrupted in its work"
+    signalled = 0
+    for delay in delays:
         running, code, err = interrupted(args, delay, tmp_path)
         if not running:
             continue
+        signalled += 1
         assert code == 130, (name, delay, code, err)
         assert err and err[-1].startswith("ringwing: interrupted"), (name, delay, err)
         assert not any("Traceback" in line or line.startswith("KeyboardInterrupt") for line in err), err
@@ -96,3 +142,4 @@ def test_ctrl_c_is_one_line_and_exit_130(name, tmp_path):
             if (tmp_path / folder).exists():
                 assert len(list((tmp_path / folder).iterdir())) in (0, whole)  # the set, or none of it
                 shutil.rmtree(tmp_path / folder)
+    assert signalled, f"{name} (uninterrupted {duration:.2f} s) had ended at every signal {delays}"

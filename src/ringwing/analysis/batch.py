@@ -123,8 +123,10 @@ def fly_task(task: dict) -> dict:
     # idle thread on a machine whose other cores are busy cost up to 6 ms of a 0.1 ms batch
     threads = numba.get_num_threads()
     numba.set_num_threads(max(1, min(threads, n)))
+    summaries = np.empty((n, cs.N_SUMMARY))
+    grid = np.empty((n, t_grid.shape[1], len(task["codes"])))
     try:
-        summaries, grid = fly_batch(
+        fly_batch(
             int(task["method"]),
             task["y0s"],
             task["params"],
@@ -138,6 +140,8 @@ def fly_task(task: dict) -> dict:
             int(task["max_steps"]),
             t_grid,
             task["codes"],
+            summaries,
+            grid,
         )
     finally:
         numba.set_num_threads(threads)

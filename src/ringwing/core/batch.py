@@ -29,7 +29,7 @@ from ._cache import njit
 from .aerokernel import AeroKernel
 from .integrators import integrate
 from .interpolation import diagnostics, resample
-from .summary import N_SUMMARY, summarize
+from .summary import summarize
 
 #: Sampling code of the aloft mask: 1.0 where the sample lies inside the flight (from its
 #: release to its end), 0.0 where the grid holds a frozen value (before the release, after the
@@ -60,9 +60,28 @@ def _sample(t, y, f, p, kernel, t_grid, codes, out):
 
 @njit(cache=True, parallel=True)
 def fly_batch(
-    method, y0s, params, headings, stacked, members, dt, rtol, max_step, t_max, max_steps, t_grid, codes
+    method,
+    y0s,
+    params,
+    headings,
+    stacked,
+    members,
+    dt,
+    rtol,
+    max_step,
+    t_max,
+    max_steps,
+    t_grid,
+    codes,
+    summaries,
+    grid,
 ):
-    """Integrate and summarise every row, each with its member kernel.
+    """Integrate and summarise every row, each with its member kernel, into ``summaries`` and ``grid``.
+
+    The results are written into arrays the caller made, and nothing is returned: a Ctrl-C
+    that landed while numba boxed a returned tuple of arrays left a tuple with an empty item,
+    and the caller's unpacking of it crashed the interpreter (SIGSEGV, about one in three
+    ``montecarlo`` runs interrupted 1.6 s in; issue 17, item 6).
 
     Parameters
     ----------
@@ -88,11 +107,10 @@ def fly_batch(
         (``g = n``); ``m`` may be 0.
     codes : ndarray of int64, shape (k,)
         Quantities to sample (see the module docstring); may be empty.
-
-    Returns
-    -------
-    summaries : ndarray, shape (n, N_SUMMARY)
+    summaries : ndarray, shape (n, :data:`summary.N_SUMMARY`)
+        Filled with each flight's summary.
     grid : ndarray, shape (n, m, k)
+        Filled with the sampled quantities (untouched where ``m`` or ``k`` is 0).
     """
     breaks = stacked.breaks
     cl_coef = stacked.cl_coef
@@ -102,13 +120,11 @@ def fly_batch(
     scalars = stacked.scalars
     cm_coef = stacked.cm_coef
     n = y0s.shape[0]
-    summaries = np.empty((n, N_SUMMARY))
     # the grid row of each flight: its own, or the common row 0 (an index array, typed as int64
     # where a conditional index of the parallel loop would not be)
     rows = np.zeros(n, dtype=np.int64)
     if t_grid.shape[0] > 1:
         rows[:] = np.arange(n)
-    grid = np.empty((n, t_grid.shape[1], codes.shape[0]))
     for i in prange(n):
         k = members[i]
         # The member's slices of C-contiguous stacks are C-contiguous arrays, so this kernel has
@@ -118,4 +134,3 @@ def fly_batch(
         summarize(t, y, f, status, params[i], kernel, headings[i], summaries[i])
         if codes.shape[0] > 0 and t_grid.shape[1] > 0:
             _sample(t, y, f, params[i], kernel, t_grid[rows[i]], codes, grid[i])
-    return summaries, grid
