@@ -101,14 +101,25 @@ class TableFamily:
         grid = np.deg2rad(rec.GRID_DEG)
         curves = rec.curves(self.model, grid, values)
         k = curves[0].shape[0]
-        # one spline over (nodes, members): the same not-a-knot spline AeroTable makes of each member
-        coefs = [np.moveaxis(CubicSpline(grid, y.T, bc_type="not-a-knot", axis=0).c, -1, 0) for y in curves]
-        coefs[2] = coefs[2] * self.reference_length  # COP fraction -> metres
-        cl = np.concatenate([coefs[0], mirror_coefficients(grid, coefs[0], -1.0, 0.0)], axis=-1)
-        cd = np.concatenate([coefs[1], mirror_coefficients(grid, coefs[1], 1.0, 0.0)], axis=-1)
-        cop = np.concatenate(
-            [coefs[2], mirror_coefficients(grid, coefs[2], -1.0, self.reference_length)], axis=-1
-        )
+        # one spline over (nodes, members): the same not-a-knot spline AeroTable makes of each member;
+        # each member's pieces to 90 deg and their mirror images beyond are written straight into the
+        # kernel's C-contiguous arrays (no concatenated copies of 10,000-member stacks)
+        m = grid.size - 1
+        arrays = []
+        for curve, sign, offset, scale in (
+            (curves[0], -1.0, 0.0, None),
+            (curves[1], 1.0, 0.0, None),
+            (curves[2], -1.0, self.reference_length, self.reference_length),  # COP fraction -> metres
+        ):
+            pieces = np.moveaxis(CubicSpline(grid, curve.T, bc_type="not-a-knot", axis=0).c, -1, 0)
+            out = np.empty((k, 4, 2 * m))
+            if scale is None:
+                out[..., :m] = pieces
+            else:
+                np.multiply(pieces, scale, out=out[..., :m])
+            mirror_coefficients(grid, out[..., :m], sign, offset, out=out[..., m:])
+            arrays.append(out)
+        cl, cd, cop = arrays
         breaks = np.concatenate([grid, math.pi - grid[-2::-1]])
         scalars = np.empty((k, N_SCALARS))
         scalars[:] = [
@@ -119,14 +130,7 @@ class TableFamily:
             2 * math.pi * rec.SPIN_CORRECTION_MAX_HZ,
         ]
         spin = np.broadcast_to(rec.spin_poly(), (k, 3, 4)).copy()
-        return (
-            breaks,
-            np.ascontiguousarray(cl),
-            np.ascontiguousarray(cd),
-            np.ascontiguousarray(cop),
-            spin,
-            scalars,
-        )
+        return breaks, cl, cd, cop, spin, scalars
 
     def stacked_kernels(self, values: dict):
         """Stacked kernels of the members given by ``values``.

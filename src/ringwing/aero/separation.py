@@ -32,6 +32,7 @@ take angle arrays of any shape (members broadcast along axis 0), or
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -107,6 +108,64 @@ def as_curve(curve, aoa=None) -> Curve:
     return Curve.from_samples(aoa, values)
 
 
+@functools.lru_cache(maxsize=8)
+def _gauss_legendre(points: int) -> tuple[np.ndarray, np.ndarray]:
+    """Gauss-Legendre nodes and weights on [-1, 1], computed once per number of points."""
+    nodes, weights = np.polynomial.legendre.leggauss(points)
+    nodes.flags.writeable = weights.flags.writeable = False
+    return nodes, weights
+
+
+@dataclass(frozen=True)
+class BlendNodes:
+    """The quadrature of :func:`blend_integral` for angles ``a`` and members, set up once.
+
+    The three blend integrals of :func:`lift_drag` share their angles and
+    members, hence their nodes ``x`` and weights ``w``: computing them (and the
+    slopes' sines and cosines) once is what a family of thousands of members
+    costs least with, and gives the same numbers bit for bit.
+
+    Attributes
+    ----------
+    x : ndarray, shape (K, J', G)
+        Nodes (rad) of the angles inside some member's blend, and a last
+        column for the whole blend (the angle at +inf clipped to each member's end).
+    weight : ndarray, shape (K, J', G)
+        The smoothstep weight ``w`` of the attached slope at the nodes.
+    """
+
+    x: np.ndarray
+    weight: np.ndarray
+    half: np.ndarray
+    inside: np.ndarray
+    beyond: np.ndarray
+    gauss_weights: np.ndarray
+
+    @classmethod
+    def build(cls, a, onset, width, gauss_points: int = GAUSS_POINTS) -> BlendNodes:
+        """Nodes of angles ``a`` (J,) for members ``onset``, ``width`` (K, 1) (rad)."""
+        x_unit, gauss_weights = _gauss_legendre(gauss_points)
+        # only nodes inside some member's blend need quadrature: below every onset the integral is 0,
+        # above every end it is the whole interval (the extra node at +inf, clipped to each member's end)
+        full = onset + width
+        inside = (a > onset.min()) & (a < full.max())
+        nodes = np.append(a[inside], np.inf)
+        upper = np.clip(nodes[None, :], onset, full)
+        half = 0.5 * (upper - onset)
+        x = (0.5 * (upper + onset))[..., None] + half[..., None] * x_unit
+        weight = 1.0 - smoothstep((x - onset[..., None]) / width[..., None])
+        return cls(x, weight, half, inside, a >= full.max(), gauss_weights)
+
+    def integrate(self, attached, separated) -> np.ndarray:
+        """The blend integral (K, J) of slopes sampled at :attr:`x`: ``attached`` and ``separated``."""
+        f = self.weight * attached + (1.0 - self.weight) * separated
+        values = self.half * np.einsum("kjg,g->kj", f, self.gauss_weights)
+        out = np.zeros((self.x.shape[0], self.inside.size))
+        out[:, self.inside] = values[:, :-1]
+        out[:, self.beyond] = values[:, -1:]
+        return out
+
+
 def blend_integral(a, onset, width, attached_slope, separated_slope, gauss_points: int = GAUSS_POINTS):
     """``int_onset^min(a, onset+width) [w att + (1 - w) sep] da`` with the smoothstep weight ``w``.
 
@@ -128,22 +187,8 @@ def blend_integral(a, onset, width, attached_slope, separated_slope, gauss_point
     -------
     ndarray, shape (K, J)
     """
-    x_unit, weights = np.polynomial.legendre.leggauss(gauss_points)
-    # only nodes inside some member's blend need quadrature: below every onset the integral is 0,
-    # above every end it is the whole interval (the extra node at +inf, clipped to each member's end)
-    full = onset + width
-    inside = (a > onset.min()) & (a < full.max())
-    nodes = np.append(a[inside], np.inf)
-    upper = np.clip(nodes[None, :], onset, full)
-    half = 0.5 * (upper - onset)
-    x = (0.5 * (upper + onset))[..., None] + half[..., None] * x_unit
-    w = 1.0 - smoothstep((x - onset[..., None]) / width[..., None])
-    f = w * attached_slope(x) + (1.0 - w) * separated_slope(x)
-    values = half * np.einsum("kjg,g->kj", f, weights)
-    out = np.zeros((onset.shape[0], a.size))
-    out[:, inside] = values[:, :-1]
-    out[:, a >= full.max()] = values[:, -1:]
-    return out
+    nodes = BlendNodes.build(a, onset, width, gauss_points)
+    return nodes.integrate(attached_slope(nodes.x), separated_slope(nodes.x))
 
 
 def _column(name: str, value) -> np.ndarray:
@@ -219,16 +264,13 @@ def _lift_drag(a, onset, width, cl_curve: Curve, cd_curve: Curve, cn90, cd0, gau
     after = a[None, :] > full
     a_row = a[None, :]
     below = np.minimum(a_row, onset)
+    # the three blend integrals share their nodes, and the separated slopes the sines and cosines
+    nodes = BlendNodes.build(a, onset, width, gauss_points)
+    sin_2x, cos_2x = np.sin(2 * nodes.x), np.cos(2 * nodes.x)
+    normal = cn90[..., None] - cd0_g  # CN90 - CD0 along the nodes
     # CL = A + R B: the lift is linear in R, and CL(90 deg) = 0 fixes R
-    lift_a = cl_curve.value(below) + blend_integral(
-        a,
-        onset,
-        width,
-        cl_curve.slope,
-        lambda x: (cn90[..., None] - cd0_g) * np.cos(2 * x),
-        gauss_points,
-    )
-    lift_b = blend_integral(a, onset, width, np.zeros_like, lambda x: -np.sin(2 * x), gauss_points)
+    lift_a = cl_curve.value(below) + nodes.integrate(cl_curve.slope(nodes.x), normal * cos_2x)
+    lift_b = nodes.integrate(np.zeros_like(nodes.x), -sin_2x)
 
     def sep_r0(x):  # the separated lift without R
         return np.cos(x) * (cn90 - cd0) * np.sin(x)
@@ -241,14 +283,8 @@ def _lift_drag(a, onset, width, cl_curve: Curve, cd_curve: Curve, cn90, cd0, gau
     def cd_separated(x):
         return np.sin(x) * (cn90 * np.sin(x) + kept * np.cos(x)) + cd0 * np.cos(x) ** 2
 
-    cd = cd_curve.value(below) + blend_integral(
-        a,
-        onset,
-        width,
-        cd_curve.slope,
-        lambda x: (cn90[..., None] - cd0_g) * np.sin(2 * x) + kept[..., None] * np.cos(2 * x),
-        gauss_points,
-    )
+    cd_separated_slope = normal * sin_2x + kept[..., None] * cos_2x
+    cd = cd_curve.value(below) + nodes.integrate(cd_curve.slope(nodes.x), cd_separated_slope)
     cd = cd + np.where(after, cd_separated(a_row) - cd_separated(full), 0.0)
     return cl, cd, kept
 
