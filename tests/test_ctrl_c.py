@@ -43,8 +43,9 @@ COMMANDS = {
 #: The first signal's delay, and the least time left to the command's natural end at a signal.
 FIRST_DELAY_S = 0.3
 MARGIN_S = 0.3
-#: A command still running this long (the explorer's server) counts as endless.
-LONGEST_RUN_S = 30
+#: A command still running this long (the explorer's server) counts as endless: it is signalled
+#: at 0.3 s and at 1 s (every other command here ends within about 3 s on the 2-core machine).
+LONGEST_RUN_S = 5
 #: A Ctrl-C that lands while numba compiles takes effect when the compilation ends (it runs in
 #: LLVM, which Python cannot interrupt): the core is warmed first (below), and a child that still
 #: compiles something is given this long.
