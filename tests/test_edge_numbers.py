@@ -286,3 +286,32 @@ def test_the_corridor_keeps_distances_at_or_above_zero():
             assert band.summary[output][1] >= floor
         if output in band.lower.columns:
             assert band.lower[output].min() >= floor
+
+
+L1 = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4)
+
+
+def test_bands_over_time_need_the_draws_of_their_percentiles():
+    """Issue 17: Monte Carlo's 5-95 % bands over time were formed from any number of draws (from
+    2 they are the two flights themselves).  Wilks' count for the 5 % tail is 59 draws."""
+    with pytest.raises(ValueError, match=r"n: 58 draws are too few for bands.*at least 59") as info:
+        analysis.monte_carlo("xzylo-painted", L1, n=58, uncertainties={"speed": 0.21}, bands=True)
+    assert info.value.field == "n" and info.value.value == 58
+    enough = analysis.monte_carlo("xzylo-painted", L1, n=59, seed=1, uncertainties={"speed": 0.21}, bands=True)
+    low, median, high = (enough.bands[f"z_m_p{p:02d}"] for p in (5, 50, 95))
+    assert np.all(low <= median) and np.all(median <= high) and np.any(low < high)
+
+
+def test_a_sweeps_monte_carlo_band_needs_the_draws_of_its_percentiles(capsys):
+    """Issue 17: a sweep's 16-84 % Monte Carlo band was formed from 2 draws per point; Wilks'
+    count for the 16 % tail is 18 (draws_for_percentile(0.1587))."""
+    assert draws_for_percentile(0.1587) == 18
+    common = dict(param="angle", values=[8.0, 12.0], band="montecarlo", uncertainties={"speed": 0.21})
+    with pytest.raises(ValueError, match=r"n: 17 is not allowed; need a whole number >= 18 draws"):
+        analysis.sweep("xzylo-painted", L1, n=17, **common)
+    table = analysis.sweep("xzylo-painted", L1, n=18, seed=2, **common).table
+    assert np.all(table["distance_lo_m"] < table["distance_hi_m"])
+    args = ["sweep", "--param", "angle", "--from", "8", "--to", "12", "--step", "4", "--band", "montecarlo"]
+    assert main([*args, "-n", "17", "--no-progress"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("ringwing: error: -n: 17 is not allowed") and ">= 18" in err[0]

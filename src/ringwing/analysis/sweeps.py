@@ -26,11 +26,14 @@ from .uncertainty import (
     NORMAL_SIGMAS,
     check_uncertainties,
     draw,
+    draws_for_percentile,
     perturbed_values,
     rss_bounds,
     study_inputs,
 )
 
+#: Percentiles (%) of the Monte Carlo band at each point: one sigma of a normal either side.
+MONTE_CARLO_BAND = (15.87, 84.13)
 #: Outputs of a sweep table (each with ``_lo`` and ``_hi`` when banded).
 SWEEP_OUTPUTS = ("distance_m", "time_aloft_s", "drift_m", "max_height_m")
 #: Further nominal columns of a sweep table.
@@ -136,7 +139,8 @@ def sweep(
     uncertainties : dict, optional
         Default the paper's for ``aero``.
     n, seed
-        Monte Carlo draws per point and their seed.
+        Monte Carlo draws per point and their seed; the 16-84 % band needs at least
+        :func:`~ringwing.analysis.uncertainty.draws_for_percentile` of 16 % (18) draws.
     """
     # a Scenario in place of ring, launch, aero, env, method and the integration settings
     ring, launch, aero, env, method, batch_kwargs = study_arguments(
@@ -157,11 +161,17 @@ def sweep(
         sigmas = NORMAL_SIGMAS if band == "montecarlo" else 1.0
         check_uncertainties(local, uncertainties, sigmas=sigmas, known=known)
     if band == "montecarlo":
-        if isinstance(n, bool) or not isinstance(n, int) or n < 2 or (n + 1) * points > MAX_FLIGHTS:
+        # the band is the 16-84 % percentiles of the draws: fewer than Wilks' count make it the
+        # sample's extremes, not an estimate (draws_for_percentile)
+        fewest = draws_for_percentile(MONTE_CARLO_BAND[0] / 100)
+        if isinstance(n, bool) or not isinstance(n, int) or n < fewest or (n + 1) * points > MAX_FLIGHTS:
             raise InputError(
                 "n",
-                f"{n!r} is not allowed; need a whole number >= 2 draws per point and at most "
-                f"{MAX_FLIGHTS} flights in all ({points} points)"
+                f"{n!r} is not allowed; need a whole number >= {fewest} draws per point (the 16-84 % "
+                f"band's percentiles, Wilks 1941) and at most {MAX_FLIGHTS} flights in all "
+                f"({points} points)",
+                value=n,
+                allowed=f"a whole number from {fewest} to {MAX_FLIGHTS // points - 1}",
             )
         offsets = (
             draw(dict.fromkeys(uncertainties, 0.0), uncertainties, n, seed, check=False, known=known)
@@ -193,8 +203,8 @@ def sweep(
             table[f"{stem}_lo_{unit}"] = column[0] - lo
             table[f"{stem}_hi_{unit}"] = column[0] + hi
         elif band == "montecarlo" and runs > 1:
-            table[f"{stem}_lo_{unit}"] = np.nanpercentile(column[1:], 15.87, axis=0)
-            table[f"{stem}_hi_{unit}"] = np.nanpercentile(column[1:], 84.13, axis=0)
+            table[f"{stem}_lo_{unit}"] = np.nanpercentile(column[1:], MONTE_CARLO_BAND[0], axis=0)
+            table[f"{stem}_hi_{unit}"] = np.nanpercentile(column[1:], MONTE_CARLO_BAND[1], axis=0)
         else:
             table[f"{stem}_lo_{unit}"] = column[0]
             table[f"{stem}_hi_{unit}"] = column[0]

@@ -614,7 +614,8 @@ def monte_carlo(
     uncertainties, distribution, correlation
         See :func:`draw`; default the paper's uncertainties.
     bands : bool
-        Percentile bands over time (5, 50, 95 %) of :data:`BAND_COLUMNS`.
+        Percentile bands over time (5, 50, 95 %) of :data:`BAND_COLUMNS`; they need
+        :func:`draws_for_percentile` of 5 % (59) draws, and fewer are refused.
     confidence : float
         Of the confidence intervals and the landing ellipse.
     **batch_kwargs
@@ -637,6 +638,15 @@ def monte_carlo(
     if isinstance(confidence, bool) or not isinstance(confidence, int | float) or not 0 < confidence < 1:
         raise ValueError(
             f"confidence: {confidence!r} is not allowed; it must be a number in (0, 1), e.g. 0.95"
+        )
+    if bands and n < draws_for_percentile(0.05):
+        raise InputError(
+            "n",
+            f"{n} draws are too few for bands: the 5 % and 95 % percentiles over time need at least "
+            f"{draws_for_percentile(0.05)} (with fewer they are the sample's extremes, Wilks 1941); "
+            "draw more, or leave the bands out",
+            value=n,
+            allowed=f"a whole number >= {draws_for_percentile(0.05)} with bands",
         )
     nominal, uncertainties, known = study_inputs(ring, launch, aero, env, uncertainties)
     dists = {k: distribution for k in uncertainties} if isinstance(distribution, str) else dict(distribution)

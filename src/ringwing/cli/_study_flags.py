@@ -166,7 +166,7 @@ def build(sub) -> None:
     )  # fmt: skip
     sw.add_argument(
         "-n", type=whole, default=None, metavar="N",
-        help="with --band montecarlo: draws per point (default: 200)",
+        help="with --band montecarlo: draws per point (default: 200; at least 18 for the 16-84 %% band)",
     )  # fmt: skip
     sw.add_argument(
         "--seed", type=random_seed, default=None, metavar="N",
