@@ -12,6 +12,10 @@ import argparse
 from ._options import add_flight_options
 from ._parser import AppendNamed, lazy_help, number, random_seed, whole
 
+#: The corridor's trajectory step without --output-dt (the default of analysis.corridor, which
+#: the command line does not import to build its parser; tests/test_cli_flags_no_effect.py checks it).
+CORRIDOR_OUTPUT_DT_S = 0.01
+
 #: One line per command, for ``ringwing --help`` and the command's own help.
 DESCRIPTIONS = {
     "corridor": "the paper's uncertainty corridor around one launch (each uncertainty at +-delta)",
@@ -145,8 +149,8 @@ def build(sub) -> None:
 
     cor = command("corridor")
     cor.add_argument(
-        "--output-dt", type=number("s"), default=0.01, metavar="S",
-        help="time step of the corridor's trajectories, s (default: 0.01)",
+        "--output-dt", type=number("s"), default=None, metavar="S",
+        help=f"time step of the trajectories in the --save table, s (default: {CORRIDOR_OUTPUT_DT_S})",
     )  # fmt: skip
 
     mc = command("montecarlo")

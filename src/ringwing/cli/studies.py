@@ -28,7 +28,7 @@ from ._outcome import NoLanding, census, refused_for_landings, report
 from ._outputs import check_file, check_folder
 from ._parser import UsageError
 from ._progress import StudyBar, study_bar
-from ._study_flags import DESCRIPTIONS, build
+from ._study_flags import CORRIDOR_OUTPUT_DT_S, DESCRIPTIONS, build
 
 #: Largest number of sweep points from --from/--to/--step.
 MAX_SWEEP_POINTS = 100_000
@@ -91,6 +91,12 @@ def _common(args):
             raise UsageError(
                 f"--only: {', '.join(missing)} has no uncertainty; known: {', '.join(uncertainties)}"
             )
+        for name, value in args.uncertainty:  # a flag that changes nothing is an error
+            if name not in args.only:
+                raise UsageError(
+                    f"--uncertainty: {name}={value:g} is left out by --only {' '.join(args.only)}; "
+                    f"add --only {name}, or drop it"
+                )
         uncertainties = {n: uncertainties[n] for n in args.only}
     flight = {"ring": args.ring, "launch": launch_from(args), "aero": aero, "method": args.method}
     if args.body is not None and not _is_solver(aero):
@@ -203,7 +209,11 @@ def cmd_corridor(args) -> int:
     from ..analysis.uncertainty import corridor
 
     flight, uncertainties, batch = _common(args)
-    result = _run(corridor, batch, **flight, uncertainties=uncertainties, output_dt=args.output_dt)
+    if args.output_dt is not None and args.save is None:
+        # the summary comes from the flights' own landings; only the saved trajectories are sampled
+        raise UsageError("--output-dt: applies to the trajectories of --save FILE only")
+    output_dt = CORRIDOR_OUTPUT_DT_S if args.output_dt is None else args.output_dt
+    result = _run(corridor, batch, **flight, uncertainties=uncertainties, output_dt=output_dt)
     code = report(*census(result.batch))
     lines = [f"uncertainty corridor (paper's appendix method), {len(uncertainties)} uncertain parameters"]
     lines.append(f"{'output':16s}{'nominal':>10s}{'lower':>10s}{'upper':>10s}")
@@ -214,7 +224,7 @@ def cmd_corridor(args) -> int:
         if column != "t_s":
             table[f"{column}_lo"] = result.lower[column]
             table[f"{column}_hi"] = result.upper[column]
-    study = _definition("corridor", args, flight, uncertainties, output_dt=args.output_dt)
+    study = _definition("corridor", args, flight, uncertainties, output_dt=output_dt)
     notes = _model_notes(flight["aero"], batch)
     return _emit(args, result.to_dict(), "\n".join(lines), table, study, code, notes)
 
