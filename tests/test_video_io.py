@@ -94,6 +94,24 @@ def test_no_moving_object_names_the_frames_searched(still):
         track(still, start_frame=2, end_frame=5)
 
 
+def test_frames_above_the_size_limit_are_refused_before_decoding(monkeypatch, capsys):
+    """Issue 17, item 1: every reader has a size limit, the video's on the frame (8K video).
+
+    The shipped real clip (640 x 480, tests/data/real) under a limit of 640 x 479 pixels: refused,
+    naming the file, its frame size and the limit, by the API and (exit 2, one line) the CLI."""
+    from ringwing.cli import main
+    from ringwing.experiment.video import reader
+
+    clip = "tests/data/real/toss15.mp4"
+    assert VideoReader(clip).info.width * VideoReader(clip).info.height == 640 * 480
+    monkeypatch.setattr(reader, "MAX_FRAME_PIXELS", 640 * 479)
+    with pytest.raises(ValueError, match=r"toss15.mp4: frames of 640 x 480 pixels; at most 306,560 pixels"):
+        VideoReader(clip)
+    assert main(["track-video", clip]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "frames of 640 x 480 pixels" in err[0]
+
+
 def test_reader_streams_only_what_is_asked():
     clip = render.rendered(CLEAN)
     reader = VideoReader(clip.path)

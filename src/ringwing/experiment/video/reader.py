@@ -24,6 +24,10 @@ from ._deps import require
 
 #: Pixel formats whose planes are read as they are (the same layout; ``yuvj`` is full range).
 PLANAR_420 = ("yuv420p", "yuvj420p")
+#: Largest frame read (pixels): DCI 8K, 8192 x 4320 = 35.4 MP, and a little more.  The tracker
+#: holds up to 15 sampled frames of the background and a few float32 planes of one frame:
+#: about 1.5 GB at this size.  A file's size is not limited: frames are decoded one at a time.
+MAX_FRAME_PIXELS = 36_000_000
 
 
 @dataclass(frozen=True)
@@ -138,6 +142,12 @@ class VideoReader:
             container.close()
         if self.info.frame_count <= 0:
             raise ValueError(f"{self.path}: the video holds no frames")
+        pixels = self.info.width * self.info.height
+        if self.info.width <= 0 or self.info.height <= 0 or pixels > MAX_FRAME_PIXELS:
+            raise ValueError(
+                f"{self.path}: frames of {self.info.width} x {self.info.height} pixels; at most "
+                f"{MAX_FRAME_PIXELS:,} pixels a frame are read (8K video; docs/validity.md)"
+            )
         if frame_rate_hz is not None:
             if not (isinstance(frame_rate_hz, (int, float, Fraction)) and math.isfinite(frame_rate_hz)
                     and frame_rate_hz > 0):
