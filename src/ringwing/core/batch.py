@@ -4,8 +4,8 @@ Each row of ``y0s`` and ``params`` is one flight; the rows are independent
 and run in parallel on all cores (numba ``prange``).  The aerodynamic model
 is a stack of ``K`` member kernels (:class:`members.StackedKernel`) and each
 flight names its member; one model is the stack of one (``K = 1``).  Each
-flight is integrated by :func:`integrators.integrate` and summarised by
-:func:`summary.summarize` with its member as an ordinary
+flight is integrated by :func:`integrators.integrate_diagnosed` and summarised by
+:func:`summary.summarize_diagnosed` with its member as an ordinary
 :class:`~aerokernel.AeroKernel`, the functions and kernel type a single
 ``simulate()`` uses, so a batch reproduces single flights to round-off.
 
@@ -27,9 +27,9 @@ from numba import prange
 from . import layout as lay
 from ._cache import njit
 from .aerokernel import AeroKernel
-from .integrators import integrate
+from .integrators import integrate_diagnosed
 from .interpolation import diagnostics, resample
-from .summary import summarize
+from .summary import summarize_diagnosed
 
 #: Sampling code of the aloft mask: 1.0 where the sample lies inside the flight (from its
 #: release to its end), 0.0 where the grid holds a frozen value (before the release, after the
@@ -128,9 +128,12 @@ def fly_batch(
     for i in prange(n):
         k = members[i]
         # The member's slices of C-contiguous stacks are C-contiguous arrays, so this kernel has
-        # the numba type of a single flight's: integrate, rhs and summarize compile once for both.
+        # the numba type of a single flight's: the integration, rhs and the summary compile once
+        # for both.
         kernel = AeroKernel(breaks, cl_coef[k], cd_coef[k], cop_coef[k], spin_poly[k], scalars[k], cm_coef[k])
-        t, y, f, status = integrate(method, y0s[i], params[i], kernel, dt, rtol, max_step, t_max, max_steps)
-        summarize(t, y, f, status, params[i], kernel, headings[i], summaries[i])
+        t, y, f, d, status = integrate_diagnosed(
+            method, y0s[i], params[i], kernel, dt, rtol, max_step, t_max, max_steps
+        )
+        summarize_diagnosed(t, y, f, d, status, params[i], kernel, headings[i], summaries[i])
         if codes.shape[0] > 0 and t_grid.shape[1] > 0:
             _sample(t, y, f, params[i], kernel, t_grid[rows[i]], codes, grid[i])

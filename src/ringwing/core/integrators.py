@@ -79,10 +79,10 @@ SPIN_TOLERANCE = 1e-2
 
 
 @njit(cache=True)
-def _grow(t, y, f, n):
-    """Double the storage when ``n`` rows are used."""
+def _grow(t, y, f, d, n):
+    """Double the storage when ``n`` rows are used (``d``, the diagnostics, only if it is kept)."""
     if n < t.shape[0]:
-        return t, y, f
+        return t, y, f, d
     size = 2 * t.shape[0]
     t2 = np.empty(size)
     y2 = np.empty((size, lay.N_STATE))
@@ -90,7 +90,11 @@ def _grow(t, y, f, n):
     t2[:n] = t[:n]
     y2[:n] = y[:n]
     f2[:n] = f[:n]
-    return t2, y2, f2
+    if d.shape[0] > 1:
+        d2 = np.empty((size, lay.N_DIAG))
+        d2[:n] = d[:n]
+        d = d2
+    return t2, y2, f2, d
 
 
 @njit(cache=True)
@@ -214,6 +218,32 @@ def _adams_bashforth(order, y, f, f_prev, f_prev2, h, out):
 
 @njit(cache=True)
 def integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps):
+    """Integrate one flight: :func:`integrate_diagnosed` without the diagnostics (see there)."""
+    t, y, f, _, status = _integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps, False)
+    return t, y, f, status
+
+
+@njit(cache=True)
+def integrate_diagnosed(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps):
+    """:func:`integrate`, and the diagnostics at the stored states as a fourth array.
+
+    The diagnostics of a stored state are those its derivative was computed with, kept instead
+    of computed again: the same numbers, bit for bit, as :func:`interpolation.diagnostics` of the
+    stored states (NaN where the model is not defined, as there), which the batch's summaries
+    would otherwise spend about a seventh of a flight's time on.
+
+    Returns
+    -------
+    t, y, f, status
+        As :func:`integrate`.
+    d : ndarray, shape (n, N_DIAG)
+        Between ``f`` and ``status``: the diagnostics at the stored states.
+    """
+    return _integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps, True)
+
+
+@njit(cache=True)
+def _integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps, keep_diagnostics):
     """Integrate one flight with the method code of :data:`layout.METHODS`, until the tip lands.
 
     One loop for every method: the step is the method's (the paper's Euler update, an
@@ -225,7 +255,7 @@ def integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps):
     ``dt`` is used by the fixed-step methods, ``rtol`` and ``max_step`` by ``rk45``, whose error
     is measured against ``atol + rtol * |y|`` per component with ``atol = rtol * (1 m, 1 m/s,
     |L0|)``, so ``rtol`` sets the accuracy in every unit; ``max_steps`` counts its accepted and
-    rejected steps.
+    rejected steps.  ``keep_diagnostics`` keeps the diagnostics at the stored states.
 
     Returns
     -------
@@ -233,6 +263,8 @@ def integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps):
     y, f : ndarray, shape (n, 9)
         States and their derivatives at the stored times; the last row is the touchdown when
         ``status == LANDED``.
+    d : ndarray, shape (n, N_DIAG), or (1, N_DIAG) without ``keep_diagnostics``
+        The diagnostics at the stored states (see :func:`integrate_diagnosed`).
     status : int
         A termination code of :mod:`ringwing.core.layout`; ``MAX_STEPS`` once ``max_steps``
         steps are taken without landing.
@@ -246,8 +278,11 @@ def integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps):
     t = np.empty(capacity)
     y = np.empty((capacity, n_state))
     f = np.empty((capacity, n_state))
+    # every stored row of d is written whole: the diagnostics of its state, NaN where rhs does not
+    # reach (as interpolation.diagnostics makes them)
+    d = np.empty((capacity if keep_diagnostics else 1, lay.N_DIAG))
     diag = np.empty(lay.N_DIAG)
-    diag_cur = np.empty(lay.N_DIAG)  # the diagnostics at the current state (Euler's torques)
+    diag_cur = np.full(lay.N_DIAG, math.nan)  # the diagnostics at the current state (Euler's torques)
     k = np.empty((stages, n_state))
     tmp = np.empty(n_state)
     y_new = np.empty(n_state)
@@ -263,8 +298,10 @@ def integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps):
     y[0] = y0
     t[0] = 0.0
     status = rhs(y[0], p, kernel, f[0], diag_cur)
+    if keep_diagnostics:
+        d[0] = diag_cur
     if status != lay.OK:
-        return t[:1], y[:1], f[:1], status
+        return t[:1], y[:1], f[:1], d[:1], status
     g_old = tip_height(y[0], p)
     energy_max, lmag_max = _conservation_limits(y0, p)
     n = 1
@@ -312,6 +349,8 @@ def integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps):
                 s = rk_step(_DP_A, _DP_SCALE, _DP_B, _DP_DIVISOR, yc, h, p, kernel, k, tmp, y_new, diag)
             else:
                 s = rk_step(_RK4_A, _RK4_SCALE, _RK4_B, _RK4_DIVISOR, yc, h, p, kernel, k, tmp, y_new, diag)
+        if keep_diagnostics:  # the rows kept are the diagnostics of the new state alone
+            diag[:] = math.nan
         s_new = rhs(y_new, p, kernel, f_new, diag) if s == lay.OK else s
         if adaptive:
             if s_new != lay.OK:
@@ -352,12 +391,16 @@ def integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps):
                 status = lay.UNPHYSICAL
                 break
         # --- storage and the landing
-        t, y, f = _grow(t, y, f, n)
+        t, y, f, d = _grow(t, y, f, d, n)
         if g_new <= 0.0 and g_old > 0.0:
             if s_new != lay.OK:  # the model is not defined at the new state: the step's slope
                 for i in range(n_state):
                     f_new[i] = (y_new[i] - y[cur, i]) / h
+            if keep_diagnostics:
+                diag[:] = math.nan
             t[n] = _land(t_cur, y[cur], f[cur], y_new, f_new, h, p, kernel, g_old, g_new, y[n], f[n], diag)
+            if keep_diagnostics:
+                d[n] = diag
             n += 1
             status = lay.LANDED
             break
@@ -374,6 +417,8 @@ def integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps):
         t[n] = t_cur
         y[n] = y_new
         f[n] = f_new
+        if keep_diagnostics:
+            d[n] = diag
         if method == lay.EULER:  # the torques at the new state, for the next Euler update
             for i in range(lay.N_DIAG):
                 diag_cur[i] = diag[i]
@@ -382,4 +427,4 @@ def integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps):
         if adaptive:
             factor = MAX_FACTOR if err_norm == 0.0 else min(MAX_FACTOR, SAFETY * err_norm**exponent)
             h *= factor
-    return t[:n].copy(), y[:n].copy(), f[:n].copy(), status
+    return t[:n].copy(), y[:n].copy(), f[:n].copy(), d[: n if keep_diagnostics else 1].copy(), status

@@ -260,8 +260,14 @@ def phases(t, f, diag, p, out):
 @njit(cache=True)
 def summarize(t, y, f, status, p, kernel, heading, out):
     """Fill ``out`` (shape ``(N_SUMMARY,)``) for one flight."""
+    summarize_diagnosed(t, y, f, diagnostics(y, p, kernel), status, p, kernel, heading, out)
+
+
+@njit(cache=True)
+def summarize_diagnosed(t, y, f, diag, status, p, kernel, heading, out):
+    """:func:`summarize` given the diagnostics ``diag`` at the stored states (as
+    :func:`interpolation.diagnostics` gives them, or :func:`integrators.integrate_diagnosed`)."""
     n = t.shape[0]
-    diag = diagnostics(y, p, kernel)
     last = y[n - 1]
     out[S_STATUS] = status
     out[S_END_T] = t[n - 1]
