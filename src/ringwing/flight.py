@@ -135,7 +135,7 @@ def simulate(
         For a flight outside the range of the model's data or theory that
         still says something (:mod:`ringwing.validity`).
     """
-    from .core.integrators import integrate
+    from .core.integrators import integrate_diagnosed
 
     if isinstance(ring, Scenario):
         scenario = ring
@@ -159,7 +159,9 @@ def simulate(
     # refusals and ValidityWarnings before any work: docs/validity.md
     scenario.check(stacklevel=2)
     settings, kernel, params, y0 = scenario.settings, scenario.kernel, scenario.params, scenario.y0
-    t, states, derivatives, status = integrate(
+    # the diagnostics its derivatives were computed with come along: the summary and the table
+    # need them, and they are the ones Flight.diagnostics would compute again (bit for bit)
+    t, states, derivatives, diagnostics, status = integrate_diagnosed(
         lay.METHODS[settings["method"]],
         y0,
         params,
@@ -185,6 +187,7 @@ def simulate(
         params=params,
         kernel=kernel,
         settings=settings,
+        diagnostics=diagnostics,
     )
 
 
@@ -216,8 +219,24 @@ class Flight:
     """
 
     def __init__(
-        self, t, states, derivatives, status, *, body, ring, launch, env, aero, params, kernel, settings
+        self,
+        t,
+        states,
+        derivatives,
+        status,
+        *,
+        body,
+        ring,
+        launch,
+        env,
+        aero,
+        params,
+        kernel,
+        settings,
+        diagnostics=None,
     ):
+        if diagnostics is not None:  # the integrator's own (see the property)
+            self.__dict__["diagnostics"] = diagnostics
         self.t = t
         self.states = states
         self.derivatives = derivatives
@@ -250,7 +269,12 @@ class Flight:
 
     @cached_property
     def diagnostics(self) -> np.ndarray:
-        """The diagnostic vector (:mod:`ringwing.core.layout`) at every stored time."""
+        """The diagnostic vector (:mod:`ringwing.core.layout`) at every stored time.
+
+        :func:`simulate` gives the flight the diagnostics its integrator kept
+        (:func:`ringwing.core.integrators.integrate_diagnosed`); without them they are computed
+        from the states, to the same numbers.
+        """
         from .core.interpolation import diagnostics
 
         return diagnostics(self.states, self.params, self.kernel)

@@ -135,9 +135,9 @@ def summary_vector(flight) -> np.ndarray:
     from .core import summary as cs
 
     out = np.empty(cs.N_SUMMARY)
-    cs.summarize(
-        flight.t, flight.states, flight.derivatives, flight.status, flight.params, flight.kernel,
-        flight.launch.heading, out,
+    cs.summarize_diagnosed(
+        flight.t, flight.states, flight.derivatives, flight.diagnostics, flight.status, flight.params,
+        flight.kernel, flight.launch.heading, out,
     )  # fmt: skip
     return out
 
