@@ -214,8 +214,9 @@ def million_row_file(tmp_path_factory):
 
 def test_a_million_row_table_loads_with_its_kernel_in_seconds(million_row_file):
     """Issue 7: --aero-table with 20k rows took 44 s, 100k rows 189 s.  A 1,000,000-row file now
-    loads and makes its kernel in 0.7-1.7 s (benchmarks/kernel.py: fresh processes, target 2 s);
-    here, on a shared test machine, within 6 s (before this change: 9 s to load, 3 s the kernel)."""
+    loads and makes its kernel in 0.7-1.7 s (benchmarks/kernel.py: fresh processes, target 2 s,
+    where the speed is measured).  Here the bound is a guard against the old quadratic cost only
+    (the old code would take minutes): a loaded CI machine running two test workers took 6.8 s."""
     import time
 
     import scipy.interpolate  # noqa: F401  (its import is not the table's cost)
@@ -225,7 +226,7 @@ def test_a_million_row_table_loads_with_its_kernel_in_seconds(million_row_file):
     kernel = table.kernel()
     elapsed = time.perf_counter() - start
     assert table.aoa.size == 1_000_000 and kernel.breaks.size == 1_999_999
-    assert elapsed < 6.0, f"{elapsed:.2f} s"
+    assert elapsed < 60.0, f"{elapsed:.2f} s"
     a = np.deg2rad([3.0, 45.0, 89.0])
     np.testing.assert_allclose(table.cl(a), 1.2 * np.sin(2 * a), rtol=1e-8)
 

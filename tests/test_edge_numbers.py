@@ -297,7 +297,8 @@ def test_bands_over_time_need_the_draws_of_their_percentiles():
     with pytest.raises(ValueError, match=r"n: 58 draws are too few for bands.*at least 59") as info:
         analysis.monte_carlo("xzylo-painted", L1, n=58, uncertainties={"speed": 0.21}, bands=True)
     assert info.value.field == "n" and info.value.value == 58
-    enough = analysis.monte_carlo("xzylo-painted", L1, n=59, seed=1, uncertainties={"speed": 0.21}, bands=True)
+    speed = {"speed": 0.21}
+    enough = analysis.monte_carlo("xzylo-painted", L1, n=59, seed=1, uncertainties=speed, bands=True)
     low, median, high = (enough.bands[f"z_m_p{p:02d}"] for p in (5, 50, 95))
     assert np.all(low <= median) and np.all(median <= high) and np.any(low < high)
 

@@ -209,8 +209,9 @@ def cmd_corridor(args) -> int:
     from ..analysis.uncertainty import corridor
 
     flight, uncertainties, batch = _common(args)
-    if args.output_dt is not None and args.save is None:
+    if args.output_dt is not None and args.save is None and args.output_dt > 0:
         # the summary comes from the flights' own landings; only the saved trajectories are sampled
+        # (a step <= 0 is refused as such by the corridor, first)
         raise UsageError("--output-dt: applies to the trajectories of --save FILE only")
     output_dt = CORRIDOR_OUTPUT_DT_S if args.output_dt is None else args.output_dt
     result = _run(corridor, batch, **flight, uncertainties=uncertainties, output_dt=output_dt)
