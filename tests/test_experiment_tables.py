@@ -100,7 +100,8 @@ def test_csv_units_are_never_guessed(tmp_path):
     track = read_csv_track(bare, time_unit="ms", length_unit="cm")
     np.testing.assert_allclose(track.data["t_s"], [0.0, 0.001])
     suffix = _write(tmp_path, "suffix.csv", ["t_s,x_cm,y_cm", "0,1,2"])
-    with pytest.raises(ValueError, match="column 'x_cm' is in 'cm' but length_unit='m'"):
+    refused = "length_unit: column 'x_cm' is in 'cm', not 'm'; leave the unit out or give length_unit='cm'"
+    with pytest.raises(ValueError, match=refused):
         read_csv_track(suffix, length_unit="m")
 
 
@@ -108,7 +109,7 @@ def test_csv_times_from_frames_need_a_frame_rate(tmp_path):
     path = _write(tmp_path, "frames.csv", ["frame,x_m,y_m", "0,0,0", "2,1,1", "3,2,2"])
     with pytest.raises(ValueError, match="no time column"):
         read_csv_track(path)
-    with pytest.raises(ValueError, match="times in frames need frame_rate_hz > 0"):
+    with pytest.raises(ValueError, match=r"frames\.csv: column 'frame': times in frames need the frame rate"):
         read_csv_track(path, time_unit="frames")
     track = read_csv_track(path, time_unit="frames", frame_rate_hz=60)
     np.testing.assert_allclose(track.data["t_s"], [0.0, 2 / 60, 3 / 60])

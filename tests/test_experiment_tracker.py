@@ -145,7 +145,9 @@ def test_length_unit_must_be_known_and_consistent(tmp_path):
     with pytest.raises(ValueError, match="length unit is not in the file; pass length_unit="):
         read_trk(path)
     assert read_trk(path, length_unit="mm").track("ring").data["x_m"][0] == pytest.approx(0.001)
-    with pytest.raises(ValueError, match="the file says its lengths are in 'cm' but length_unit='m'"):
+    refused = "length_unit: the file says its lengths are in 'cm', not 'm'; leave the unit out or give "
+    refused += "length_unit='cm'"
+    with pytest.raises(ValueError, match=refused):
         read_trk(HANDMADE, length_unit="m")
     furlong = _edit(tmp_path, '<property name="length_unit" type="string">cm</property>',
                     '<property name="length_unit" type="string">in</property>', "in.trk")

@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import re
 
+from ..errors import alternatives
 from ..parameters import PARAMETERS
 
 #: API field named at the start of a message -> the flag that sets it: the launch fields of the
@@ -40,6 +41,18 @@ FIELD_FLAGS = {
 
 #: Remedies (:mod:`ringwing.errors`) in the command line's words.
 REMEDIES = {"clamp": "--extrapolate clamp", "error": "--extrapolate error"}
+
+#: The track readers' choices (:func:`ringwing.experiment.read_tracks`): field -> the flag of
+#: ``ringwing tracks``, the key of a file's comma option (``FILE,length_unit=cm`` for ``compare``
+#: and ``figures --observed``) and the placeholder of a remedy that offers no values.
+READER_OPTIONS = {
+    "length_unit": ("--length-unit", "length_unit", "UNIT"),
+    "time_unit": ("--time-unit", "time_unit", "UNIT"),
+    "frame_rate_hz": ("--frame-rate", "frame_rate", "HZ"),
+    "trk": ("--trk-name", "trk", "NAME"),
+    "delimiter": ("--delimiter", "delimiter", "CHAR"),
+    "extra_columns": ("--extra-columns", "extra_columns", "ignore"),
+}
 #: ``np.float64(-5.0)``, ``np.int64(3)``: numpy scalars as their repr shows them.
 _NUMPY_REPR = re.compile(r"\bnp\.(?:float|int|uint|complex)\d*\(([^()]*)\)")
 
@@ -57,16 +70,51 @@ def plain(value) -> str:
     return f"{number:.10g}"
 
 
-def input_words(error) -> str:
+def input_words(error, fields: dict | None = None, remedies: dict | None = None) -> str:
     """An :class:`~ringwing.errors.InputError` or a field warning in the command line's words.
 
-    The field is named by the flag that sets it (:data:`FIELD_FLAGS`; a field without a flag
-    keeps its name) and remedies are spelled for the command line (``--extrapolate clamp``),
+    The field is named by the flag that sets it (:data:`FIELD_FLAGS`, or ``fields`` of one
+    command, whose values may be functions of the error; a field without a flag keeps its name)
+    and remedies are spelled for the command line (``--extrapolate clamp``, and ``remedies``),
     from the error's structure, not from its text.
     """
-    line = error.words(FIELD_FLAGS.get(error.field), REMEDIES)
+    name = (FIELD_FLAGS if fields is None else fields).get(error.field)
+    if callable(name):
+        name = name(error)
+    line = error.words(name, {**REMEDIES, **(remedies or {})})
     line = line.strip().splitlines()[0] if line.strip() else type(error).__name__
     return _NUMPY_REPR.sub(lambda m: m.group(1), line)
+
+
+def reader_flag_words(error) -> str:
+    """A track reader's error as ``ringwing tracks`` words it: ``--length-unit cm``, ``--trk-name``."""
+    fields = {**FIELD_FLAGS, **{field: flag for field, (flag, _, _) in READER_OPTIONS.items()}}
+    remedies = {
+        field: (lambda values, flag=flag, meta=meta: f"{flag} {alternatives(values) if values else meta}")
+        for field, (flag, _, meta) in READER_OPTIONS.items()
+    }
+    return input_words(error, fields, remedies)
+
+
+def file_option_words(error, entry) -> str:
+    """A track reader's error in the words of a file's comma options (``FILE,length_unit=cm``).
+
+    ``entry(key)`` is the entry as the user typed it without option ``key``: a remedy reads
+    ``track.csv,time_unit=frames,frame_rate=HZ``, a field names the option given
+    (``,length_unit=m: the file says its lengths are in 'cm'``).
+    """
+
+    def given(key):
+        return lambda e: f",{key}={plain(e.value)}" if e.value is not None else f",{key}="
+
+    fields = {**FIELD_FLAGS, **{field: given(key) for field, (_, key, _) in READER_OPTIONS.items()}}
+    remedies = {
+        field: (
+            lambda values, key=key, meta=meta: f"{entry(key)},{key}={'|'.join(values) if values else meta}"
+        )
+        for field, (_, key, meta) in READER_OPTIONS.items()
+    }
+    return input_words(error, fields, remedies)
 
 
 def cli_words(message: str) -> str:
@@ -80,4 +128,12 @@ def cli_words(message: str) -> str:
     return _NUMPY_REPR.sub(lambda m: m.group(1), line)
 
 
-__all__ = ["FIELD_FLAGS", "cli_words", "input_words", "plain"]
+__all__ = [
+    "FIELD_FLAGS",
+    "READER_OPTIONS",
+    "cli_words",
+    "file_option_words",
+    "input_words",
+    "plain",
+    "reader_flag_words",
+]

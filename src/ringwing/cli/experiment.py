@@ -34,6 +34,7 @@ TABLE_IGNORED = (
 def build(sub) -> None:
     """Add the experiment subcommands to ``sub`` (an argparse subparsers object)."""
     from ._options import add_flight_options
+    from .figures import OBSERVED_OPTIONS_HELP
 
     tracks = sub.add_parser("tracks", description=DESCRIPTIONS["tracks"] + " (world coordinates, s and m).")
     tracks.add_argument("file", metavar="FILE", help="a .trk, .trz, Tracker table (text) or track CSV")
@@ -44,6 +45,7 @@ def build(sub) -> None:
         help="the length unit of a file that does not record it (Tracker tables, old .trk files, bare CSV "
         "columns); a unit contradicting the file is an error",
     )
+    add_reader_options(tracks)
     tracks.add_argument(
         "--json", action="store_true", help='print {"tracks": [{name, frame, t_s, x_m, y_m}]}'
     )
@@ -81,8 +83,8 @@ def build(sub) -> None:
         "observed",
         nargs="*",
         metavar="OBS_FILE",
-        help="observed data: a Tracker .trk/.trz or track CSV, each optionally followed by ,plane=xz|yz "
-        ",t0=S ,sign=-1 ,camera=NAME (as for ringwing figures --observed); or a CSV of launch-frame "
+        help="observed data: a Tracker .trk/.trz, a Tracker table or a track CSV, each optionally followed "
+        f"by {OBSERVED_OPTIONS_HELP} (as for ringwing figures --observed); or a CSV of launch-frame "
         "columns t_s,x_m,y_m,z_m with sigma_x_m...",
     )
     compare.add_argument(
@@ -103,6 +105,61 @@ def build(sub) -> None:
         "--aero k-omega-sst@2-calibrated.",
     )
     calibrate.add_argument("--json", action="store_true", help="print the calibration as one JSON object")
+
+
+def add_reader_options(parser) -> None:
+    """The track readers' choices besides ``--length-unit`` (:func:`ringwing.experiment.read_tracks`)."""
+    from ._parser import number
+
+    parser.add_argument(
+        "--time-unit", choices=("s", "ms", "frames"),
+        help="the time unit of a track CSV's bare t column or a Tracker table's t (Tracker writes s); "
+        "frames: times from the frame column (or t counted in frames), with --frame-rate",
+    )  # fmt: skip
+    parser.add_argument(
+        "--frame-rate", type=number("Hz"), metavar="HZ",
+        help="frames per second of times in frames (--time-unit frames, or a t_frames column)",
+    )  # fmt: skip
+    parser.add_argument(
+        "--trk-name", metavar="NAME", help="the project (.trk entry) to read from a .trz that holds several"
+    )
+    parser.add_argument(
+        "--delimiter", metavar="CHAR",
+        help="the cell delimiter of a Tracker table or track CSV: tab, comma, semicolon, space, whitespace "
+        "(runs of spaces and tabs) or one character (default: found from the column line)",
+    )  # fmt: skip
+    parser.add_argument(
+        "--extra-columns", choices=("error", "ignore"),
+        help="a track CSV's columns other than frame, t, x and y: an error (default) or skipped",
+    )  # fmt: skip
+
+
+def reader_options(args) -> dict:
+    """The keywords of :func:`~ringwing.experiment.read_tracks` that ``ringwing tracks`` was given."""
+    from ..experiment.tables import DELIMITER_NAMES
+
+    options = {
+        "length_unit": args.length_unit, "time_unit": args.time_unit, "frame_rate_hz": args.frame_rate,
+        "trk": args.trk_name, "extra_columns": args.extra_columns,
+    }  # fmt: skip
+    if args.frame_rate is not None and not args.frame_rate > 0:
+        raise UsageError(
+            f"--frame-rate: {args.frame_rate:g} Hz is not allowed; a frame rate > 0 Hz is required"
+        )
+    if args.delimiter is not None:
+        delimiter = DELIMITER_NAMES.get(args.delimiter, args.delimiter)
+        if len(delimiter) != 1 and delimiter not in DELIMITER_NAMES.values():
+            raise UsageError(
+                f"--delimiter: {plain_text(args.delimiter)} is not allowed; give tab, comma, semicolon, "
+                "space, whitespace or one character"
+            )
+        options["delimiter"] = delimiter
+    return {key: value for key, value in options.items() if value is not None}
+
+
+def plain_text(text: str) -> str:
+    """``text`` quoted, cut to 60 characters."""
+    return repr(text if len(text) <= 60 else text[:60] + "...")
 
 
 def argparse_boolean():
@@ -130,11 +187,16 @@ def cmd_tracks(args) -> int:
 
     path = _input_file(args.file, "FILE")
     out = check_file(args.csv, "--csv", CSV_FORMATS, replace=True) if args.csv is not None else None
-    options = {} if args.length_unit is None else {"length_unit": args.length_unit}
+    from ..errors import InputError
+    from ._messages import reader_flag_words
+
+    options = reader_options(args)
     try:
         tracks = read_tracks(path, **options)
     except UnicodeDecodeError:
         raise UsageError(f"FILE: {args.file!r} is not a UTF-8 text file, .trk or .trz") from None
+    except InputError as exc:  # a choice of the reader, named by the flag that makes it
+        raise UsageError(reader_flag_words(exc)) from None
     if args.track is not None:
         chosen = [t for t in tracks if t.name == args.track]
         if not chosen:

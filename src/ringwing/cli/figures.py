@@ -38,8 +38,28 @@ SOBOL_SEED = 0
 CORRIDOR_DT = 0.002
 TURBULENCE_MODELS = ("k-omega-sst", "transition-sst")
 THEORIES = ("ribner-pivko", "weissinger", "tarr")
-#: Keys of an ``--observed FILE,KEY=VALUE,...`` entry.
-OBSERVED_KEYS = ("plane", "t0", "sign", "camera")
+#: Comma options that go to the track readers (:func:`ringwing.experiment.read_tracks`), by the
+#: readers' keyword (the field an error names); a delimiter is named (tab, comma, semicolon,
+#: space, whitespace) or one character.  ``ringwing._messages.READER_OPTIONS`` spells them back.
+READER_KEYS = {
+    "length_unit": "length_unit",
+    "time_unit": "time_unit",
+    "frame_rate": "frame_rate_hz",
+    "trk": "trk",
+    "delimiter": "delimiter",
+    "extra_columns": "extra_columns",
+}
+#: Keys of an ``--observed FILE,KEY=VALUE,...`` entry: where the track lies in the launch frame,
+#: then the readers' choices.
+OBSERVED_KEYS = ("plane", "t0", "sign", "camera", *READER_KEYS)
+#: How the help of ``figures --observed`` and ``compare`` names the comma options.
+OBSERVED_OPTIONS_HELP = (
+    ",plane=xz|yz ,t0=S (the launch on the track's clock) ,sign=-1 (image x along the negative plane "
+    "axis) ,camera=NAME (a camera preset of the paper, for its error rates); and for the file's reader: "
+    ",length_unit=m|cm|mm (a file that does not record it: Tracker tables, bare x/y columns) "
+    ",time_unit=s|ms|frames ,frame_rate=HZ (times in frames) ,trk=NAME (the project of a .trz holding "
+    "several) ,delimiter=NAME|CHAR ,extra_columns=ignore"
+)
 
 DESCRIPTIONS = {"figures": "the paper's figure set for its launch 1, written to a folder"}
 
@@ -98,10 +118,9 @@ def build(sub) -> None:
     parser.add_argument(
         "--observed", nargs="+", action="extend", metavar="FILE",
         help="observed data drawn with error bars on trajectory-3d, all-results and drift: a Tracker "
-        ".trk/.trz or a track CSV (frame,t_s,x_m,y_m), each optionally followed by "
-        ",plane=xz|yz ,t0=S (the launch on the track's clock) ,sign=-1 (image x along the negative plane "
-        "axis) ,camera=NAME (a camera preset of the paper, for its error rates); or a CSV of launch-frame "
-        "columns t_s,x_m,y_m,z_m with sigma_x_m... (see docs/figures.md)",
+        ".trk/.trz, a Tracker table or a track CSV (frame,t_s,x_m,y_m), each optionally followed by "
+        f"{OBSERVED_OPTIONS_HELP}; or a CSV of launch-frame columns t_s,x_m,y_m,z_m with sigma_x_m... "
+        "(see docs/figures.md)",
     )  # fmt: skip
 
 
@@ -138,6 +157,7 @@ def _observed_entry(text: str):
         if options["sign"] not in ("1", "+1", "-1"):
             raise UsageError(f"--observed: sign={options['sign']!r} is not allowed; choose 1 or -1")
         options["sign"] = int(options["sign"])
+    _check_reader_options(options)
     if "camera" in options:
         from ..experiment.observation import camera_presets
 
@@ -153,6 +173,48 @@ def _observed_entry(text: str):
                 f"not plane={options['plane']}"
             )
     return Path(name), options
+
+
+def _entry_without(text: str, key: str) -> str:
+    """An ``--observed`` entry as typed, without its option ``key`` (to spell a remedy that sets it)."""
+    if Path(text).exists() or "," not in text:
+        return text
+    name, *items = text.split(",")
+    return ",".join([name, *(item for item in items if item.partition("=")[0].strip() != key)])
+
+
+def _check_reader_options(options: dict) -> None:
+    """The readers' comma options checked and converted (``frame_rate`` a number > 0, a named delimiter)."""
+    from ..experiment.tables import DELIMITER_NAMES
+    from ..experiment.units import LENGTH_UNITS, TIME_UNITS
+    from ._parser import number
+
+    for key, allowed in (("length_unit", LENGTH_UNITS), ("time_unit", TIME_UNITS),
+                         ("extra_columns", ("error", "ignore"))):  # fmt: skip
+        if key in options and options[key] not in allowed:
+            raise UsageError(
+                f"--observed: {key}={options[key]!r} is not allowed; choose {', '.join(allowed)}"
+            )
+    if "frame_rate" in options:
+        try:
+            options["frame_rate"] = number("Hz")(options["frame_rate"])
+        except Exception as exc:  # argparse.ArgumentTypeError: the number type's own words
+            raise UsageError(f"--observed: frame_rate: {exc}") from None
+        if not options["frame_rate"] > 0:
+            raise UsageError(
+                f"--observed: frame_rate={options['frame_rate']:g} is not allowed; a frame rate > 0 Hz is "
+                "required"
+            )
+    if "trk" in options and not options["trk"]:
+        raise UsageError("--observed: trk= names no project; give the .trk entry of the .trz")
+    if "delimiter" in options:
+        delimiter = DELIMITER_NAMES.get(options["delimiter"], options["delimiter"])
+        if len(delimiter) != 1 and delimiter not in DELIMITER_NAMES.values():
+            raise UsageError(
+                f"--observed: delimiter={options['delimiter'][:60]!r} is not allowed; choose "
+                f"{', '.join(DELIMITER_NAMES)} or one character"
+            )
+        options["delimiter"] = delimiter
 
 
 def _header(path: Path) -> list[str] | None:
@@ -172,9 +234,11 @@ def read_observed(entries) -> list:
     or ``sigma_`` columns holds launch-frame columns
     (:meth:`~ringwing.plotting.Observed.read_csv`); a CSV of track columns
     (``frame``, ``t_s``, ``x_m``, ``y_m``: :func:`~ringwing.experiment.read_csv_track`)
-    is one camera's track.  Tracker's exported tables do not record their
-    length unit, which the command line cannot guess: read them in Python
-    (:func:`~ringwing.experiment.read_tracker_table`).
+    is one camera's track, and so is each track of a Tracker table
+    (:func:`~ringwing.experiment.read_tracker_table`, which needs ``,length_unit=``).
+    The readers' choices come from the entry's comma options (:data:`READER_KEYS`); a
+    reader's error about one of them names the comma option
+    (:func:`~ringwing.cli._messages.file_option_words`).
 
     Raises
     ------
@@ -183,8 +247,10 @@ def read_observed(entries) -> list:
     ValueError
         A file the readers refuse (naming the file, line and column).
     """
+    from ..errors import InputError
     from ..experiment.observed import Observed
-    from ..experiment.tables import PLAIN_COLUMN, read_tracks
+    from ..experiment.tables import is_tracker_table, read_tracks, track_file_kind
+    from ._messages import file_option_words
 
     observed = []
     for text in entries or ():
@@ -206,12 +272,20 @@ def read_observed(entries) -> list:
                     )
                 observed.append(Observed.read_csv(path))
                 continue
-            if not (len(header) >= 2 and all(PLAIN_COLUMN.match(c) for c in header)):  # the readers' own rule
+            kind = track_file_kind(path, options.get("delimiter"))  # the readers' own rule
+            if kind != "csv" and not is_tracker_table(path, options.get("delimiter")):
                 raise UsageError(
-                    f"--observed: {str(path)!r} is neither a Tracker .trk/.trz, a track CSV "
+                    f"--observed: {str(path)!r} is neither a Tracker .trk/.trz, a Tracker table, a track CSV "
                     "(frame,t_s,x_m,y_m) nor a CSV of launch-frame columns (t_s,x_m,y_m,z_m,...)"
                 )
-        for track in read_tracks(path):
+        reader = {READER_KEYS[key]: value for key, value in options.items() if key in READER_KEYS}
+        try:
+            tracks = read_tracks(path, **reader)
+        except InputError as exc:  # a choice of the reader, named by the entry's comma option
+            raise UsageError(
+                file_option_words(exc, lambda key, text=text: _entry_without(text, key))
+            ) from None
+        for track in tracks:
             observed.append(
                 Observed.from_track(
                     track, plane=options.get("plane", "xz"), time_offset_s=options.get("t0", 0.0),

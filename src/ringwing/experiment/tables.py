@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import _io
+from ..errors import InputError, alternatives
 from .track import Track, build_track
 from .units import LENGTH_UNITS, TIME_UNITS, length_factor, time_factor
 
@@ -52,6 +53,15 @@ WHITESPACE = "whitespace"
 #: Largest track table read, bytes (Tracker's exported tables, plain CSV tracks, the pixel tracks
 #: of ``track-video``): about 1,000,000 rows of 50 bytes, 4.6 hours at 60 frames per second.
 MAX_TABLE_BYTES = 50_000_000
+
+
+#: The delimiters by name, as the command line takes them (``--delimiter tab``).
+DELIMITER_NAMES = {"tab": "\t", "comma": ",", "semicolon": ";", "space": " ", "whitespace": WHITESPACE}
+
+
+def _choices(field: str, values) -> str:
+    """The remedy token offering ``values`` for ``field`` (:func:`ringwing.errors.spell`)."""
+    return "{remedy:" + field + "=" + "|".join(values) + "}"
 
 
 def _number(text: str, decimal: str) -> float | None:
@@ -151,11 +161,13 @@ def read_tracker_table(
     """
     source, lines = _read_lines(path)
     if length_unit is None:
-        raise ValueError(
-            f"{source}: Tracker's exported tables do not record the length unit; pass length_unit= one of "
-            f"{', '.join(LENGTH_UNITS)} (the unit set in the Tracker project)"
-        )
-    factor = length_factor(length_unit, f"{source}: length_unit")
+        raise InputError(
+            "length_unit",
+            "Tracker's exported tables do not record the length unit; pass "
+            f"{_choices('length_unit', LENGTH_UNITS)} (the unit set in the Tracker project)",
+            allowed=", ".join(LENGTH_UNITS), where=f"{source}: ", named=False,
+        )  # fmt: skip
+    factor = length_factor(length_unit, source, field="length_unit")
     if len(lines) < 2:
         raise ValueError(
             f"{source}: a Tracker table has a track-name line and a column line; found {len(lines)} lines"
@@ -185,10 +197,12 @@ def _detect_delimiter(line: str, source: str) -> str:
         cells = [c.strip() for c in _split(line, candidate)]
         if len(cells) >= 2 and all(c in TRACKER_COLUMNS for c in cells):
             return candidate
-    raise ValueError(
-        f"{source}: line 2: no delimiter (tab, comma, semicolon, space, whitespace) splits {line[:60]!r} "
-        "into Tracker column names; pass delimiter="
-    )
+    raise InputError(
+        "delimiter",
+        f"no delimiter (tab, comma, semicolon, space, whitespace) splits {line[:60]!r} into Tracker "
+        "column names; pass {remedy:delimiter} if the file has another (Tracker's custom delimiter)",
+        allowed=", ".join(DELIMITER_NAMES), where=f"{source}: line 2: ", named=False,
+    )  # fmt: skip
 
 
 def _groups(line: str, delimiter: str, width: int, source: str) -> list[tuple[str, int, int]]:
@@ -216,7 +230,9 @@ def _table_track(name, header, first, last, lines, delimiter, decimal, factor, t
     if len(set(columns)) != len(columns):
         raise ValueError(f"{where}: a column name repeats in {columns}")
     index = {c: first + columns.index(c) for c in columns}
-    seconds = time_factor(time_unit, frame_rate_hz, f"{source}: time_unit")
+    seconds = time_factor(time_unit, frame_rate_hz, source, field="time_unit")
+    if frame_rate_hz is not None and time_unit != "frames":
+        raise _unused_rate(frame_rate_hz, f"{source}: ", f"column 't' is in {time_unit!r}")
     rows = {"frame": [], "t_s": [], "x_m": [], "y_m": []}
     locations, problems, empty = [], {}, 0
     scale = {"t": ("t_s", seconds), "x": ("x_m", factor), "y": ("y_m", factor)}
@@ -314,15 +330,18 @@ def read_csv_track(
         raise ValueError(f"{source}: the file is empty")
     header = [h.strip() for h in _split(lines[0], delimiter)]
     roles: dict[str, tuple[int, float]] = {}
-    ignored = []
+    ignored, unit_of_time = [], None
     for i, column in enumerate(header):
         match = PLAIN_COLUMN.match(column)
         if match is None:
             if extra_columns == "error":
-                raise ValueError(
-                    f"{source}: line 1, column {i + 1}: {column!r} is not a track column (frame, t_s, t_ms, "
-                    "t, x_m, x_cm, x_mm, x, y_...); pass extra_columns='ignore' to skip it"
-                )
+                raise InputError(
+                    "extra_columns",
+                    f"{column!r} is not a track column (frame, t_s, t_ms, t, x_m, x_cm, x_mm, x, y_...); "
+                    "pass {remedy:extra_columns=ignore} to skip it",
+                    value=extra_columns, allowed="'error' or 'ignore'",
+                    where=f"{source}: line 1, column {i + 1}: ", named=False,
+                )  # fmt: skip
             ignored.append(column)
             continue
         unit = match.group("unit")
@@ -332,37 +351,31 @@ def read_csv_track(
             role, factor = "frame", 1.0
         elif match.group("time"):
             role = "t_s"
-            if unit and time_unit and unit != time_unit:
-                raise ValueError(f"{source}: column {column!r} is in {unit!r} but time_unit={time_unit!r}")
-            unit = unit or time_unit
-            if unit is None:
-                raise ValueError(f"{source}: column {column!r} has no time unit; pass time_unit= one of "
-                                 f"{', '.join(TIME_UNITS)} or name it t_s / t_ms")
-            factor = time_factor(unit, frame_rate_hz, f"{source}: column {column!r}")
+            unit_of_time, factor = _column_factor(source, column, unit, time_unit, "time_unit", frame_rate_hz)
         else:
             role = f"{match.group('axis')}_m"
-            if unit and length_unit and unit != length_unit:
-                raise ValueError(
-                    f"{source}: column {column!r} is in {unit!r} but length_unit={length_unit!r}"
-                )
-            unit = unit or length_unit
-            if unit is None:
-                raise ValueError(f"{source}: column {column!r} has no length unit; pass length_unit= one of "
-                                 f"{', '.join(LENGTH_UNITS)} or name it {column}_m / _cm / _mm")
-            factor = length_factor(unit, f"{source}: column {column!r}")
+            _, factor = _column_factor(source, column, unit, length_unit, "length_unit")
         if role in roles:
             raise ValueError(
                 f"{source}: line 1: two columns give {role!r} ({header[roles[role][0]]!r}, {column!r})"
             )
         roles[role] = (i, factor)
+    if frame_rate_hz is not None and "t_s" in roles and unit_of_time != "frames":
+        times = f"column {header[roles['t_s'][0]]!r} is in {unit_of_time!r}"
+        raise _unused_rate(frame_rate_hz, f"{source}: ", times)
     if "t_s" not in roles:
         if time_unit == "frames" and "frame" in roles:
-            roles["t_s"] = (roles["frame"][0], time_factor("frames", frame_rate_hz, f"{source}: frame"))
+            seconds = time_factor("frames", frame_rate_hz, f"{source}: column 'frame'")
+            roles["t_s"] = (roles["frame"][0], seconds)
         else:
-            raise ValueError(
-                f"{source}: line 1: no time column; name one t_s, t_ms or t (with time_unit=), or pass "
-                "time_unit='frames' and frame_rate_hz= to take the times from the frame column"
-            )
+            raise InputError(
+                "time_unit",
+                "no time column; name one t_s, t_ms or t (with {remedy:time_unit=s|ms}), or pass "
+                "{remedy:time_unit=frames} and {remedy:frame_rate_hz} to take the times from the frame "
+                "column",
+                value=time_unit, allowed="a time column, or 'frames' with a frame column",
+                where=f"{source}: line 1: ", named=False,
+            )  # fmt: skip
     for axis in ("x_m", "y_m"):
         if axis not in roles:
             raise ValueError(f"{source}: line 1: no {axis[0]!r} column in {header}")
@@ -411,6 +424,41 @@ def read_csv_track(
     )
 
 
+def _column_factor(source, column, suffix, given, field, frame_rate_hz=None) -> tuple[str, float]:
+    """The unit and SI factor of a time or length column: its suffix's unit or ``given``, which must agree.
+
+    ``field`` is the caller's keyword (``time_unit``, ``length_unit``); an error about the unit
+    given names it, with the remedy a token each interface spells (:mod:`ringwing.errors`).
+    """
+    if suffix and given and suffix != given:
+        raise InputError(
+            field, f"column {column!r} is in {suffix!r}, not {given!r}; leave the unit out or give "
+            f"{{remedy:{field}={suffix}}}", value=given, allowed=repr(suffix), where=f"{source}: ",
+        )  # fmt: skip
+    time = field == "time_unit"
+    units = TIME_UNITS if time else LENGTH_UNITS
+    if suffix is None and given is None:
+        names = "t_s / t_ms" if time else f"{column}_m / _cm / _mm"
+        raise InputError(
+            field, f"column {column!r} has no {'time' if time else 'length'} unit; pass "
+            f"{_choices(field, units)} (or name it {names})", allowed=", ".join(units), where=f"{source}: ",
+            named=False,
+        )  # fmt: skip
+    unit, by = (suffix, None) if suffix else (given, field)
+    where = f"{source}: column {column!r}"
+    if time:
+        return unit, time_factor(unit, frame_rate_hz, where, field=by)
+    return unit, length_factor(unit, where, field=by)
+
+
+def _unused_rate(frame_rate_hz, where: str, times: str) -> InputError:
+    """A frame rate given for times that are not frames: it would change nothing."""
+    return InputError(
+        "frame_rate_hz", f"{times}, not in frames: a frame rate changes nothing; leave it out",
+        value=frame_rate_hz, allowed="only with times in frames", where=where,
+    )  # fmt: skip
+
+
 def _split_hint(delimiter: str) -> str:
     if delimiter in ("\t", " "):
         return " (split on the delimiter and on runs of whitespace)"
@@ -432,26 +480,90 @@ def write_track_csv(track: Track, path) -> Path:
     return path
 
 
+#: The keywords each kind of file takes in :func:`read_tracks`, and how a message names the kind.
+FILE_OPTIONS = {
+    "trk": ({"length_unit", "drop_invalid", "uncalibrated"}, "a Tracker project (.trk)"),
+    "trz": ({"trk", "length_unit", "drop_invalid", "uncalibrated"}, "a Tracker zip (.trz)"),
+    "table": ({"length_unit", "time_unit", "frame_rate_hz", "delimiter", "decimal", "drop_invalid"},
+              "a Tracker table"),
+    "csv": ({"name", "length_unit", "time_unit", "frame_rate_hz", "delimiter", "extra_columns",
+             "drop_invalid"}, "a track CSV"),
+}  # fmt: skip
+
+
+def track_file_kind(path, delimiter: str | None = None) -> str:
+    """Which reader :func:`read_tracks` gives ``path``: ``"trk"``, ``"trz"``, ``"csv"`` or ``"table"``."""
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix == ".trk":
+        return "trk"
+    if suffix in (".trz", ".zip"):
+        return "trz"
+    first = read_text(path).split("\n", 1)[0]
+    if _csv_delimiter(first, delimiter) is not None:
+        return "csv"
+    return "table"
+
+
+def is_tracker_table(path, delimiter: str | None = None) -> bool:
+    """Whether the file's second line is a column line of Tracker's table (split by ``delimiter``)."""
+    lines = read_text(path).split("\n", 2)
+    if len(lines) < 2:
+        return False
+    line = lines[1].rstrip("\r")
+    for candidate in (delimiter,) if delimiter else (*DELIMITERS, WHITESPACE):
+        cells = [c.strip() for c in _split(line, candidate)]
+        if len(cells) >= 2 and all(c in TRACKER_COLUMNS for c in cells):
+            return True
+    return False
+
+
+def _csv_delimiter(first: str, delimiter: str | None) -> str | None:
+    """The delimiter that splits ``first`` into a header of a plain CSV track, or None.
+
+    A header has no empty cell and at least two track columns (frame, t, x, y with their
+    suffixes); other columns are :func:`read_csv_track`'s to refuse or skip.  A Tracker table's
+    first line is its track names, one cell or names with empty cells between them.
+    """
+    for candidate in (delimiter,) if delimiter is not None else (",", WHITESPACE):
+        cells = [c.strip() for c in _split(first.rstrip("\r"), candidate)]
+        if all(cells) and sum(bool(PLAIN_COLUMN.match(c)) for c in cells) >= 2:
+            return candidate
+    return None
+
+
 def read_tracks(path, **options) -> list[Track]:
     """Read every track of a file: ``.trk``, ``.trz``, a Tracker table or a plain CSV.
 
     ``options`` go to :func:`~ringwing.experiment.tracker.read_trk`,
     :func:`~ringwing.experiment.tracker.read_trz`, :func:`read_tracker_table` or
-    :func:`read_csv_track`.  A text file whose first line is a header of track columns (split on
-    commas, or else on runs of whitespace) is a plain CSV; otherwise it is read as a Tracker table
-    (track-name line first).
+    :func:`read_csv_track` (:data:`FILE_OPTIONS`).  A text file whose first line is a header with
+    track columns (split on commas, or else on runs of whitespace; see :func:`track_file_kind`) is
+    a plain CSV; otherwise it is read as a Tracker table (track-name line first).
+
+    Raises
+    ------
+    ~ringwing.errors.InputError
+        About an option that the file's reader does not take (``time_unit`` for a ``.trk``).
     """
     from .tracker import read_trk, read_trz
 
     path = Path(path)
-    suffix = path.suffix.lower()
-    if suffix == ".trk":
+    kind = track_file_kind(path, options.get("delimiter"))
+    accepted, what = FILE_OPTIONS[kind]
+    for option in options:
+        if option not in accepted:
+            takers = [name for keywords, name in FILE_OPTIONS.values() if option in keywords]
+            if not takers:
+                raise TypeError(f"read_tracks() got an unexpected keyword argument {option!r}")
+            raise InputError(option, f"does not apply to {what}; it is for {alternatives(takers)}",
+                             value=options[option], allowed=", ".join(sorted(accepted)), where=f"{path}: ")
+    if kind == "trk":
         return list(read_trk(path, **options).tracks)
-    if suffix in (".trz", ".zip"):
+    if kind == "trz":
         return list(read_trz(path, **options).tracks)
-    first = read_text(path).split("\n", 1)[0]
-    for delimiter in (options["delimiter"],) if "delimiter" in options else (",", WHITESPACE):
-        cells = [c.strip() for c in _split(first.rstrip("\r"), delimiter)]
-        if len(cells) >= 2 and all(PLAIN_COLUMN.match(c) for c in cells):
-            return [read_csv_track(path, **{**options, "delimiter": delimiter})]
+    if kind == "csv":
+        first = read_text(path).split("\n", 1)[0]
+        delimiter = _csv_delimiter(first, options.get("delimiter"))
+        return [read_csv_track(path, **{**options, "delimiter": delimiter})]
     return read_tracker_table(path, **options)

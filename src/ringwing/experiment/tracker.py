@@ -38,6 +38,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import _io
+from ..errors import InputError
 from . import _ospxml
 from .track import Track, build_track
 from .units import length_factor, resolve_length_unit
@@ -261,7 +262,7 @@ def read_trk(path, *, length_unit: str | None = None, drop_invalid: bool = False
             f"frame of track {root.get('referenceframe')!r}, which is not supported; set the reference "
             "frame to the default in Tracker and save again"
         )
-    unit = resolve_length_unit(root.get("length_unit"), length_unit, f"{source}: length_unit")
+    unit = resolve_length_unit(root.get("length_unit"), length_unit, source)
     factor = length_factor(unit)
     clip = _clip(root, source)
     coords = _coords(root, source)
@@ -335,13 +336,24 @@ def read_trz(path, *, trk: str | None = None, length_unit: str | None = None,
             raise ValueError(f"{path}: the zip holds no .trk project (it holds {listed})")
         if trk is None:
             if len(names) > 1:
-                raise ValueError(f"{path}: the zip holds several projects {names}; choose one with trk=")
+                raise InputError(
+                    "trk", f"the zip holds several projects {names}; choose one with {_trk_remedy(names)}",
+                    allowed=", ".join(names), where=f"{path}: ", named=False,
+                )  # fmt: skip
             trk = names[0]
         elif trk not in names:
-            raise ValueError(f"{path}: trk={trk!r} is not in the zip; its projects are {names}")
+            raise InputError("trk", f"{trk!r} is not in the zip; its projects are {names}; choose one with "
+                             f"{_trk_remedy(names)}", value=trk, allowed=", ".join(names), where=f"{path}: ")
         data = _read_member(archive, trk, path)
     return read_trk(path, length_unit=length_unit, drop_invalid=drop_invalid, data=data,
                     source=f"{path}!/{trk}", uncalibrated=uncalibrated)
+
+
+def _trk_remedy(names) -> str:
+    """The remedy token choosing one of the zip's projects (names with ``|{}`` are listed in words)."""
+    if any(set(name) & set("|{}") for name in names):
+        return "{remedy:trk}"
+    return "{remedy:trk=" + "|".join(names) + "}"
 
 
 def _is_uncalibrated(coords: CoordSystem) -> bool:
