@@ -276,7 +276,8 @@ def read_observed(entries) -> list:
             if kind != "csv" and not is_tracker_table(path, options.get("delimiter")):
                 raise UsageError(
                     f"--observed: {str(path)!r} is neither a Tracker .trk/.trz, a Tracker table, a track CSV "
-                    "(frame,t_s,x_m,y_m) nor a CSV of launch-frame columns (t_s,x_m,y_m,z_m,...)"
+                    "(frame,t_s,x_m,y_m) nor a CSV of launch-frame columns (t_s,x_m,y_m,z_m,...); a table "
+                    f"with a delimiter of its own: {_entry_without(text, 'delimiter')},delimiter=CHAR"
                 )
         reader = {READER_KEYS[key]: value for key, value in options.items() if key in READER_KEYS}
         try:
