@@ -225,12 +225,16 @@ def _rows_line_by_line(path: Path, column_line: int) -> np.ndarray:
             raise ValueError(
                 f"{path}:{lineno}: {len(cells)} columns; {len(COLUMNS)} ({','.join(COLUMNS)}) expected"
             )
-        try:
-            row = [float(c) for c in cells]
-        except ValueError:
-            raise ValueError(f"{path}:{lineno}: non-numeric cell in {line!r}") from None
-        if not all(math.isfinite(x) for x in row):
-            raise ValueError(f"{path}:{lineno}: NaN or infinite value in {line!r}")
+        row = []
+        for column, cell in zip(COLUMNS, cells, strict=True):
+            try:
+                value = float(cell)
+            except ValueError:
+                shown = "an empty cell" if not cell else repr(cell[:60])
+                raise ValueError(f"{path}:{lineno}: column {column!r}: non-numeric cell {shown}") from None
+            if not math.isfinite(value):
+                raise ValueError(f"{path}:{lineno}: column {column!r}: NaN or infinite value {cell!r}")
+            row.append(value)
         if rows and row[0] <= rows[-1][0]:
             raise ValueError(
                 f"{path}:{lineno}: aoa_deg {show(row[0])} is not greater than the previous angle"

@@ -13,12 +13,17 @@ from importlib import resources
 from pathlib import Path
 
 from .. import _io
+from ..bodies import Ring
+from ..errors import InputError
 from ..launch import Launch
+from .tables import text_lines
 
 #: Largest launches file read, bytes: about 10,000 launches of 100 bytes.
 MAX_LAUNCHES_BYTES = 1_000_000
 #: Where the format of a launches file is shown by example.
 FORMAT_HINT = "ringwing/data/launches.csv"
+#: The launch's fields (:class:`~ringwing.Launch`) by the launches file's columns that give them.
+LAUNCH_COLUMNS = {"speed": "speed_m_s", "angle_deg": "angle_deg", "spin_hz": "spin_hz", "height": "height_m"}
 #: Columns of the launches file, in order.
 FIELDS = (
     "id",
@@ -100,7 +105,22 @@ def _parse_row(row: list[str], path: str, line: int) -> MeasuredLaunch:
                 )
     if not parsed["id"]:
         raise ValueError(f"{path}:{line}: column 'id' is empty; every launch needs an id")
-    return MeasuredLaunch(**parsed)
+    rings = Ring.preset_names()
+    if parsed["ring"] not in rings:
+        raise ValueError(
+            f"{path}:{line}: column 'ring': {parsed['ring'][:60]!r} is not a ring preset; choose one of "
+            f"{', '.join(rings)}"
+        )
+    for name in ("distance_m", "time_aloft_s"):  # measured, and the divisor of the relative errors
+        if not parsed[name] > 0:
+            raise ValueError(f"{path}:{line}: column {name!r}: {parsed[name]:g} is not allowed; a number > 0")
+    measured = MeasuredLaunch(**parsed)
+    try:  # the launch's own checks (speed > 0, angle in (-90, 90) deg...), named by the file's column
+        measured.launch()
+    except InputError as exc:
+        column = LAUNCH_COLUMNS.get(exc.field, exc.field)
+        raise ValueError(f"{path}:{line}: column {column!r}: {exc.words('')}") from None
+    return measured
 
 
 def load_launches(path: str | Path | None = None) -> list[MeasuredLaunch]:
@@ -124,7 +144,7 @@ def load_launches(path: str | Path | None = None) -> list[MeasuredLaunch]:
         name = str(path)
     rows = [
         (n, line)
-        for n, line in enumerate(text.splitlines(), start=1)
+        for n, line in enumerate(text_lines(text), start=1)
         if line.strip() and not line.startswith("#")
     ]
     if not rows:

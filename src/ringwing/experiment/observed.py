@@ -140,14 +140,13 @@ class Observed:
         Raises
         ------
         ValueError
-            Naming the file, for anything :class:`Observed` refuses.
+            Naming the file, for anything :class:`Observed` refuses; a bad cell or a time that does
+            not increase with its line (as a text editor numbers it) and column.
         """
-        import pandas as pd
+        from .tables import csv_table, read_text
 
-        try:
-            table = pd.read_csv(path)
-        except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
-            raise ValueError(f"{path}: not a CSV table ({str(exc).splitlines()[0]})") from None
+        table, lines = csv_table(read_text(path, "a table of observed flights"), path)
+        _check_rows(table, path, lines)
         try:
             return cls(table, label or Path(path).stem, "from the file")
         except ValueError as exc:
@@ -288,6 +287,38 @@ class Observed:
             table[column] = np.where(inside, values, np.nan)
         merged = pd.DataFrame(table)
         return Observed(merged, label or self.label, f"{self.uncertainty}; {other.uncertainty}".strip("; "))
+
+
+def _check_rows(table, path, lines) -> None:
+    """The first non-numeric cell, time that does not increase or negative sigma, with its line."""
+    import pandas as pd
+
+    read = [c for c in table.columns if c == "t_s" or c in OBSERVED_COLUMNS or c.startswith(SIGMA_PREFIX)]
+    for column in read:
+        values = pd.to_numeric(table[column], errors="coerce")
+        bad = (values.isna() & table[column].notna()).to_numpy()  # pandas' array may be read-only
+        if column == "t_s":
+            bad = bad | ~np.isfinite(values.to_numpy(dtype=float))
+        elif column.startswith(SIGMA_PREFIX):
+            bad = bad | (values.to_numpy(dtype=float) < 0)
+        if bad.any():
+            row = int(np.argmax(bad))
+            cell = table[column].iloc[row]
+            shown = "an empty cell" if pd.isna(cell) else repr(cell)
+            allowed = "a number"
+            if column == "t_s":
+                allowed = "a finite time (s)"
+            elif column.startswith(SIGMA_PREFIX):
+                allowed = "a number >= 0 (an uncertainty)"
+            raise ValueError(f"{path}: line {lines[row]}, column {column!r}: {shown} is not {allowed}")
+    if "t_s" in table.columns:
+        t = pd.to_numeric(table["t_s"]).to_numpy(dtype=float)
+        if len(t) > 1 and np.any(np.diff(t) <= 0):
+            row = int(np.argmax(np.diff(t) <= 0)) + 1
+            raise ValueError(
+                f"{path}: line {lines[row]}, column 't_s': {t[row]!r} s does not increase (line "
+                f"{lines[row - 1]} has {t[row - 1]!r} s); times must increase from row to row"
+            )
 
 
 def _plane_sigma(plane, camera, axes):

@@ -93,9 +93,46 @@ def read_text(path, what: str = "a track table") -> str:
         ) from None
 
 
+#: A line break as a text editor counts lines: LF, CRLF or a lone CR (``str.splitlines`` also
+#: breaks at form feeds, vertical tabs and U+2028, which would shift the line numbers of messages).
+LINE_BREAK = re.compile(r"\r\n|\r|\n")
+
+
+def text_lines(text: str) -> list[str]:
+    """The lines of ``text`` as a text editor numbers them (line ``n`` is ``text_lines(text)[n - 1]``)."""
+    lines = LINE_BREAK.split(text)
+    return lines[:-1] if lines and lines[-1] == "" else lines
+
+
+def csv_table(text: str, source, what: str = "a CSV table"):
+    """A CSV text read by pandas, and the file line of each row (header included, blank lines counted).
+
+    Blank lines are dropped before pandas reads the text, so that row ``i`` is on line
+    ``lines[i]`` as a text editor numbers it (pandas skips blank lines and would shift the count).
+
+    Raises
+    ------
+    ValueError
+        Naming ``source`` and saying it is not ``what``, for a text pandas cannot parse.
+    """
+    import io
+
+    import pandas as pd
+
+    numbered = [(n, line) for n, line in enumerate(text_lines(text), start=1) if line.strip()]
+    try:
+        table = pd.read_csv(io.StringIO("\n".join(line for _, line in numbered)))
+    except (pd.errors.ParserError, pd.errors.EmptyDataError) as error:
+        raise ValueError(f"{source}: not {what} ({str(error).splitlines()[0]})") from None
+    lines = np.array([n for n, _ in numbered[1:]], dtype=int)
+    if len(lines) != len(table):  # a quoted cell spanning lines: count rows instead
+        lines = np.arange(len(table)) + 2
+    return table, lines
+
+
 def _read_lines(path) -> tuple[str, list[str]]:
     """The file's name and lines, without trailing blank lines (a BOM is dropped)."""
-    lines = read_text(path).splitlines()
+    lines = text_lines(read_text(path))
     while lines and not lines[-1].strip():
         lines.pop()
     return str(path), lines

@@ -16,13 +16,12 @@ puts that centre at (0, 0) (its calibration's principal point and every function
 
 from __future__ import annotations
 
-import io
 from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 
-from ..tables import read_text
+from ..tables import csv_table, read_text
 from .intrinsics import CameraModel, undistort_points
 
 #: Tracker's (and ``track-video``'s) pixel coordinates minus OpenCV's: half a pixel.
@@ -90,13 +89,14 @@ class PixelTrack:
             )
 
 
-def _frames(frame: np.ndarray, path) -> np.ndarray:
+def _frames(frame: np.ndarray, path, lines) -> np.ndarray:
     """Frame numbers as integers (-1 where missing); a number that is not a frame is an error."""
     known = np.isfinite(frame)
     bad = known & ((frame < 0) | (frame > 1e9) | (frame != np.round(frame)))
     if bad.any():
+        row = int(np.argmax(bad))
         raise ValueError(
-            f"{path}: column 'frame': {float(frame[np.argmax(bad)])!r} is not a frame number "
+            f"{path}: line {lines[row]}, column 'frame': {float(frame[row])!r} is not a frame number "
             "(an integer 0 to 1,000,000,000)"
         )
     return np.where(known, frame, -1).astype(int)
@@ -106,10 +106,7 @@ def _from_csv(path: Path) -> PixelTrack:
     import pandas as pd
 
     text = read_text(path, "a pixel track")
-    try:
-        table = pd.read_csv(io.StringIO(text))
-    except (pd.errors.ParserError, pd.errors.EmptyDataError) as error:
-        raise ValueError(f"{path}: not a CSV track ({str(error).splitlines()[0]})") from None
+    table, lines = csv_table(text, path, "a CSV track")
     missing = [c for c in ("t_s", "x_px", "y_px") if c not in table.columns]
     if missing:
         raise ValueError(
@@ -123,23 +120,42 @@ def _from_csv(path: Path) -> PixelTrack:
             bad = values.isna() & table[column].notna()
             if bad.any():
                 row = int(np.argmax(bad.to_numpy()))
-                raise ValueError(
-                    f"{path}: line {row + 2}, column {column!r}: {table[column].iloc[row]!r} is not a number"
-                )
+                cell = table[column].iloc[row]
+                raise ValueError(f"{path}: line {lines[row]}, column {column!r}: {cell!r} is not a number")
             table[column] = values
     if "status" in table.columns:
-        table = table[table["status"] == "found"]
+        measured = (table["status"] == "found").to_numpy()
     else:
-        table = table[np.isfinite(table["x_px"]) & np.isfinite(table["y_px"])]
+        measured = (np.isfinite(table["x_px"]) & np.isfinite(table["y_px"])).to_numpy()
+    table, lines = table[measured], lines[measured]
+    _check_rows(table, path, lines)
     frame = table["frame"].to_numpy(dtype=float) if "frame" in table.columns else np.full(len(table), -1.0)
     return PixelTrack(
         path.stem,
         str(path),
-        _frames(frame, path),
+        _frames(frame, path, lines),
         table["t_s"].to_numpy(dtype=float),
         table["x_px"].to_numpy(dtype=float),
         table["y_px"].to_numpy(dtype=float),
     )
+
+
+def _check_rows(table, path, lines) -> None:
+    """The measured rows' times finite and increasing, pixels finite: else the first bad row's line."""
+    t = table["t_s"].to_numpy(dtype=float)
+    for column in ("t_s", "x_px", "y_px"):
+        values = table[column].to_numpy(dtype=float)
+        if not np.all(np.isfinite(values)):
+            row = int(np.argmax(~np.isfinite(values)))
+            shown = "an empty cell" if np.isnan(values[row]) else repr(float(values[row]))
+            raise ValueError(f"{path}: line {lines[row]}, column {column!r}: {shown} is not a finite number")
+    steps = np.diff(t)
+    if np.any(steps <= 0):
+        row = int(np.argmax(steps <= 0)) + 1
+        raise ValueError(
+            f"{path}: line {lines[row]}, column 't_s': {t[row]!r} s does not increase (line {lines[row - 1]} "
+            f"has {t[row - 1]!r} s); the times of the measured rows must increase"
+        )
 
 
 def _from_tracker(path: Path, name: str | None) -> PixelTrack:
@@ -217,10 +233,7 @@ def read_world_points(path) -> tuple[np.ndarray, np.ndarray]:
     if not path.is_file():
         raise ValueError(f"{path}: no such file")
     text = read_text(path, "a table of known points")
-    try:
-        table = pd.read_csv(io.StringIO(text))
-    except (pd.errors.ParserError, pd.errors.EmptyDataError) as error:
-        raise ValueError(f"{path}: not a CSV table ({str(error).splitlines()[0]})") from None
+    table, lines = csv_table(text, path, "a CSV table")
     columns = ("x_m", "y_m", "z_m", "x_px", "y_px")
     missing = [c for c in columns if c not in table.columns]
     if missing:
@@ -231,7 +244,10 @@ def read_world_points(path) -> tuple[np.ndarray, np.ndarray]:
     values = table[list(columns)].apply(pd.to_numeric, errors="coerce").to_numpy(dtype=float)
     if not np.all(np.isfinite(values)):
         row, col = np.argwhere(~np.isfinite(values))[0]
-        raise ValueError(f"{path}: line {row + 2}, column {columns[col]!r}: not a finite number")
+        cell = table[columns[col]].iloc[row]
+        shown = "an empty cell" if isinstance(cell, float) and np.isnan(cell) else repr(cell)
+        where = f"{path}: line {lines[row]}, column {columns[col]!r}"
+        raise ValueError(f"{where}: {shown} is not a finite number")
     if values.shape[0] < 4:
         raise ValueError(f"{path}: {values.shape[0]} known points; the camera's pose needs at least 4")
     return values[:, :3], values[:, 3:] - TRACKER_MINUS_OPENCV_PX
