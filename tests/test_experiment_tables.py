@@ -68,10 +68,10 @@ def test_table_errors_name_file_line_and_column(tmp_path):
     with pytest.raises(ValueError, match=r"unknown\.txt: line 2, column 4: 'speed' is not a Tracker"):
         read_tracker_table(unknown, length_unit="m", delimiter=TAB)
     bad = _write(tmp_path, "bad.txt", [*good[:3], TAB.join(["0.1", "abc", "2.5"])])
-    with pytest.raises(ValueError, match=r"bad\.txt: line 4: column 'x_m': 'abc' is not a finite number"):
+    with pytest.raises(ValueError, match=r"bad\.txt: line 4: column 'x': 'abc' is not a finite number"):
         read_tracker_table(bad, length_unit="m")
     missing = _write(tmp_path, "missing.txt", [*good[:3], TAB.join(["0.1", "1.5", ""])])
-    with pytest.raises(ValueError, match=r"line 4: column 'y_m': an empty cell is not a finite number"):
+    with pytest.raises(ValueError, match=r"line 4: column 'y': an empty cell is not a finite number"):
         read_tracker_table(missing, length_unit="m")
     dup = _write(tmp_path, "dup.txt", [*good[:3], TAB.join(["0.0", "1.5", "2.5"])])
     duplicated = r"line 4: column 't_s': time 0\.0 s is duplicated \(the row at line 3"
@@ -216,7 +216,7 @@ def test_a_row_that_fits_neither_split_is_an_error_at_its_line(tmp_path):
     with pytest.raises(ValueError, match=message):
         read_tracker_table(path, length_unit="m")
     inner = _write(tmp_path, "inner.txt", ["ball", TAB.join(["t", "x", "y", "frame"]), "0.1\t1 .5\t2.5\t1"])
-    with pytest.raises(ValueError, match=r"inner\.txt: line 3: column 'x_m': '1 \.5' is not a finite number"):
+    with pytest.raises(ValueError, match=r"inner\.txt: line 3: column 'x': '1 \.5' is not a finite number"):
         read_tracker_table(inner, length_unit="m")
 
 

@@ -316,8 +316,8 @@ def _check_rows(table, path, lines) -> None:
         if len(t) > 1 and np.any(np.diff(t) <= 0):
             row = int(np.argmax(np.diff(t) <= 0)) + 1
             raise ValueError(
-                f"{path}: line {lines[row]}, column 't_s': {t[row]!r} s does not increase (line "
-                f"{lines[row - 1]} has {t[row - 1]!r} s); times must increase from row to row"
+                f"{path}: line {lines[row]}, column 't_s': {float(t[row])!r} s does not increase (line "
+                f"{lines[row - 1]} has {float(t[row - 1])!r} s); times must increase from row to row"
             )
 
 

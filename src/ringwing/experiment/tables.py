@@ -317,6 +317,7 @@ def _table_track(name, header, first, last, lines, delimiter, decimal, factor, t
             "lines_without_this_track": empty,
             "rows_split_on_whitespace": loose_rows,
         },
+        column_names={"t_s": "t", "x_m": "x", "y_m": "y"},
     )
 
 
@@ -432,8 +433,7 @@ def read_csv_track(
             text = cells[column].strip()
             value = _number(text, ".")
             if value is None:
-                shown = repr(text) if text else "an empty cell"
-                problems[(row, role)] = f"column {header[column]!r}: {shown}"
+                problems[(row, role)] = repr(text) if text else "an empty cell"
                 value = math.nan
             rows[role].append(value * factor)
         frame = math.nan
@@ -458,6 +458,7 @@ def read_csv_track(
         drop_invalid=drop_invalid,
         provenance={"format": "csv", "columns": header, "ignored_columns": ignored,
                     "rows_split_on_whitespace": loose_rows},
+        column_names={role: header[column] for role, (column, _) in roles.items()},
     )
 
 

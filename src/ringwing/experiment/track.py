@@ -75,6 +75,7 @@ def build_track(
     problems: dict | None = None,
     drop_invalid: bool = False,
     provenance: dict | None = None,
+    column_names: dict | None = None,
 ) -> Track:
     """Check parsed rows and make a :class:`Track`.
 
@@ -95,6 +96,8 @@ def build_track(
         Drop bad rows (and count them) instead of raising.
     provenance : dict, optional
         Recorded with the track; the row counts are added to it.
+    column_names : dict, optional
+        The file's name of each column (``{"x_m": "x_cm"}``), for the errors; default the column.
 
     Raises
     ------
@@ -124,7 +127,8 @@ def build_track(
         bad = next((c for c in ("t_s", "x_m", "y_m") if not np.isfinite(arrays[c][row])), None)
         if bad is not None:
             text = problems.get((row, bad), f"{float(arrays[bad][row])!r}")
-            reject(row, f"column {bad!r}: {text} is not a finite number", "missing or non-numeric")
+            shown = (column_names or {}).get(bad, bad)
+            reject(row, f"column {shown!r}: {text} is not a finite number", "missing or non-numeric")
             continue
         frame = float(arrays["frame"][row])
         if not math.isnan(frame):

@@ -153,8 +153,8 @@ def _check_rows(table, path, lines) -> None:
     if np.any(steps <= 0):
         row = int(np.argmax(steps <= 0)) + 1
         raise ValueError(
-            f"{path}: line {lines[row]}, column 't_s': {t[row]!r} s does not increase (line {lines[row - 1]} "
-            f"has {t[row - 1]!r} s); the times of the measured rows must increase"
+            f"{path}: line {lines[row]}, column 't_s': {float(t[row])!r} s does not increase (line "
+            f"{lines[row - 1]} has {float(t[row - 1])!r} s); the times of the measured rows must increase"
         )
 
 
