@@ -364,3 +364,65 @@ def test_bad_reader_flags_name_the_flag(flags, message, capsys):
 def test_an_unknown_keyword_is_a_type_error_in_python():
     with pytest.raises(TypeError, match="unexpected keyword argument 'colour'"):
         read_tracks(S7_CSV, colour="red")
+
+
+def test_camera_undistort_chooses_the_project_of_a_trz(tmp_path, capsys):
+    from ringwing.experiment.tracker import CoordSystem, write_trk
+
+    from .test_row_errors import _camera
+
+    camera = str(_camera(tmp_path))
+    coords = CoordSystem.fixed((320.0, 240.0), 0.0, 500.0)
+    archive = tmp_path / "pair.trz"
+    with zipfile.ZipFile(archive, "w") as zipped:
+        for name, x0 in (("left.trk", 100.0), ("right.trk", 200.0)):
+            marks = {"ball": ([0, 1, 2], [x0, x0 + 10, x0 + 20], [50.0, 60.0, 70.0])}
+            project = write_trk(tmp_path / name, marks, coords=coords, delta_t_ms=1000 / 30, stepcount=3,
+                                width=640, height=480)  # fmt: skip
+            zipped.write(project, name)
+    assert main(["camera", "undistort", str(archive), "--camera", camera]) == 2
+    err = _one_line(capsys)
+    assert "choose one with --trk-name left.trk or right.trk" in err and "trk='" not in err, err
+    assert (
+        main(["camera", "undistort", str(archive), "--camera", camera, "--trk-name", "right.trk", "--json"])
+        == 0
+    )
+    assert '"x_px"' in capsys.readouterr().out
+    assert (
+        main(["camera", "undistort", str(tmp_path / "left.trk"), "--camera", camera, "--trk-name", "x"]) == 2
+    )
+    assert "--trk-name: applies to a .trz" in _one_line(capsys)
+
+
+def test_remedy_tokens_are_spelled_by_each_interface():
+    from ringwing.errors import spell
+
+    assert spell("pass {remedy:length_unit=m|cm}") == "pass length_unit='m' or 'cm'"
+    assert spell("pass {remedy:frame_rate_hz}") == "pass frame_rate_hz=HZ"
+    assert spell("{remedy:clamp}") == "extrapolate='clamp'"
+    assert (
+        spell("{remedy:length_unit=cm}", {"length_unit": lambda v: f"--length-unit {v[0]}"})
+        == "--length-unit cm"
+    )
+    assert spell("{remedy:unknown=a|b} {braces}") == "{remedy:unknown=a|b} {braces}"  # left as it is
+
+
+def test_an_unnamed_input_error_keeps_its_field_and_survives_pickling():
+    import pickle
+
+    error = InputError("length_unit", "no unit; pass {remedy:length_unit=m}", where="a.txt: ", named=False)
+    assert str(error) == "a.txt: no unit; pass length_unit='m'" and error.field == "length_unit"
+    assert error.words("--length-unit") == "a.txt: no unit; pass length_unit='m'"  # the remedy names it
+    back = pickle.loads(pickle.dumps(error))
+    assert (back.field, back.named, str(back)) == ("length_unit", False, str(error))
+
+
+def test_known_points_name_the_line_of_a_bad_cell(tmp_path):
+    """``read_world_points`` (triangulate --world-points): blank lines counted as an editor counts them."""
+    from ringwing.experiment.camera.tracks import read_world_points
+
+    path = tmp_path / "marks.csv"
+    rows = ["x_m,y_m,z_m,x_px,y_px", "0,0,0,10,20", "", "10,0,0,30,20", "20,0,0,50,oops", "30,0,0,70,20"]
+    path.write_text("\n".join(rows) + "\n", encoding="utf-8")
+    with pytest.raises(ValueError, match=r"marks\.csv: line 5, column 'y_px': 'oops' is not a finite number"):
+        read_world_points(path)

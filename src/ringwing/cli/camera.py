@@ -104,6 +104,9 @@ def build(sub) -> None:
     un.add_argument("--camera", required=True, metavar="CAM.yaml", help="the camera's calibration")
     un.add_argument("--track-name", metavar="NAME", help="the Tracker track (a project with several)")
     un.add_argument(
+        "--trk-name", metavar="NAME", help="the project (.trk entry) of a .trz that holds several"
+    )
+    un.add_argument(
         "--csv", metavar="OUT.csv", help="write frame,t_s,x_px,y_px (undistorted; replaced if it exists)"
     )
     un.add_argument("--json", action="store_true", help="print frame, t_s, x_px, y_px as one JSON object")
@@ -268,7 +271,15 @@ def cmd_undistort(args) -> int:
 
     out = check_file(args.csv, "--csv", CSV_FORMATS, replace=True) if args.csv is not None else None
     model = _opencv_errors(read_camera, args.camera)
-    track = undistort(read_pixel_track(args.track, track=args.track_name), model)
+    from ..errors import InputError
+    from ._messages import reader_flag_words
+
+    if args.trk_name is not None and not args.track.lower().endswith((".trz", ".zip")):
+        raise UsageError(f"--trk-name: applies to a .trz (a zip of Tracker projects), not {args.track!r}")
+    try:
+        track = undistort(read_pixel_track(args.track, track=args.track_name, trk=args.trk_name), model)
+    except InputError as exc:  # a choice of the reader (the .trz's project), named by its flag
+        raise UsageError(reader_flag_words(exc)) from None
     if out is not None:
         replaced = [out] if out.exists() else []
         _csv_rows(

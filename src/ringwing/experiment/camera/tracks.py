@@ -158,13 +158,15 @@ def _check_rows(table, path, lines) -> None:
         )
 
 
-def _from_tracker(path: Path, name: str | None) -> PixelTrack:
+def _from_tracker(path: Path, name: str | None, trk: str | None = None) -> PixelTrack:
     from ..tracker import read_trk, read_trz
     from ..units import length_factor
 
     # pixels are what is wanted here: a project without a calibration is read as it is
-    read = read_trz if path.suffix.lower() in (".trz", ".zip") else read_trk
-    project = read(path, uncalibrated="pixels")
+    if path.suffix.lower() in (".trz", ".zip"):
+        project = read_trz(path, trk=trk, uncalibrated="pixels")
+    else:
+        project = read_trk(path, uncalibrated="pixels")
     track = project.track(name)
     data = track.data
     if data["frame"].isna().any():
@@ -185,8 +187,11 @@ def _from_tracker(path: Path, name: str | None) -> PixelTrack:
     )
 
 
-def read_pixel_track(path, *, track: str | None = None) -> PixelTrack:
+def read_pixel_track(path, *, track: str | None = None, trk: str | None = None) -> PixelTrack:
     """A pixel track from a ``track-video`` CSV or a Tracker ``.trk``/``.trz`` (module docstring).
+
+    ``track`` names the Tracker track of a project with several, ``trk`` the project of a ``.trz``
+    with several (:func:`~ringwing.experiment.tracker.read_trz`).
 
     Raises
     ------
@@ -200,7 +205,7 @@ def read_pixel_track(path, *, track: str | None = None) -> PixelTrack:
     if path.is_dir():
         raise ValueError(f"{path}: is a folder; give a track file")
     if path.suffix.lower() in (".trk", ".trz", ".zip"):
-        result = _from_tracker(path, track)
+        result = _from_tracker(path, track, trk)
     else:
         result = _from_csv(path)
     if len(result.t_s) < 2:
