@@ -12,7 +12,7 @@ A remedy that differs between interfaces (``load it with extrapolate='clamp'`` i
 own spellings in :meth:`InputError.words`.  A remedy that sets a choice carries the values to
 offer, ``{remedy:length_unit=m|cm|mm}``: its spelling is then a function of those values
 (``length_unit='m', 'cm' or 'mm'`` in Python, ``--length-unit m, cm or mm`` for ``ringwing
-tracks``, ``,length_unit=m, cm or mm`` after a file of ``ringwing compare``); without values
+tracks``, ``FILE,length_unit=m|cm|mm`` for a file of ``ringwing compare``); without values
 (``{remedy:frame_rate_hz}``) it gets an empty list and names a placeholder.
 
 :class:`MissingExtra` is an optional dependency that is not installed (the message names the
