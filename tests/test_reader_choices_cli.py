@@ -426,3 +426,34 @@ def test_known_points_name_the_line_of_a_bad_cell(tmp_path):
     path.write_text("\n".join(rows) + "\n", encoding="utf-8")
     with pytest.raises(ValueError, match=r"marks\.csv: line 5, column 'y_px': 'oops' is not a finite number"):
         read_world_points(path)
+
+
+@pytest.mark.parametrize(
+    ("make", "option", "words", "fix"),
+    [
+        (_without_unit, "", "pass {file},length_unit=m|cm|mm", ",length_unit=cm"),
+        (_two_projects, "", "choose one with {file},trk=gopro8.trk|s7.trk", ",trk=s7.trk"),
+        (
+            lambda folder: HANDMADE,
+            ",length_unit=m",
+            ",length_unit=m: the file says its lengths are in 'cm'",
+            "",
+        ),
+        (lambda folder: HANDMADE, ",trk=a.trk", ",trk=a.trk: does not apply to a Tracker project (.trk)", ""),
+    ],
+    ids=["no unit", "several projects", "contradicting unit", "trk for a .trk"],
+)
+def test_track_video_calibration_takes_the_readers_choices_after_the_file(
+    make, option, words, fix, tmp_path, capsys
+):
+    pytest.importorskip("cv2")
+    video = str(Path(__file__).parent / "data" / "real" / "toss15.mp4")
+    project = make(tmp_path)
+    assert main(["track-video", video, "--calibration", f"{project}{option}", "--json"]) == 2
+    err = _one_line(capsys)
+    assert f"--calibration: {project}: " in err and words.format(file=project) in err, err
+    assert "length_unit='" not in err and "trk='" not in err, err
+    assert main(["track-video", video, "--calibration", f"{project}{fix}", "--json"]) == 0, (
+        capsys.readouterr().err
+    )
+    assert '"x_m"' in capsys.readouterr().out

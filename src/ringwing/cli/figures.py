@@ -175,7 +175,7 @@ def _observed_entry(text: str):
     return Path(name), options
 
 
-def _entry_without(text: str, key: str) -> str:
+def entry_without(text: str, key: str) -> str:
     """An ``--observed`` entry as typed, without its option ``key`` (to spell a remedy that sets it)."""
     if Path(text).exists() or "," not in text:
         return text
@@ -277,14 +277,14 @@ def read_observed(entries) -> list:
                 raise UsageError(
                     f"--observed: {str(path)!r} is neither a Tracker .trk/.trz, a Tracker table, a track CSV "
                     "(frame,t_s,x_m,y_m) nor a CSV of launch-frame columns (t_s,x_m,y_m,z_m,...); a table "
-                    f"with a delimiter of its own: {_entry_without(text, 'delimiter')},delimiter=CHAR"
+                    f"with a delimiter of its own: {entry_without(text, 'delimiter')},delimiter=CHAR"
                 )
         reader = {READER_KEYS[key]: value for key, value in options.items() if key in READER_KEYS}
         try:
             tracks = read_tracks(path, **reader)
         except InputError as exc:  # a choice of the reader, named by the entry's comma option
             raise UsageError(
-                file_option_words(exc, lambda key, text=text: _entry_without(text, key))
+                file_option_words(exc, lambda key, text=text: entry_without(text, key))
             ) from None
         for track in tracks:
             observed.append(

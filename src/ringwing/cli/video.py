@@ -71,7 +71,9 @@ def build(sub) -> None:
                     "light (default: median)")
     cal = tv.add_argument_group("world coordinates (one of)")
     cal.add_argument("--calibration", metavar="FILE.trk",
-                     help="a Tracker project whose coordinate system (origin, angle, scale) to use")
+                     help="a Tracker project (.trk/.trz) whose coordinate system (origin, angle, scale) to "
+                     "use, optionally followed by ,length_unit=m|cm|mm (a project that does not record it) "
+                     "and ,trk=NAME (the project of a .trz holding several)")
     cal.add_argument("--origin", type=numbers(2, "X,Y", "pixels"), metavar="X,Y",
                      help="image position of the world origin, pixels (with --scale)")
     cal.add_argument("--scale", type=number("pixels per metre"), metavar="PX_PER_M",
@@ -134,6 +136,39 @@ class _Bar:
             self.study.__exit__(None, None, None)
 
 
+#: Comma options of ``--calibration FILE,KEY=VALUE``: the project reader's choices.
+CALIBRATION_KEYS = ("length_unit", "trk")
+
+
+def _calibration_project(text: str):
+    """``--calibration FILE[,length_unit=U][,trk=NAME]``: the project's coordinate system, in metres."""
+    from pathlib import Path
+
+    from ..errors import InputError
+    from ..experiment.units import LENGTH_UNITS
+    from ..experiment.video import calibration
+    from ._messages import file_option_words
+    from .figures import entry_without
+
+    name, options = text, {}
+    if not Path(text).exists() and "," in text:
+        name, *items = text.split(",")
+        for item in items:
+            key, sep, value = (part.strip() for part in item.partition("="))
+            if not sep or key not in CALIBRATION_KEYS:
+                raise UsageError(f"--calibration: {item[:60]!r} in {text[:200]!r} is not KEY=VALUE with KEY "
+                                 f"one of {', '.join(CALIBRATION_KEYS)}")
+            options[key] = value
+        if options.get("length_unit", "m") not in LENGTH_UNITS:
+            unit, allowed = options["length_unit"][:60], ", ".join(LENGTH_UNITS)
+            raise UsageError(f"--calibration: length_unit={unit!r} is not allowed; choose {allowed}")
+    try:
+        return calibration.from_trk(name, **options)
+    except InputError as exc:  # a choice of the reader, named by the comma option after the file
+        words = file_option_words(exc, lambda key: entry_without(text, key))
+        raise UsageError(f"--calibration: {words}") from None
+
+
 def _calibration(args):
     from ..experiment.video import calibration
 
@@ -146,7 +181,7 @@ def _calibration(args):
     if args.points is None and args.distance is not None:
         raise UsageError("--distance: it needs --points X1,Y1,X2,Y2")
     if args.calibration is not None:
-        return calibration.from_trk(args.calibration)
+        return _calibration_project(args.calibration)
     if args.origin is not None:
         if args.scale is None:
             raise UsageError("--origin: it needs --scale PX_PER_M")

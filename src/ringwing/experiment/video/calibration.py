@@ -80,21 +80,31 @@ def in_metres(coords: CoordSystem, length_unit: str) -> CoordSystem:
                        tuple((frame, sx / factor, sy / factor) for frame, sx, sy in coords.scale_keys))
 
 
-def from_trk(path) -> CoordSystem:
+def from_trk(path, *, length_unit: str | None = None, trk: str | None = None) -> CoordSystem:
     """The coordinate system of a Tracker ``.trk`` (or ``.trz``) project, in metres.
+
+    ``length_unit`` is the project's unit where the file does not record it, ``trk`` the project
+    of a ``.trz`` holding several (as for :func:`~ringwing.experiment.read_trz`).
 
     Raises
     ------
     ValueError
         As :func:`~ringwing.experiment.read_trk` does (a file without ``length_unit`` cannot say
-        what its scale means).
+        what its scale means); an :class:`~ringwing.errors.InputError` about ``trk`` for a ``.trk``.
     """
     from pathlib import Path
 
+    from ...errors import InputError
     from ..tracker import read_trz
 
     path = Path(path)
-    project = read_trz(path) if path.suffix.lower() in (".trz", ".zip") else read_trk(path)
+    if path.suffix.lower() in (".trz", ".zip"):
+        project = read_trz(path, trk=trk, length_unit=length_unit)
+    elif trk is not None:
+        raise InputError("trk", "does not apply to a Tracker project (.trk); it is for a Tracker zip (.trz)",
+                         value=trk, where=f"{path}: ")
+    else:
+        project = read_trk(path, length_unit=length_unit)
     return in_metres(project.coords, project.length_unit)
 
 
