@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from ringwing.cli import main
@@ -457,3 +458,57 @@ def test_track_video_calibration_takes_the_readers_choices_after_the_file(
         capsys.readouterr().err
     )
     assert '"x_m"' in capsys.readouterr().out
+
+
+def _pair_of_projects(folder: Path) -> Path:
+    """A .trz of two projects (left, right), each one track of six marks in a 640x480 image."""
+    from ringwing.experiment.tracker import CoordSystem, write_trk
+
+    coords = CoordSystem.fixed((320.0, 240.0), 0.0, 500.0)
+    archive = folder / "pair.trz"
+    with zipfile.ZipFile(archive, "w") as zipped:
+        for name, x0 in (("left.trk", 300.0), ("right.trk", 280.0)):
+            frames = list(range(6))  # triangulation needs at least 5 moments
+            marks = {"ball": (frames, [x0 + 10 * f for f in frames], [200.0 + 10 * f for f in frames])}
+            project = write_trk(folder / name, marks, coords=coords, delta_t_ms=1000 / 30, stepcount=6,
+                                width=640, height=480)  # fmt: skip
+            zipped.write(project, name)
+    return archive
+
+
+def test_triangulate_takes_the_readers_choices_after_each_track(tmp_path, capsys):
+    pytest.importorskip("cv2")
+    from ringwing.experiment.camera import StereoModel
+    from ringwing.experiment.camera.storage import write_stereo
+
+    from .test_row_errors import _camera
+
+    camera = _camera(tmp_path)
+    from ringwing.experiment.camera.storage import read_camera
+
+    model = read_camera(camera)
+    stereo = write_stereo(
+        tmp_path / "stereo.yaml", StereoModel(model, model, np.eye(3), np.array([-0.5, 0, 0]), 0.5)
+    )
+    pair = _pair_of_projects(tmp_path)
+    argv = ["triangulate", "--stereo", str(stereo), "--time-offset", "0", "--json"]
+    assert main([*argv, str(pair), f"{pair},trk=right.trk"]) == 2
+    err = _one_line(capsys)
+    assert f"TRACK_A: {pair}: the zip holds several projects" in err, err
+    assert f"choose one with {pair},trk=left.trk|right.trk" in err and "trk='" not in err, err
+    assert main([*argv, f"{HANDMADE}", f"{pair},trk=right.trk"]) == 2
+    err = _one_line(capsys)
+    assert f"name one with {HANDMADE},track=ring|stick end" in err and "track='" not in err, err
+    assert main([*argv, f"{pair},trk=left.trk", f"{pair},trk=right.trk"]) == 0, capsys.readouterr().err
+    assert '"x_m"' in capsys.readouterr().out
+    assert main([*argv, f"{HANDMADE},trk=left.trk", str(pair)]) == 2
+    assert "TRACK_A: trk= applies to a .trz" in _one_line(capsys)
+
+
+def test_camera_undistort_names_the_track_of_a_project_with_several(tmp_path, capsys):
+    from .test_row_errors import _camera
+
+    camera = str(_camera(tmp_path))
+    assert main(["camera", "undistort", str(HANDMADE), "--camera", camera]) == 2
+    err = _one_line(capsys)
+    assert "name one with --track-name ring or stick end" in err and "track='" not in err, err

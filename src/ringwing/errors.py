@@ -47,6 +47,7 @@ API_REMEDIES = {
     "time_unit": keyword("time_unit", "UNIT"),
     "frame_rate_hz": keyword("frame_rate_hz", "HZ"),
     "trk": keyword("trk", "NAME"),
+    "track": keyword("track", "NAME"),
     "delimiter": keyword("delimiter", "'CHAR'"),
     "extra_columns": keyword("extra_columns", "'ignore'"),
 }

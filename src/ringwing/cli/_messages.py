@@ -50,6 +50,7 @@ READER_OPTIONS = {
     "time_unit": ("--time-unit", "time_unit", "UNIT"),
     "frame_rate_hz": ("--frame-rate", "frame_rate", "HZ"),
     "trk": ("--trk-name", "trk", "NAME"),
+    "track": ("--track-name", "track", "NAME"),
     "delimiter": ("--delimiter", "delimiter", "CHAR"),
     "extra_columns": ("--extra-columns", "extra_columns", "ignore"),
 }

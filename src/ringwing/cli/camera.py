@@ -117,9 +117,13 @@ def build(sub) -> None:
         "left camera's frame (x right, y down, z along its view, m).",
     )
     tri.add_argument(
-        "track_a", metavar="TRACK_A", help="the left camera's track (track-video CSV or Tracker .trk)"
+        "track_a",
+        metavar="TRACK_A",
+        help="the left camera's track (track-video CSV or Tracker .trk/.trz), optionally followed by "
+        ",track=NAME (the Tracker track of a project with several) and ,trk=NAME (the project of a .trz "
+        "holding several)",
     )
-    tri.add_argument("track_b", metavar="TRACK_B", help="the right camera's track")
+    tri.add_argument("track_b", metavar="TRACK_B", help="the right camera's track (as TRACK_A)")
     tri.add_argument("--stereo", required=True, metavar="STEREO.yaml", help="the pair's calibration")
     tri.add_argument(
         "--time-offset",
@@ -304,17 +308,49 @@ def cmd_undistort(args) -> int:
     return 0
 
 
+#: Comma options of a triangulated track, ``TRACK,track=NAME,trk=NAME``: the Tracker track and the
+#: project of a ``.trz`` holding several.
+TRACK_KEYS = ("track", "trk")
+
+
+def _pixel_track(text: str, what: str):
+    """``TRACK[,track=NAME][,trk=NAME]`` read as a pixel track; a reader's choice named by its option."""
+    from pathlib import Path
+
+    from ..errors import InputError
+    from ..experiment.camera.tracks import read_pixel_track
+    from ._messages import file_option_words
+    from .figures import entry_without
+
+    name, options = text, {}
+    if not Path(text).exists() and "," in text:
+        name, *items = text.split(",")
+        for item in items:
+            key, sep, value = (part.strip() for part in item.partition("="))
+            if not sep or key not in TRACK_KEYS or not value:
+                raise UsageError(
+                    f"{what}: {item[:60]!r} in {text[:200]!r} is not KEY=VALUE with KEY one of "
+                    f"{', '.join(TRACK_KEYS)}"
+                )
+            options[key] = value
+        if "trk" in options and not name.lower().endswith((".trz", ".zip")):
+            raise UsageError(f"{what}: trk= applies to a .trz (a zip of Tracker projects), not {name!r}")
+    try:
+        return read_pixel_track(name, **options)
+    except InputError as exc:  # a choice of the reader, named by the comma option after the file
+        raise UsageError(f"{what}: {file_option_words(exc, lambda key: entry_without(text, key))}") from None
+
+
 def cmd_triangulate(args) -> int:
     from ..experiment.camera.storage import read_stereo
     from ..experiment.camera.sync import find_time_offset, triangulate_tracks
-    from ..experiment.camera.tracks import read_pixel_track
 
     out = check_file(args.csv, "--csv", CSV_FORMATS, replace=True) if args.csv is not None else None
     if args.sigma_px is not None and not args.sigma_px > 0:
         raise UsageError(f"--sigma-px: {args.sigma_px:g} px is not allowed; it must be > 0 px")
     stereo = _opencv_errors(read_stereo, args.stereo)
-    a = read_pixel_track(args.track_a)
-    b = read_pixel_track(args.track_b)
+    a = _pixel_track(args.track_a, "TRACK_A")
+    b = _pixel_track(args.track_b, "TRACK_B")
     a.check_calibration(stereo.left, "left")
     b.check_calibration(stereo.right, "right")
     if args.sigma_px is not None:

@@ -200,13 +200,18 @@ class TrackerProject:
         Raises
         ------
         ValueError
-            Naming the file and the tracks it has.
+            Naming the file and the tracks it has (an :class:`~ringwing.errors.InputError` about
+            ``track`` when none is named and there are several).
         """
         names = [t.name for t in self.tracks]
         if name is None:
             if len(self.tracks) == 1:
                 return self.tracks[0]
-            raise ValueError(f"{self.source}: it has {len(names)} point-mass tracks {names}; name one")
+            remedy = _remedy("track", names)
+            raise InputError(
+                "track", f"it has {len(names)} point-mass tracks {names}; name one with {remedy}",
+                allowed=", ".join(names), where=f"{self.source}: ", named=False,
+            )  # fmt: skip
         for t in self.tracks:
             if t.name == name:
                 return t
@@ -336,24 +341,26 @@ def read_trz(path, *, trk: str | None = None, length_unit: str | None = None,
             raise ValueError(f"{path}: the zip holds no .trk project (it holds {listed})")
         if trk is None:
             if len(names) > 1:
+                remedy = _remedy("trk", names)
                 raise InputError(
-                    "trk", f"the zip holds several projects {names}; choose one with {_trk_remedy(names)}",
+                    "trk", f"the zip holds several projects {names}; choose one with {remedy}",
                     allowed=", ".join(names), where=f"{path}: ", named=False,
                 )  # fmt: skip
             trk = names[0]
         elif trk not in names:
+            remedy = _remedy("trk", names)
             raise InputError("trk", f"{trk!r} is not in the zip; its projects are {names}; choose one with "
-                             f"{_trk_remedy(names)}", value=trk, allowed=", ".join(names), where=f"{path}: ")
+                             f"{remedy}", value=trk, allowed=", ".join(names), where=f"{path}: ")
         data = _read_member(archive, trk, path)
     return read_trk(path, length_unit=length_unit, drop_invalid=drop_invalid, data=data,
                     source=f"{path}!/{trk}", uncalibrated=uncalibrated)
 
 
-def _trk_remedy(names) -> str:
-    """The remedy token choosing one of the zip's projects (names with ``|{}`` are listed in words)."""
+def _remedy(field: str, names) -> str:
+    """The remedy token choosing one of ``names`` for ``field`` (names with ``|{}`` are not offered)."""
     if any(set(name) & set("|{}") for name in names):
-        return "{remedy:trk}"
-    return "{remedy:trk=" + "|".join(names) + "}"
+        return "{remedy:" + field + "}"
+    return "{remedy:" + field + "=" + "|".join(names) + "}"
 
 
 def _is_uncalibrated(coords: CoordSystem) -> bool:
