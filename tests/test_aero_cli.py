@@ -76,12 +76,12 @@ def test_panels_flag(capsys):
     [
         (["--panels", "10000,10000"], "--panels: 10000x10000 panels need about"),
         (["--panels", "10000,8"], "give fewer panels"),
-        (["--te-waves", "1000", "--te-amplitude", "0.01"], "--te-waves: 1000 is not allowed"),
+        (["--te-waves", "1000", "--te-amplitude", "0.01"], "--te-waves: 1000 is outside [0, 64]"),
         (
-            ["--te-waves", "30", "--te-amplitude", "0.01"],
+            ["--te-waves", "30", "--te-amplitude", "0.01", "--panels", "80,8"],
             "cannot resolve 30 trailing-edge waves; give at least 120",
         ),
-        (["--speed", "1000"], "--speed: 1000.0 m/s is not allowed; the solver is incompressible"),
+        (["--speed", "1000"], "--speed: 1000.0 m/s is outside (0, 102.97] m/s, below Mach 0.3"),
         (["--camber-position", "0.3"], "--camber-position: applies only with --camber"),
     ],
 )
@@ -97,7 +97,7 @@ def test_aero_solve_refuses_work_it_cannot_do_before_solving(extra, words, capsy
 
 def test_aero_solve_refuses_a_ring_outside_its_range(capsys):
     assert main(["aero", "solve", "--diameter", "1e6", "--chord", "0.05"]) == 2
-    assert "--diameter: 1000000.0 m is not allowed; the solver covers 0.01 to 3 m" in capsys.readouterr().err
+    assert "--diameter: 1000000.0 m is outside [0.02, 1] m" in capsys.readouterr().err
 
 
 def test_the_solve_estimate_is_an_upper_bound_of_a_measured_solve():

@@ -49,10 +49,13 @@ def test_semi_infinite_is_the_limit_of_a_long_segment_and_zero_on_its_line():
 
 
 # -- theory -----------------------------------------------------------------------------------------
+# The potential flow depends on lam = l/d only: the rings below are sized to lie inside the one
+# range of each quantity (ringwing.parameters.RANGES, chord 5 mm to 0.3 m): d = 0.05 m for lam 0.2
+# to 3, d = 1 m for the short rings (lam 0.005 is a 5 mm chord).
 @pytest.mark.parametrize("lam", [0.2, 0.3, 0.5, LAM, 0.75, 1.0, 1.5, 2.0, 3.0])
 def test_lift_slope_within_2_percent_of_weissinger(lam):
     # eq:liftWeissinger, lam = l/d from 0.2 to 3 (the range): within 2 % (measured <= 1.1 %).
-    s = solve_ring(0.1, 0.1 * lam, panels=COARSE)
+    s = solve_ring(0.05, 0.05 * lam, panels=COARSE)
     assert s.cl_alpha_per_rad == pytest.approx(weissinger_slope(lam), rel=0.02)
 
 
@@ -60,14 +63,14 @@ def test_lift_slope_within_2_percent_of_weissinger(lam):
 def test_short_ring_limit_is_ribner_pivko(lam):
     # eq:liftRibnerPIVKO pi^2/(1 + pi lam/2) is Weissinger's lam -> 0 limit (the paper, after eq:dragPIVKO);
     # both tend to pi^2 on d*l.  Within 0.2 % for lam <= 0.03 (Weissinger's extra term is 1.2 lam^2).
-    s = solve_ring(0.1, 0.1 * lam, panels=(64, 2))
+    s = solve_ring(1.0, 1.0 * lam, panels=(64, 2))
     assert s.cl_alpha_per_rad == pytest.approx(ribner_pivko_slope(lam), rel=0.002)
     assert s.cop_over_chord == pytest.approx(0.25, abs=0.002)  # the 2-D flat plate's quarter chord
 
 
 def test_short_ring_slope_tends_to_pi_squared():
     slopes = [
-        solve_ring(0.1, 0.1 * lam, panels=(64, 2)).cl_alpha_per_rad for lam in (0.04, 0.02, 0.01, 0.005)
+        solve_ring(1.0, 1.0 * lam, panels=(64, 2)).cl_alpha_per_rad for lam in (0.04, 0.02, 0.01, 0.005)
     ]
     gaps = np.pi**2 - np.array(slopes)
     assert np.all(gaps > 0) and np.all(np.diff(gaps) < 0) and gaps[-1] / np.pi**2 < 0.01
@@ -78,7 +81,7 @@ def test_induced_drag_of_the_ideal_ring(lam):
     # Lifting-line theory of an ideal ring (docs/aero.md): CD_i = lam/(2 pi) CL^2 on d*l, span efficiency 2
     # (Prandtl/Munk: a closed ring of span d halves the planar elliptic wing's induced drag).  Within 1 %;
     # the near-field (Kutta-Joukowski) drag agrees with the Trefftz-plane drag to 0.5 %.
-    s = solve_ring(0.1, 0.1 * lam, panels=COARSE)
+    s = solve_ring(0.05, 0.05 * lam, panels=COARSE)
     assert s.cdi_over_cl2 == pytest.approx(lam / (2 * math.pi), rel=0.01)
     assert s.span_efficiency == pytest.approx(2.0, rel=0.01)
     a = math.radians(3.0)

@@ -16,6 +16,8 @@ from dataclasses import dataclass, field, fields, replace
 
 from . import _validation as check
 from ._validation import show
+from .errors import InputError
+from .parameters import RANGES
 
 MM = 1e-3
 GRAM = 1e-3
@@ -132,6 +134,9 @@ class Ring:
             object.__setattr__(
                 self, name, check.positive(name, getattr(self, name), " m" if name != "mass" else " kg")
             )
+        # the one range of each quantity, as aero solve and the studies have it (docs/validity.md)
+        RANGES["diameter"].check(self.outer_diameter, "outer_diameter")
+        RANGES["chord"].check(self.chord_mean, "chord_mean")
         com = check.finite("com_from_leading_edge", self.com_from_leading_edge)
         object.__setattr__(self, "com_from_leading_edge", com)
         if self.thickness >= self.outer_diameter / 2:
@@ -152,11 +157,21 @@ class Ring:
         waves = self.trailing_edge_waves
         if not isinstance(waves, int) or isinstance(waves, bool) or waves < 0:
             raise ValueError(f"trailing_edge_waves: {waves!r} is not allowed; it must be a whole number >= 0")
+        RANGES["te_waves"].check(waves, "trailing_edge_waves")
         if self.trailing_edge_amplitude is None:
             amplitude = (self.chord_max - self.chord_min) / 2
         else:
             amplitude = check.non_negative("trailing_edge_amplitude", self.trailing_edge_amplitude, " m")
         object.__setattr__(self, "trailing_edge_amplitude", amplitude)
+        height = RANGES["te_amplitude"]  # crest to trough: twice the ring's (half) amplitude
+        if waves and not height.contains(2.0 * amplitude):
+            raise InputError(
+                "trailing_edge_amplitude",
+                f"{show(amplitude)} m, a crest-to-trough height of {show(2.0 * amplitude)} m, is outside "
+                f"{height.allowed} of height, {height.why} (docs/validity.md)",
+                value=amplitude,
+                allowed=f"[{height.low / 2:g}, {height.high / 2:g}] m",
+            )
         if self.thickness_trailing_edge is not None:
             thin = check.positive("thickness_trailing_edge", self.thickness_trailing_edge, " m")
             object.__setattr__(self, "thickness_trailing_edge", thin)

@@ -47,6 +47,99 @@ MACH_LIMIT = 0.3
 
 
 @dataclass(frozen=True)
+class Range:
+    """The validity range of one quantity of a ring or its flow, read by every command that takes it.
+
+    ``aero solve`` (:func:`ringwing.aero.solve_ring`), a :class:`~ringwing.Ring` (and so
+    ``simulate`` and every study) and the geometry studies (the ``"solver"`` family,
+    :data:`ringwing.aero.geometry_family.GEOMETRY_PARAMETERS`) check the same :data:`RANGES`.
+
+    Attributes
+    ----------
+    name, unit : str
+        The quantity (the solver's name) and its unit.
+    low, high : float
+        Allowed values: ``low <= value <= high`` (``low < value`` when not ``closed_low``).
+    why : str
+        Where the bounds come from, in a few words for the messages.
+    """
+
+    name: str
+    unit: str
+    low: float
+    high: float
+    why: str
+    closed_low: bool = True
+
+    def contains(self, value) -> bool:
+        """True when ``value`` is a finite number inside the range."""
+        try:
+            value = float(value)
+        except (TypeError, ValueError):
+            return False
+        above = value >= self.low if self.closed_low else value > self.low
+        return math.isfinite(value) and above and value <= self.high
+
+    @property
+    def allowed(self) -> str:
+        """The range as an interval, ``"[0.02, 1] m"`` (``(`` for an open end)."""
+        return f"{'[' if self.closed_low else '('}{self.low:g}, {self.high:.5g}] {self.unit}".rstrip()
+
+    def check(self, value, field: str | None = None):
+        """``value`` when inside the range, else an :class:`InputError` naming ``field``, value and range."""
+        if self.contains(value) and not isinstance(value, bool):
+            return value
+        from ._validation import show
+
+        unit = f" {self.unit}" if self.unit else ""
+        raise InputError(
+            field or self.name,
+            f"{show(value)}{unit} is outside {self.allowed}, {self.why} (docs/validity.md)",
+            value=value,
+            allowed=self.allowed,
+        )
+
+
+#: One range per quantity (docs/validity.md, "Ring geometry and airspeed"), from the physics and
+#: the solver's validity:
+#:
+#: * ``chord`` (mean chord ``l``), 5 mm to 0.3 m: at the paper's speeds, 6 to 18 m/s ('Aerodynamic
+#:   Forces'), the chord Reynolds number ``v l / nu`` stays between 2.0e3 (5 mm at 6 m/s) and
+#:   3.6e5 (0.3 m at 18 m/s): below the 5e5 laminar-turbulent transition of the flat plate
+#:   (:data:`ringwing.validity.TRANSITION_REYNOLDS`, the Blasius wall shear of the spin decay and
+#:   the solver's laminar skin friction) and with a boundary layer thinner than ``5 l / sqrt(Re)``
+#:   = 11 % of the chord (Blasius; Schlichting, *Boundary-Layer Theory*, ch. 7), the attached
+#:   thin-layer flow the potential-flow vortex lattice assumes.
+#: * ``diameter`` (outer diameter ``d``), 0.02 to 1 m: the potential flow depends on ``l/d`` only,
+#:   so the bounds are the thin-ring model's scope: at 20 mm a 1 mm wall (the X-Zylo's, 1 % of its
+#:   97 mm) is 5 % of the diameter, still thin for a model that ignores the thickness; 1 m covers
+#:   the wind-tunnel annular wings the solver is validated on (NACA TN 4117, 0.235 to 0.704 m;
+#:   docs/solver.md).
+#: * ``te_waves`` 0 to 64 and ``te_amplitude`` (crest-to-trough height ``h``) 0 to 0.1 m, also below
+#:   twice the mean chord (the shortest chord ``l - h/2`` stays positive): the vortex lattice
+#:   resolves a wave with 4 panels around the ring (``aero.solver.geometry.PANELS_PER_WAVE``), so
+#:   64 waves need 256; the X-Zylo has 5 waves of 13 mm.
+#: * ``camber`` (maximum camber of the mean line, fraction of the chord) -0.1 to 0.1: thin-aerofoil
+#:   theory takes small mean-line slopes (the NACA four-digit lines reach 9 %; Abbott and von
+#:   Doenhoff, *Theory of Wing Sections*, sec. 6.4).
+#: * ``speed`` (airspeed) up to Mach :data:`MACH_LIMIT`: the incompressible model.
+RANGES = {
+    r.name: r
+    for r in (
+        Range("diameter", "m", 0.02, 1.0, "where ringwing's thin-ring models hold"),
+        Range("chord", "m", 0.005, 0.3, "where the flow over the ring stays laminar and attached"),
+        Range("te_waves", "", 0, 64, "the waves the vortex lattice resolves"),
+        Range("te_amplitude", "m", 0.0, 0.1, "the trailing-edge wave heights ringwing's models hold for"),
+        Range("camber", "", -0.1, 0.1, "the small mean-line slopes of thin-aerofoil theory"),
+        Range(
+            "speed", "m/s", 0.0, MACH_LIMIT * SPEED_OF_SOUND, f"below Mach {MACH_LIMIT:g}: the model is "
+            "incompressible", closed_low=False,
+        ),
+    )
+}  # fmt: skip
+
+
+@dataclass(frozen=True)
 class Parameter:
     """One variable of a flight: its meaning, where it goes, its domain and its defaults.
 
@@ -278,9 +371,11 @@ __all__ = [
     "PAPER_CFD_UNCERTAINTY",
     "PAPER_UNCERTAINTY",
     "PARAMETERS",
+    "RANGES",
     "SCALE_NAMES",
     "SPEED_OF_SOUND",
     "Parameter",
+    "Range",
     "nominal_values",
     "paper_uncertainties",
     "parameter",

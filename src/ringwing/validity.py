@@ -78,7 +78,7 @@ from .errors import FieldWarning, InputError
 
 # the Mach limit and the speed of sound are the registry's: one limit for simulate, the studies and
 # aero solve
-from .parameters import MACH_LIMIT, PARAMETERS, SCALE_NAMES, SPEED_OF_SOUND
+from .parameters import MACH_LIMIT, PARAMETERS, RANGES, SCALE_NAMES, SPEED_OF_SOUND
 
 
 class ValidityWarning(FieldWarning):
@@ -352,7 +352,7 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
     aero_on = params[:, lay.AERO_ON] != 0.0
     speed, omega = launch["speed"], launch["omega"]
     radius = params[:, lay.SPIN_RADIUS] if spin_radius is None else spin_radius
-    limit_speed = MACH_LIMIT * SPEED_OF_SOUND
+    limit_speed = RANGES["speed"].high  # Mach 0.3: the one airspeed range
 
     # --- refusals: the result could not mean anything -------------------------------------
     report.refuse(
@@ -536,7 +536,7 @@ def _limits(model, method: str, dt: float, body_length: float) -> np.ndarray:
     from .core import launch_check as lc
 
     limits = np.empty(lc.N_LIMITS)
-    limits[lc.LIMIT_SPEED] = MACH_LIMIT * SPEED_OF_SOUND
+    limits[lc.LIMIT_SPEED] = RANGES["speed"].high
     scale = PARAMETERS[SCALE_NAMES[0]]  # every scale factor has the same ranges (asserted in the tests)
     limits[lc.LIMIT_SCALE_REFUSE_LOW], limits[lc.LIMIT_SCALE_REFUSE_HIGH] = scale.refuse
     limits[lc.LIMIT_SCALE_WARN_LOW], limits[lc.LIMIT_SCALE_WARN_HIGH] = scale.warn

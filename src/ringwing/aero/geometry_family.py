@@ -32,15 +32,20 @@ from __future__ import annotations
 
 import functools
 
+from ..parameters import RANGES
 from .base import FamilyParameter
 
-#: Family parameters: name -> (low, high, unit, description); nominal from the ring.
+#: Family parameters: name -> (low, high, unit, description); nominal from the ring.  The
+#: geometry's ranges are the one range of each quantity (:data:`ringwing.parameters.RANGES`: the
+#: same for ``aero solve``, a Ring and ``simulate``; docs/validity.md).
 GEOMETRY_PARAMETERS = {
-    # inside the solver's own ranges (GEOMETRY_RANGES): the rings whose body the studies scale
-    "diameter": (0.02, 0.5, "m", "ring diameter d of the solved table (its reference area d*l)"),
-    "chord": (0.005, 0.3, "m", "mean chord l of the solved table (reference length; COP in metres)"),
-    "te_amplitude": (0.0, 0.1, "m", "crest-to-trough height of the trailing-edge waves (< 2 chord)"),
-    "camber": (-0.1, 0.1, "", "maximum camber of the section, fraction of the chord, + outwards"),
+    name: (RANGES[name].low, RANGES[name].high, RANGES[name].unit, text)
+    for name, text in (
+        ("diameter", "ring diameter d of the solved table (its reference area d*l)"),
+        ("chord", "mean chord l of the solved table (reference length; COP in metres)"),
+        ("te_amplitude", "crest-to-trough height of the trailing-edge waves (< 2 chord)"),
+        ("camber", "maximum camber of the section, fraction of the chord, + outwards"),
+    )
 }
 #: Solved member tables kept (their kernels, by rounded geometry).
 CACHE_SIZE = 256

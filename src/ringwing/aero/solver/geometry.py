@@ -38,6 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...errors import InputError
+from ...parameters import RANGES
 
 
 def naca_camber_slope(s, camber: float, position: float):
@@ -54,13 +55,12 @@ def naca_camber_slope(s, camber: float, position: float):
     return np.where(s < position, front, back)
 
 
-#: Diameters and mean chords (m) the solver takes: rings from toys to wind-tunnel models (NACA
-#: TN 4117's, 0.24 to 0.70 m), and chords down to the short-ring limit of Ribner's theory
-#: (``l/d = 0.005`` at ``d = 0.1 m``, tests/test_vlm.py).  The studies vary a narrower range
-#: (:data:`ringwing.aero.geometry_family.GEOMETRY_PARAMETERS`: the rings whose body they scale).
-GEOMETRY_RANGES = {"diameter": (0.01, 3.0), "chord": (1e-4, 3.0)}
+#: The diameters, mean chords, waves and wave heights the solver takes: the one range of each
+#: quantity (:data:`ringwing.parameters.RANGES`, shared with :class:`~ringwing.Ring` and the
+#: geometry studies; docs/validity.md).
+GEOMETRY_RANGES = {name: RANGES[name] for name in ("diameter", "chord", "te_waves", "te_amplitude", "camber")}
 #: Most trailing-edge waves (a wave needs :data:`PANELS_PER_WAVE` panels around the ring).
-MAX_TE_WAVES = 64
+MAX_TE_WAVES = int(RANGES["te_waves"].high)
 #: Panels around the ring each trailing-edge wave needs to be resolved.
 PANELS_PER_WAVE = 4
 
@@ -96,21 +96,18 @@ class RingGeometry:
     def __post_init__(self):
         for name in ("diameter", "chord"):
             value = getattr(self, name)
-            low, high = GEOMETRY_RANGES[name]
-            if not (isinstance(value, int | float) and math.isfinite(value) and low <= value <= high):
-                raise InputError(
-                    name,
-                    f"{value!r} m is not allowed; the solver covers {low:g} to {high:g} m",
-                    value=value,
-                    allowed=f"[{low:g}, {high:g}] m",
-                )
-        if not (isinstance(self.te_waves, int) and 0 <= self.te_waves <= MAX_TE_WAVES):
+            if not isinstance(value, int | float):
+                raise InputError(name, f"{value!r} is not allowed; a number in m is required", value=value)
+            GEOMETRY_RANGES[name].check(value)
+        if isinstance(self.te_waves, bool) or not isinstance(self.te_waves, int):
             raise InputError(
                 "te_waves",
-                f"{self.te_waves!r} is not allowed; an integer from 0 to {MAX_TE_WAVES} is required",
+                f"{self.te_waves!r} is not allowed; a whole number is required",
                 value=self.te_waves,
             )
-        if not (math.isfinite(self.te_amplitude) and 0 <= self.te_amplitude < 2 * self.chord):
+        GEOMETRY_RANGES["te_waves"].check(self.te_waves)
+        GEOMETRY_RANGES["te_amplitude"].check(self.te_amplitude)
+        if not self.te_amplitude < 2 * self.chord:
             raise InputError(
                 "te_amplitude",
                 f"{self.te_amplitude!r} m is not allowed; 0 <= h < 2 * chord "
@@ -119,10 +116,7 @@ class RingGeometry:
             )
         if self.te_amplitude > 0 and self.te_waves == 0:
             raise InputError("te_amplitude", "a wave height needs te_waves >= 1", value=self.te_amplitude)
-        if not (math.isfinite(self.camber) and abs(self.camber) <= 0.2):
-            raise InputError(
-                "camber", f"{self.camber!r} is not allowed; |camber| <= 0.2 (of the chord)", value=self.camber
-            )
+        GEOMETRY_RANGES["camber"].check(self.camber)
         if not (0 < self.camber_position < 1):
             raise InputError(
                 "camber_position",

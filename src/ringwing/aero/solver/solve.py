@@ -7,7 +7,7 @@ import math
 import time
 
 from ...errors import InputError
-from ...parameters import MACH_LIMIT, SPEED_OF_SOUND
+from ...parameters import RANGES
 from ..base import NU_AIR
 from .forces import force_and_moment, trefftz_drag
 from .geometry import PANELS_PER_WAVE, RingGeometry, build_lattice
@@ -67,10 +67,15 @@ def _check_work(panels, te_waves: int) -> None:
         )
 
 
-def default_panels(lam: float) -> tuple[int, int]:
-    """The mesh used when none is given: :data:`DEFAULT_PANELS`, more chordwise panels for long rings."""
+def default_panels(lam: float, te_waves: int = 0) -> tuple[int, int]:
+    """The mesh used when none is given: :data:`DEFAULT_PANELS`, more panels where the ring needs them.
+
+    More chordwise panels for long rings (``lam > 0.75``) and, above 20 trailing-edge waves, the
+    :data:`PANELS_PER_WAVE` panels around the ring each wave needs (the rule a given mesh is held
+    to, :func:`check_work`): a study's rings, which no one gives a mesh, are always resolved.
+    """
     n_chord = max(DEFAULT_PANELS[1], math.ceil(DEFAULT_PANELS[1] * lam / _LAM_PER_8_CHORDWISE - 1e-9))
-    return DEFAULT_PANELS[0], n_chord
+    return max(DEFAULT_PANELS[0], PANELS_PER_WAVE * int(te_waves)), n_chord
 
 
 def solve_potential(
@@ -186,13 +191,7 @@ def solve_ring(
     """
     if friction not in CORRELATIONS:
         raise InputError("friction", f"{friction!r} is not allowed; one of {', '.join(CORRELATIONS)}")
-    if not (math.isfinite(speed) and 0 < speed <= MACH_LIMIT * SPEED_OF_SOUND):
-        raise InputError(
-            "speed",
-            f"{speed!r} m/s is not allowed; the solver is incompressible: a speed > 0 m/s and at most "
-            f"Mach {MACH_LIMIT:g} ({MACH_LIMIT * SPEED_OF_SOUND:.0f} m/s), as for simulate",
-            value=speed,
-        )
+    RANGES["speed"].check(speed)  # the incompressible model's airspeeds, as for simulate
     geometry = RingGeometry(
         float(diameter),
         float(chord),
@@ -201,7 +200,9 @@ def solve_ring(
         float(camber),
         float(camber_position),
     )
-    n_circ, n_chord = _check_panels(default_panels(geometry.aspect_ratio) if panels is None else panels)
+    if panels is None:
+        panels = default_panels(geometry.aspect_ratio, geometry.te_waves)
+    n_circ, n_chord = _check_panels(panels)
     _check_work((n_circ, n_chord), geometry.te_waves)
     if cache:
         key = (

@@ -5,8 +5,9 @@ ratio and reference area and their conversion to the paper's ``lam = l/d``
 and ``S = d l`` (its header says where every number comes from).  Here the
 lift slope of each wing is the least-squares line through its points
 (they lie in the linear range, -4.5 to +9 deg), and the solver is run on
-the same ``lam`` (a thin ring: the measured wings have Clark-Y sections of
-about 12 % thickness, so a few per cent of difference is expected).
+the same ``lam`` (at the X-Zylo's diameter: the potential flow depends on ``lam`` only; a
+thin ring: the measured wings have Clark-Y sections of about 12 % thickness, so a few per
+cent of difference is expected).
 """
 
 from __future__ import annotations
@@ -19,6 +20,8 @@ import numpy as np
 from .solve import solve_ring
 
 DATA_FILE = Path(__file__).resolve().parents[1] / "data" / "validation" / "annular_wings.csv"
+#: Diameter of the rings solved beside the measured wings, m (the X-Zylo's).
+COMPARE_DIAMETER = 0.097
 
 
 def load_annular_wings(path=DATA_FILE) -> list[dict]:
@@ -60,7 +63,9 @@ def compare(panels=(64, 8)) -> list[dict]:
     """Each measured lift slope beside the solver's lift slope and COP for the same ``lam``."""
     out = []
     for row in measured_lift_slopes():
-        solution = solve_ring(1.0, row["lambda_l_over_d"], panels=panels)
+        # the potential flow depends on lam only: the X-Zylo's diameter at the wing's lam keeps the
+        # ring inside the ranges of ringwing.parameters.RANGES (the tunnel models' chords reach 0.7 m)
+        solution = solve_ring(COMPARE_DIAMETER, COMPARE_DIAMETER * row["lambda_l_over_d"], panels=panels)
         out.append(
             {
                 **row,
