@@ -13,11 +13,17 @@ point with the paper's corridor (25 flights: nominal and +-delta of its 12 uncer
   cache cleared (one solve per geometry included: what a first sweep costs);
 * the largest difference between the two ways' distances (they fly the same flights).
 
-Prints flights per second and the ratios.  Numba compilation is excluded (a warm-up runs first).
+Prints flights per second and the ratios; then, for chord sweeps of 13, 61 and 301 geometries, the
+solving a study estimates before it starts (``SolverFamily.work``, the cap and the notice of
+``simulate_many``) beside the measured solving with both caches cleared.  The solver's costs were
+measured with one BLAS thread (``OPENBLAS_NUM_THREADS=1 python benchmarks/geometry.py``); with
+numpy's default threads on a busy machine the small solves can be several times slower.  Numba
+compilation is excluded (a warm-up runs first).
 """
 
 from __future__ import annotations
 
+import os
 import statistics
 import time
 
@@ -40,6 +46,41 @@ def median_time(function, repeats: int = REPEATS) -> tuple[float, object]:
 def main() -> None:
     for chords in SWEEPS:
         measure(chords)
+    for count in ESTIMATE_SWEEPS:
+        estimate_against_solving(count)
+
+
+#: Geometries of the chord sweeps whose solving is estimated and measured (estimate_against_solving).
+ESTIMATE_SWEEPS = (13, 61, 301)
+
+
+def estimate_against_solving(count: int) -> None:
+    """The solving a study announces or refuses (``SolverFamily.work``) beside the measured solving.
+
+    Both caches cleared (the family's tables and solve_ring's lattices), the members of a chord
+    sweep of ``count`` geometries from 0.03 to 0.09 m are built as a study builds them
+    (``stacked_kernels``: one solve, table and kernel each).
+    """
+    import ringwing as rw
+    from ringwing.aero import geometry_family as gf
+    from ringwing.aero.solver import clear_cache
+
+    family = gf.solver_model(rw.Ring.preset("xzylo-painted")).family
+    values = {"chord": np.linspace(0.03, 0.09, count)}
+    need = family.work(values)
+
+    def solve_all():
+        gf.clear_cache()
+        clear_cache()
+        family.stacked_kernels(values)
+
+    measured, _ = median_time(solve_all)
+    threads = os.environ.get("OPENBLAS_NUM_THREADS", "numpy's default")
+    print(
+        f"solving {count} geometries (BLAS threads: {threads}): estimated {need['seconds']:.2f} s, "
+        f"measured {measured:.2f} s "
+        f"(estimate / measured {need['seconds'] / measured:.2f}; {measured / count * 1e3:.1f} ms each)"
+    )
 
 
 def measure(chords: np.ndarray) -> None:

@@ -21,6 +21,12 @@ symmetries (Fourier modes over the sectors, the mirror); the row ``dense``
 is the same lattice with every influence row evaluated and one dense LU,
 and states how far the symmetric solve's figures are from it.
 
+``python benchmarks/vlm.py --cost`` prints only the second part: the time and memory
+:func:`ringwing.aero.solver.cost.estimate_solve` gives each of :data:`COST_MESHES` beside the
+measured solve (best wall time, tracemalloc peak), the ratios, and the least-squares costs per
+Biot-Savart pair, per ``R^3`` of the linear solves and per solve that the measurements give (the
+module's constants were set from them).
+
 BLAS is limited to one thread (set below, before numpy loads) so that the
 timings of both codes do not depend on how busy the shared machine is;
 times are the best of ``REPEATS`` runs.
@@ -136,6 +142,67 @@ def aerosandbox_figures(geometry: dict, panels) -> dict:
     }
 
 
+#: (n_circ, n_chord, trailing-edge waves) of the cost check: straight rings (one sector a
+#: column), 5 waves (5 sectors), 4 waves, and 3 waves on a mesh it does not divide (the mirror
+#: alone, the slowest solve per panel).
+COST_MESHES = (
+    (40, 4, 5), (80, 8, 5), (80, 16, 5), (160, 8, 5), (200, 8, 5), (240, 12, 5), (320, 8, 5),
+    (400, 16, 5), (80, 8, 0), (160, 16, 0), (80, 24, 0), (320, 32, 0), (80, 8, 4), (120, 8, 3),
+    (80, 8, 3), (160, 8, 3), (200, 12, 3),
+)  # fmt: skip
+
+
+def measured_solve(panels, waves: int) -> tuple[float, int]:
+    """Best wall time (s) and tracemalloc peak (bytes) of one solve of the X-Zylo's size."""
+    import tracemalloc
+
+    geometry = RingGeometry(D_COST, L_COST, waves, 0.013 if waves else 0.0)
+    seconds, _ = best_time(lambda: solve_potential(geometry, panels))
+    tracemalloc.start()
+    solve_potential(geometry, panels)
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    return seconds, peak
+
+
+D_COST, L_COST = 0.097, 0.0545
+#: The work counts of ringwing.aero.solver.cost.solve_work, and the fixed cost of a solve.
+COST_TERMS = ("pairs", "cubes", "products", "panels", "solves")
+
+
+def cost_table() -> None:
+    """Estimate against measurement for every mesh of :data:`COST_MESHES`, and the fitted costs."""
+    from ringwing.aero.solver import cost
+
+    print(f"solve cost: estimate (ringwing.aero.solver.cost) vs measured; BLAS threads: 1; best of {REPEATS}")
+    print(f"{'mesh':>9s} {'waves':>5s} {'sectors':>7s} {'est s':>8s} {'meas s':>8s} {'ratio':>6s} "
+          f"{'est MB':>7s} {'meas MB':>7s} {'ratio':>6s}")  # fmt: skip
+    rows, times, ratios_t, ratios_b = [], [], [], []
+    for n_circ, n_chord, waves in COST_MESHES:
+        seconds, peak = measured_solve((n_circ, n_chord), waves)
+        work = cost.solve_work((n_circ, n_chord), waves)
+        est = cost.estimate_solve((n_circ, n_chord), waves)
+        rows.append((*(float(work[k]) for k in COST_TERMS[:-1]), 1.0))
+        times.append(seconds)
+        ratios_t.append(est["seconds"] / seconds)
+        ratios_b.append(est["bytes"] / peak)
+        print(
+            f"{n_circ:>5d}x{n_chord:<3d} {waves:>5d} {work['sectors']:>7d} {est['seconds']:8.4f} "
+            f"{seconds:8.4f} {ratios_t[-1]:6.2f} {est['bytes'] / 1e6:7.1f} {peak / 1e6:7.1f} "
+            f"{ratios_b[-1]:6.2f}"
+        )
+    # least squares on the relative error (each measurement weighs the same)
+    from scipy.optimize import nnls
+
+    fit, _ = nnls(np.array(rows) / np.array(times)[:, None], np.ones(len(times)))
+    print(f"estimate / measured: time {min(ratios_t):.2f} to {max(ratios_t):.2f}, "
+          f"memory {min(ratios_b):.2f} to {max(ratios_b):.2f}")  # fmt: skip
+    module = [getattr(cost, f"SECONDS_PER_{term.upper().rstrip('S')}") for term in COST_TERMS]
+    fitted = zip(COST_TERMS, fit, module, strict=True)
+    print("fitted (non-negative least squares of the relative error), s per "
+          + ", ".join(f"{term[:-1]}: {f:.3g} (module {m:.3g})" for term, f, m in fitted))  # fmt: skip
+
+
 def convergence(geometry: dict, panels) -> float:
     """Largest relative change of the three figures from ``panels`` to twice the panels both ways."""
     coarse = ringwing_figures(geometry, panels)
@@ -192,4 +259,8 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    import sys
+
+    if "--cost" not in sys.argv[1:]:
+        main()
+    cost_table()

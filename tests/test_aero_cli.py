@@ -112,4 +112,4 @@ def test_the_solve_estimate_is_an_upper_bound_of_a_measured_solve():
     solve_potential(geometry, (160, 8))
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
-    assert peak <= estimate_solve((160, 8))["bytes"]
+    assert peak <= estimate_solve((160, 8), 5)["bytes"]

@@ -49,6 +49,10 @@ GEOMETRY_PARAMETERS = {
 }
 #: Solved member tables kept (their kernels, by rounded geometry).
 CACHE_SIZE = 256
+#: What a member costs besides its solve, s: its table (0.9-1.1 ms) and its kernel (1.0-1.1 ms),
+#: measured for the X-Zylo's geometry at chords of 55 and 90 mm (benchmarks/geometry.py prints a
+#: sweep's estimate beside its measured time).
+TABLE_SECONDS = 2.5e-3
 #: Digits of the geometry in the cache key (0.1 micrometre, as :func:`solve_ring`'s own cache).
 _KEY_DIGITS = 7
 #: The solve_ring arguments a table's metadata records (metadata key -> argument, type).
@@ -201,6 +205,49 @@ class SolverFamily:
             if name in values:
                 out[field] = factor * np.asarray(values[name], dtype=float)
         return out
+
+    def work(self, values: dict, *, built_twice: bool = False) -> dict:
+        """What building the members of ``values`` costs, before any solve: one solve per geometry.
+
+        Parameters
+        ----------
+        values : dict
+            Family parameter -> one value per member (the distinct members of a study).
+        built_twice : bool
+            The members are built twice (a checkpointed study: for its key, then in the tasks):
+            geometries beyond the :data:`CACHE_SIZE` solved tables kept are solved twice.
+
+        Returns
+        -------
+        dict
+            ``solves`` (distinct geometries at the cache's rounding, times two where they are
+            built twice beyond the cache), ``seconds`` (:func:`~ringwing.aero.solver.cost.estimate_solve`
+            of each geometry's default mesh plus :data:`TABLE_SECONDS`), ``bytes`` (the largest
+            solve: they run one after the other), ``mesh`` (the nominal geometry's panels).
+        """
+        import numpy as np
+
+        from .solver import default_panels
+        from .solver.cost import estimate_solve
+
+        count = max((np.size(v) for v in values.values()), default=1)
+        keys = {_key(self.member_inputs(values, k)) for k in range(count)}
+        names = sorted(_SOLVE_NAMES)
+        seconds, peak = 0.0, 0.0
+        for key in keys:
+            inputs = dict(zip(names, key, strict=True))
+            waves = int(inputs["te_waves"])
+            need = estimate_solve(default_panels(inputs["chord"] / inputs["diameter"], waves), waves)
+            seconds += need["seconds"] + TABLE_SECONDS
+            peak = max(peak, need["bytes"])
+        repeats = 2 if built_twice and len(keys) > CACHE_SIZE else 1
+        base = self.base
+        return {
+            "solves": repeats * len(keys),
+            "seconds": repeats * seconds,
+            "bytes": peak,
+            "mesh": default_panels(base["chord"] / base["diameter"], int(base["te_waves"])),
+        }
 
     def stacked_kernels(self, values: dict):
         """One member kernel per geometry: ``solved_table(...).kernel()`` of each, stacked."""

@@ -64,6 +64,7 @@ from .budget import (
     MEMBERS_PER_SECOND,
     SAMPLES_PER_SECOND,
     available_memory,
+    check_solving,
     estimate,
 )
 from .budget import check_fits as _refuse_beyond
@@ -288,6 +289,10 @@ def simulate_many(
         raise ValueError(f"values: {max(sizes)} flights in one call; at most {MAX_FLIGHTS}")
     if not (isinstance(output_dt, int | float) and math.isfinite(output_dt) and output_dt > 0):
         raise ValueError(f"output_dt: {output_dt!r} must be a finite number > 0 s")
+    # a family that solves its members (the solver's geometries) says what that costs, first
+    _check_solving(
+        model, values, built_twice=checkpoint is not None, local=client is None and scheduler is None
+    )
     if invalid == "nan":
         refused = _refusals(ring_obj or nominal_body, launch, env, model, settings, values, rule)
         if refused:
@@ -418,6 +423,20 @@ def simulate_many(
     return BatchResult(
         shown, summaries, grid_t, grid, codes, study, shown_family, offsets, body=_body_table(flown, geometry)
     )
+
+
+def _check_solving(model, values: dict, *, built_twice: bool, local: bool) -> None:
+    """:func:`.budget.check_solving` of the members a family must solve, before any other work."""
+    family = getattr(model, "family", None)
+    if not callable(getattr(family, "work", None)):
+        return
+    try:
+        _, aero_values, family_parameters, n = value_arrays(values, model)
+    except ValueError:  # a value outside its domain: refused (or, invalid="nan", left unflown) below
+        return
+    if aero_values:
+        members, _ = member_routing(aero_values, family_parameters, n)
+        check_solving(family.work(members, built_twice=built_twice), local=local)
 
 
 def _has_geometry(model) -> bool:

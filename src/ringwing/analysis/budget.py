@@ -11,6 +11,8 @@ import numpy as np
 
 # the memory a batch may take is the machine's (ringwing._system); its name stays importable here
 from .._system import available_memory
+from .._system import format_bytes as _gib
+from .._system import format_duration as _format_duration
 
 #: Flights per task (a chunk flown in one compiled call; one dask task each).
 DEFAULT_CHUNK = 2000
@@ -86,10 +88,6 @@ def estimate(n_flights, n_grid_points=0, n_codes=0, n_members=1, *, chunk_size=D
     }
 
 
-def _gib(n_bytes) -> str:
-    return f"{n_bytes / 2**30:.1f} GiB" if n_bytes >= 2**30 else f"{n_bytes / 2**20:.0f} MiB"
-
-
 _ASK = object()
 
 
@@ -123,9 +121,45 @@ def check_fits(need: dict, what: str, available=_ASK) -> None:
     )
 
 
-def _format_duration(seconds) -> str:
-    if seconds < 120:
-        return f"{seconds:.0f} s"
-    if seconds < 7200:
-        return f"{seconds / 60:.0f} min"
-    return f"{seconds / 3600:.1f} h"
+def check_solving(need: dict, *, local: bool = True, cap: float | None = None) -> None:
+    """Refuse a study whose aerodynamic family would solve for longer than the cap; announce a long one.
+
+    Parameters
+    ----------
+    need : dict
+        The family's ``work(member_values)`` (:meth:`ringwing.aero.geometry_family.SolverFamily.work`):
+        ``solves``, ``seconds``, ``bytes``, ``mesh``.
+    local : bool
+        The members are built in this process (no cluster): only then is the time capped (a
+        cluster's workers solve their chunks' members side by side).
+    cap : float, optional
+        Longest solving started, s; default :data:`ringwing.aero.solver.cost.MAX_SOLVE_SECONDS`.
+
+    Raises
+    ------
+    InputError
+        On ``values``: the estimate and how to reduce the work.  Below the cap, solving longer
+        than :data:`~ringwing.aero.solver.cost.NOTICE_SECONDS` is announced with a
+        :class:`~ringwing.aero.solver.cost.LongRunNotice` before it starts.
+    """
+    import warnings
+
+    from ..aero.solver.cost import MAX_SOLVE_SECONDS, NOTICE_SECONDS, LongRunNotice
+    from ..errors import InputError
+
+    cap = MAX_SOLVE_SECONDS if cap is None else cap
+    n_circ, n_chord = need["mesh"]
+    what = (
+        f"solving {need['solves']} geometries, one vortex lattice each ({n_circ}x{n_chord} panels for "
+        f"the nominal ring), takes about {_format_duration(need['seconds'])} and {_gib(need['bytes'])}"
+    )
+    if local and need["seconds"] > cap:
+        raise InputError(
+            "values",
+            f"{what} on this machine, more than the {_format_duration(cap)} a study may solve for; "
+            "vary fewer geometries (fewer steps or points of a sweep, fewer draws, a narrower range) "
+            "or run the study on a cluster",
+            value=need["solves"],
+        )
+    if need["seconds"] > NOTICE_SECONDS:
+        warnings.warn(LongRunNotice(f"{what} before the flights"), stacklevel=3)

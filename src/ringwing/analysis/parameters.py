@@ -40,7 +40,12 @@ and optionally
   family parameters a study varies to arrays of length 1 or ``n`` (one per
   flight); returns some of :data:`GEOMETRY_FIELDS` (fields of
   :class:`~ringwing.Ring`, m) per flight, so that the body of each flight
-  follows its geometry (:data:`BODY_RULES`, :func:`batch_inputs`).
+  follows its geometry (:data:`BODY_RULES`, :func:`batch_inputs`);
+* ``work(values, built_twice=False)``: for a family whose members cost time
+  to build (the solver's: one vortex lattice each), ``values`` as for
+  ``stacked_kernels``; returns ``solves``, ``seconds``, ``bytes`` and
+  ``mesh``, which :func:`ringwing.analysis.budget.check_solving` refuses
+  above its cap or announces, before anything is built.
 
 For a dask cluster the family must pickle.
 """

@@ -151,11 +151,15 @@ def sweep(
     points = next(iter(base.values())).size
     if band == "none":
         uncertainties = {}
-    # every point +- delta must be valid: check before any work
-    for j in range(points):
+    # every point +- delta must be valid: check before any work (an uncertainty of a parameter the
+    # sweep does not vary has the same centre at every point: checked once, not once a point)
+    sigmas = NORMAL_SIGMAS if band == "montecarlo" else 1.0
+    fixed = {k: d for k, d in uncertainties.items() if k not in base}
+    varied = {k: d for k, d in uncertainties.items() if k in base}
+    check_uncertainties(nominal, fixed, sigmas=sigmas, known=known)
+    for j in range(points if varied else 0):
         local = {**nominal, **{k: float(v[j]) for k, v in base.items()}}
-        sigmas = NORMAL_SIGMAS if band == "montecarlo" else 1.0
-        check_uncertainties(local, uncertainties, sigmas=sigmas, known=known)
+        check_uncertainties(local, varied, sigmas=sigmas, known=known)
     if band == "montecarlo":
         if isinstance(n, bool) or not isinstance(n, int) or n < 2 or (n + 1) * points > MAX_FLIGHTS:
             raise InputError(

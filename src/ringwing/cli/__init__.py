@@ -83,7 +83,9 @@ def build_parser() -> argparse.ArgumentParser:
 def _show_warning(message, category, filename, lineno, file=None, line=None):
     """A warning as one line, in the command line's words (not ``file:line: Category: ...`` and source)."""
     text = input_words(message) if isinstance(message, FieldWarning) else cli_words(str(message))
-    print(f"ringwing: warning: {text}", file=sys.stderr if file is None else file)
+    # a long run announced before it starts is news, not a warning about the input
+    kind = "note" if type(message).__name__ == "LongRunNotice" else "warning"
+    print(f"ringwing: {kind}: {text}", file=sys.stderr if file is None else file)
 
 
 def main(argv=None) -> int:

@@ -5,10 +5,19 @@ from __future__ import annotations
 import functools
 import math
 import time
+import warnings
 
+from ..._system import format_duration
 from ...errors import InputError
 from ...parameters import RANGES
 from ..base import NU_AIR
+from .cost import (
+    MAX_SOLVE_SECONDS,
+    NOTICE_SECONDS,
+    LongRunNotice,
+    check_work,
+    estimate_solve,
+)
 from .forces import force_and_moment, trefftz_drag
 from .geometry import PANELS_PER_WAVE, RingGeometry, build_lattice
 from .lattice import bound_velocities, solve_dense, solve_mirror, solve_sectors
@@ -19,52 +28,13 @@ from .viscous import CORRELATIONS, friction_drag
 #: slope, induced drag and COP within 0.5 % of twice the panels both ways (docs/solver.md,
 #: tests/test_vlm_convergence.py).
 DEFAULT_PANELS = (80, 8)
+_DEFAULT_MESH = f"{DEFAULT_PANELS[0]},{DEFAULT_PANELS[1]}"
 #: Above this aspect ratio the chordwise panels grow with ``lam`` (the COP converges with them).
 _LAM_PER_8_CHORDWISE = 0.75
 #: Digits kept of the lengths (m) and the camber in the cache key (0.1 micrometre).
 _KEY_DIGITS = 7
 #: Solved geometries kept.
 CACHE_SIZE = 128
-#: What a solve of ``N = n_circ * n_chord`` panels costs, for :func:`estimate_solve`: at most
-#: ``8 N^2`` bytes (a dense influence matrix; measured with tracemalloc: 3.2 N^2 at 5120 panels,
-#: the X-Zylo's 5 waves) and ``1e-7 N^2`` s (measured on this project's 2-core machine: 1.0 s at
-#: 5120 panels, 0.3 s at 640 with the waves; taken 2.5 times as long).
-BYTES_PER_PANEL_PAIR = 8.0
-SECONDS_PER_PANEL_PAIR = 1e-7
-#: Longest solve :func:`solve_ring` starts, s (a larger mesh is refused, with the fix in the message).
-MAX_SOLVE_SECONDS = 300.0
-
-
-def estimate_solve(panels) -> dict:
-    """Memory (bytes) and time (s) a solve of ``panels = (n_circ, n_chord)`` takes, an upper bound."""
-    n = int(panels[0]) * int(panels[1])
-    return {"bytes": BYTES_PER_PANEL_PAIR * n * n, "seconds": SECONDS_PER_PANEL_PAIR * n * n, "panels": n}
-
-
-def _check_work(panels, te_waves: int) -> None:
-    """Refuse a mesh that cannot resolve the waves, or whose solve would not fit, before solving."""
-    from ..._system import available_memory
-
-    n_circ, n_chord = panels
-    if te_waves and n_circ < PANELS_PER_WAVE * te_waves:
-        raise InputError(
-            "panels",
-            f"{n_circ} panels around the ring cannot resolve {te_waves} trailing-edge waves; "
-            f"give at least {PANELS_PER_WAVE * te_waves} ({PANELS_PER_WAVE} per wave)",
-            value=panels,
-        )
-    need = estimate_solve(panels)
-    available = available_memory()
-    fits = available is None or need["bytes"] <= available
-    if not fits or need["seconds"] > MAX_SOLVE_SECONDS:
-        have = "" if fits else f", but {available / 2**30:.1f} GiB are available"
-        raise InputError(
-            "panels",
-            f"{n_circ}x{n_chord} panels need about {need['bytes'] / 2**30:.1f} GiB and "
-            f"{need['seconds']:.0f} s{have} (at most {MAX_SOLVE_SECONDS:.0f} s); give fewer panels "
-            f"(the default {DEFAULT_PANELS[0]},{DEFAULT_PANELS[1]} is converged to 0.5 %)",
-            value=panels,
-        )
 
 
 def default_panels(lam: float, te_waves: int = 0) -> tuple[int, int]:
@@ -203,7 +173,19 @@ def solve_ring(
     if panels is None:
         panels = default_panels(geometry.aspect_ratio, geometry.te_waves)
     n_circ, n_chord = _check_panels(panels)
-    _check_work((n_circ, n_chord), geometry.te_waves)
+    from ..._system import available_memory
+
+    need = check_work(
+        (n_circ, n_chord), geometry.te_waves, default_mesh=_DEFAULT_MESH, available=available_memory()
+    )
+    if need["seconds"] > NOTICE_SECONDS:
+        warnings.warn(
+            LongRunNotice(
+                f"solving {n_circ}x{n_chord} panels takes about {format_duration(need['seconds'])} "
+                "(benchmarks/vlm.py; fewer panels are faster)"
+            ),
+            stacklevel=2,
+        )
     if cache:
         key = (
             *(round(v, _KEY_DIGITS) for v in (geometry.diameter, geometry.chord)),
@@ -224,3 +206,8 @@ def solve_ring(
 def clear_cache() -> None:
     """Forget the solved geometries."""
     _cached_potential.cache_clear()
+
+
+# the cost model lives in .cost; its estimate and cap stay importable from here
+__all__ = ["DEFAULT_PANELS", "MAX_SOLVE_SECONDS", "clear_cache", "default_panels", "estimate_solve",
+           "solve_potential", "solve_ring"]  # fmt: skip
