@@ -61,6 +61,20 @@ def test_every_consumer_reads_the_one_range():
         assert (family[name].low, family[name].high) == (RANGES[name].low, RANGES[name].high)
         assert family[name].closed_low and family[name].closed_high
     assert RANGES["speed"].high == MACH_LIMIT * SPEED_OF_SOUND
+    # the explorer's ring fields, in mm
+    from ringwing.app.fields import RING_FIELDS
+
+    fields = {f.name: f for f in RING_FIELDS}
+    for field, name, factor in (
+        ("diameter", "diameter", 1e3),
+        ("chord_mean", "chord", 1e3),
+        ("waves", "te_waves", 1),
+    ):
+        f = fields[field]
+        assert (f.low, f.high) == pytest.approx(
+            (RANGES[name].low * factor, RANGES[name].high * factor), rel=1e-12
+        )
+        assert f.closed_low and f.closed_high
 
 
 @pytest.mark.parametrize("name", ["diameter", "chord", "te_amplitude", "camber"])

@@ -13,7 +13,7 @@ import math
 from dataclasses import dataclass
 
 from ..bodies import XZYLO_PAINTED
-from ..parameters import PAPER_UNCERTAINTY, PARAMETERS
+from ..parameters import PAPER_UNCERTAINTY, PARAMETERS, RANGES
 
 
 class FieldError(ValueError):
@@ -108,11 +108,20 @@ def format_number(value: float) -> str:
 
 MM, GRAM = 1e-3, 1e-3
 _P = XZYLO_PAINTED
+
+
+def _in_mm(name: str) -> dict:
+    """The closed range of ``RANGES[name]`` (ringwing.parameters: the one range of the quantity), in mm."""
+    r = RANGES[name]
+    low, high = round(r.low / MM, 9), round(r.high / MM, 9)  # 0.3 m / 1 mm is 299.99999999999994
+    return {"low": low, "high": high, "closed_low": True, "closed_high": True}
+
+
 #: The ring, in mm and g; defaults: the painted X-Zylo of the paper's launches.
 RING_FIELDS = (
-    NumberField("diameter", "outer diameter", "mm", _P.outer_diameter / MM, low=0.0),
+    NumberField("diameter", "outer diameter", "mm", _P.outer_diameter / MM, **_in_mm("diameter")),
     NumberField("thickness", "wall thickness", "mm", _P.thickness / MM, low=0.0),
-    NumberField("chord_mean", "mean chord", "mm", _P.chord_mean / MM, low=0.0),
+    NumberField("chord_mean", "mean chord", "mm", _P.chord_mean / MM, **_in_mm("chord")),
     NumberField("chord_min", "shortest chord", "mm", _P.chord_min / MM, low=0.0),
     NumberField("chord_max", "longest chord", "mm", _P.chord_max / MM, low=0.0),
     NumberField("mass", "mass", "g", _P.mass / GRAM, low=0.0),
@@ -120,7 +129,15 @@ RING_FIELDS = (
         "com", "centre of mass behind the leading edge", "mm", _P.com_from_leading_edge / MM, low=0.0
     ),
     NumberField(
-        "waves", "trailing-edge waves", "", _P.trailing_edge_waves, low=0.0, closed_low=True, whole=True
+        "waves",
+        "trailing-edge waves",
+        "",
+        _P.trailing_edge_waves,
+        low=0.0,
+        closed_low=True,
+        whole=True,
+        high=RANGES["te_waves"].high,
+        closed_high=True,
     ),
 )
 #: Ring field -> (Ring attribute, factor from the field's unit to SI).
