@@ -58,9 +58,7 @@ def test_aero_solve_refuses_above_the_cap_in_one_line(monkeypatch, capsys):
 
 
 def test_aero_solve_announces_a_long_solve_in_one_line(monkeypatch, capsys):
-    from ringwing.aero.solver import solve
-
-    monkeypatch.setattr(solve, "NOTICE_SECONDS", 0.0)
+    monkeypatch.setattr(cost, "NOTICE_SECONDS", 0.0)
     with warnings.catch_warnings():
         warnings.simplefilter("always")  # as outside the test suite, which makes warnings errors
         assert main(["aero", "solve", "--diameter", "0.097", "--chord", "0.045", "--json"]) == 0

@@ -11,13 +11,8 @@ from ..._system import format_duration
 from ...errors import InputError
 from ...parameters import RANGES
 from ..base import NU_AIR
-from .cost import (
-    MAX_SOLVE_SECONDS,
-    NOTICE_SECONDS,
-    LongRunNotice,
-    check_work,
-    estimate_solve,
-)
+from . import cost
+from .cost import MAX_SOLVE_SECONDS, LongRunNotice, check_work, estimate_solve
 from .forces import force_and_moment, trefftz_drag
 from .geometry import PANELS_PER_WAVE, RingGeometry, build_lattice
 from .lattice import bound_velocities, solve_dense, solve_mirror, solve_sectors
@@ -178,7 +173,7 @@ def solve_ring(
     need = check_work(
         (n_circ, n_chord), geometry.te_waves, default_mesh=_DEFAULT_MESH, available=available_memory()
     )
-    if need["seconds"] > NOTICE_SECONDS:
+    if need["seconds"] > cost.NOTICE_SECONDS:
         warnings.warn(
             LongRunNotice(
                 f"solving {n_circ}x{n_chord} panels takes about {format_duration(need['seconds'])} "
