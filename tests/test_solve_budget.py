@@ -118,5 +118,7 @@ def test_a_sweep_is_refused_or_announced_in_one_line(monkeypatch, capsys):
         warnings.simplefilter("ignore", rw.validity.ValidityWarning)
         warnings.simplefilter("always", cost.LongRunNotice)  # as outside the test suite
         assert main(args) == 0
+    # (each solve announces itself too with the threshold at 0; the study's line comes first)
     notes = [line for line in capsys.readouterr().err.splitlines() if line.startswith("ringwing: note:")]
-    assert len(notes) == 1 and "solving 3 geometries" in notes[0] and "before the flights" in notes[0]
+    assert "solving 3 geometries" in notes[0] and "before the flights" in notes[0], notes
+    assert sum("geometries" in line for line in notes) == 1
