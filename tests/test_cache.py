@@ -42,7 +42,7 @@ out = {"simulate": rw.simulate("xzylo-painted", launch).summary()["distance_m"]}
 if "batch" in sys.argv[2:]:
     batch = analysis.simulate_many("xzylo-painted", launch, values={"angle": [11.77]})
     out["simulate_many"] = float(batch.column("distance_m")[0])
-out["cache_hits"] = sum(integrators.integrate.stats.cache_hits.values())
+out["cache_hits"] = sum(integrators.integrate_diagnosed.stats.cache_hits.values())  # what simulate flies
 print(json.dumps(out))
 """
 

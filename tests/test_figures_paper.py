@@ -317,7 +317,7 @@ def test_observed_refuses_bad_tables_and_merges(tmp_path):
         Observed.from_table({"t_s": [0.0], "x_m": ["far"]})
     bad = tmp_path / "bad.csv"
     bad.write_text("t_s,z_m\n0,1\n0,2\n")
-    with pytest.raises(ValueError, match=r"bad\.csv: 't_s' must increase"):
+    with pytest.raises(ValueError, match=r"bad\.csv: line 3, column 't_s': 0.0 s does not increase"):
         Observed.read_csv(bad)
     side = Observed.from_table({"t_s": [0.0, 1.0, 2.0], "x_m": [0.0, 10.0, 20.0], "other": [1, 2, 3]})
     assert list(side.data.columns) == ["t_s", "x_m"]  # columns the figures do not draw are dropped
