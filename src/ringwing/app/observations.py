@@ -13,6 +13,9 @@ depth terms need a correction the explorer does not make.
 
 from __future__ import annotations
 
+from pathlib import Path
+
+from ..errors import InputError, alternatives
 from .fields import FieldError
 from .uploads import as_file, decode, in_upload_words
 
@@ -23,6 +26,43 @@ CAMERAS = ("GoPro8", "GoPro4", "S7", "S9", "S10")
 #: ``FROM_FILE`` reads the unit from the file, as the readers do.
 FROM_FILE = "from the file"
 LENGTH_UNITS = (FROM_FILE, "m", "cm", "mm")
+
+
+#: How the explorer words a reader's remedy (:mod:`ringwing.errors`), a setting where the message
+#: says "pass ..." or "with ...": the length unit is a control beside the upload; the other
+#: choices have none here, so the remedy is the flag of the command that converts the file into
+#: a CSV track in metres and seconds, which the explorer reads (``ringwing tracks``).
+_CONVERT = "{flag} of ringwing tracks {file} --csv TRACK.csv (then upload TRACK.csv)"
+_EXPLORER_CHOICES = {
+    "time_unit": ("--time-unit", "s|ms|frames"),
+    "frame_rate_hz": ("--frame-rate", "HZ"),
+    "trk": ("--trk-name", "NAME"),
+    "track": ("--track", "NAME"),
+    "delimiter": ("--delimiter", "CHAR"),
+    "extra_columns": ("--extra-columns", "ignore"),
+}
+
+
+def _explorer_remedies(filename: str) -> dict:
+    def convert(flag, meta):
+        return lambda values: _CONVERT.format(
+            file=filename, flag=f"{flag} {'|'.join(values) if values else meta}"
+        )
+
+    remedies = {name: convert(flag, meta) for name, (flag, meta) in _EXPLORER_CHOICES.items()}
+    remedies["length_unit"] = lambda values: (
+        "length unit " + (alternatives(values) if values else "m, cm or mm") + " (beside the upload)"
+    )
+    return remedies
+
+
+def reader_words(exc: Exception, filename: str) -> str:
+    """A reader's error on the upload ``filename`` in the explorer's words: its controls, or the
+    command that converts the file, never the API's keywords."""
+    if not isinstance(exc, InputError):
+        return str(exc) or type(exc).__name__
+    fields = {"length_unit": "length unit"}
+    return exc.words(fields.get(exc.field), _explorer_remedies(Path(filename).name))
 
 
 def _sigma(values, camera, axis):
@@ -82,7 +122,7 @@ def read_observations(
                 "observations", f"{filename}: not a text file (UTF-8), nor a .trk or .trz"
             ) from None
         except (ValueError, KeyError, IndexError, EOFError) as exc:
-            message = in_upload_words(str(exc) or type(exc).__name__, path, filename)
+            message = in_upload_words(reader_words(exc, filename), path, filename)
             raise FieldError("observations", message) from None
     tracks = [t for t in tracks if len(t.data)]
     if not tracks:
