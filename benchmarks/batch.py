@@ -68,6 +68,7 @@ class DragFamily:
             cop_coef=np.repeat(one.cop_coef, k, axis=0),
             spin_poly=np.repeat(one.spin_poly, k, axis=0),
             scalars=np.repeat(one.scalars, k, axis=0),
+            cm_coef=np.repeat(one.cm_coef, k, axis=0),  # the moment curve of every member (none)
         )
         self.build_s += time.perf_counter() - start
         self.largest = max(self.largest, k)
