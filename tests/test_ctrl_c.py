@@ -18,11 +18,14 @@ import signal
 import subprocess
 import sys
 import time
+from importlib import resources
 from pathlib import Path
 
 import pytest
 
 SCRIPT = Path(sys.executable).with_name("ringwing")
+DATA = Path(str(resources.files("ringwing") / "data"))
+REAL = Path(__file__).parent / "data" / "real"  # OpenCV's sample footage with a ball (README there)
 
 COMMANDS = {
     "simulate": ["simulate"],
@@ -35,6 +38,12 @@ COMMANDS = {
     "app": ["app", "--no-browser"],
     "demo": ["demo", "--out", "{tmp}/demo"],
     "figures": ["figures", "--out", "{tmp}/figures", "--only", "trajectory-3d", "launch-angle"],
+    "corridor": ["corridor", "--no-progress"],
+    "optimize": ["optimize", "--param", "angle", "--from", "0", "--to", "30", "--no-progress"],
+    "sensitivity": ["sensitivity", "--n-base", "64", "--no-progress"],
+    "compare": ["compare"],
+    "tracks": ["tracks", str(DATA / "launch1_synthetic_gopro8.trk")],
+    "track-video": ["track-video", str(REAL / "toss15.mp4")],
     "aero solve": [
         *("aero", "solve", "--diameter", "0.097", "--chord", "0.0545", "--panels", "200,40"),
         *("--te-waves", "5", "--te-amplitude", "0.006", "--out", "{tmp}/table.csv"),
