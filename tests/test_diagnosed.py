@@ -15,7 +15,7 @@ import ringwing as rw
 from ringwing.core import layout as lay
 from ringwing.core.integrators import integrate, integrate_diagnosed
 from ringwing.core.interpolation import diagnostics
-from ringwing.core.summary import N_SUMMARY, summarize, summarize_diagnosed
+from ringwing.core.summary import N_SUMMARY, summarize
 
 LAUNCHES = {
     "launch 1": rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4),
@@ -46,6 +46,6 @@ def test_kept_diagnostics_are_the_recomputed_ones(method, name):
     assert d.shape == again.shape
     assert np.array_equal(d, again, equal_nan=True)  # tolerance zero, NaN where the other has NaN
     via_kept, via_again = np.empty(N_SUMMARY), np.empty(N_SUMMARY)
-    summarize_diagnosed(t, y, f, d, status, scenario.params, scenario.kernel, 0.3, via_kept)
-    summarize(t, y, f, status, scenario.params, scenario.kernel, 0.3, via_again)
+    summarize(t, y, f, d, status, scenario.params, scenario.kernel, 0.3, via_kept)
+    summarize(t, y, f, again, status, scenario.params, scenario.kernel, 0.3, via_again)
     assert np.array_equal(via_kept, via_again, equal_nan=True)

@@ -135,7 +135,7 @@ def summary_vector(flight) -> np.ndarray:
     from .core import summary as cs
 
     out = np.empty(cs.N_SUMMARY)
-    cs.summarize_diagnosed(
+    cs.summarize(
         flight.t, flight.states, flight.derivatives, flight.diagnostics, flight.status, flight.params,
         flight.kernel, flight.launch.heading, out,
     )  # fmt: skip

@@ -5,7 +5,7 @@ and run in parallel on all cores (numba ``prange``).  The aerodynamic model
 is a stack of ``K`` member kernels (:class:`members.StackedKernel`) and each
 flight names its member; one model is the stack of one (``K = 1``).  Each
 flight is integrated by :func:`integrators.integrate_diagnosed` and summarised by
-:func:`summary.summarize_diagnosed` with its member as an ordinary
+:func:`summary.summarize` with its member as an ordinary
 :class:`~aerokernel.AeroKernel`, the functions and kernel type a single
 ``simulate()`` uses, so a batch reproduces single flights to round-off.
 
@@ -29,7 +29,7 @@ from ._cache import njit
 from .aerokernel import AeroKernel
 from .integrators import integrate_diagnosed
 from .interpolation import diagnostics, resample
-from .summary import summarize_diagnosed
+from .summary import summarize
 
 #: Sampling code of the aloft mask: 1.0 where the sample lies inside the flight (from its
 #: release to its end), 0.0 where the grid holds a frozen value (before the release, after the
@@ -134,6 +134,6 @@ def fly_batch(
         t, y, f, d, status = integrate_diagnosed(
             method, y0s[i], params[i], kernel, dt, rtol, max_step, t_max, max_steps
         )
-        summarize_diagnosed(t, y, f, d, status, params[i], kernel, headings[i], summaries[i])
+        summarize(t, y, f, d, status, params[i], kernel, headings[i], summaries[i])
         if codes.shape[0] > 0 and t_grid.shape[1] > 0:
             _sample(t, y, f, params[i], kernel, t_grid[rows[i]], codes, grid[i])

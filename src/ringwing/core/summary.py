@@ -258,15 +258,12 @@ def phases(t, f, diag, p, out):
 
 
 @njit(cache=True)
-def summarize(t, y, f, status, p, kernel, heading, out):
-    """Fill ``out`` (shape ``(N_SUMMARY,)``) for one flight."""
-    summarize_diagnosed(t, y, f, diagnostics(y, p, kernel), status, p, kernel, heading, out)
+def summarize(t, y, f, diag, status, p, kernel, heading, out):
+    """Fill ``out`` (shape ``(N_SUMMARY,)``) for one flight.
 
-
-@njit(cache=True)
-def summarize_diagnosed(t, y, f, diag, status, p, kernel, heading, out):
-    """:func:`summarize` given the diagnostics ``diag`` at the stored states (as
-    :func:`interpolation.diagnostics` gives them, or :func:`integrators.integrate_diagnosed`)."""
+    ``diag`` holds the diagnostics at the stored states, as the integrator kept them
+    (:func:`integrators.integrate_diagnosed`) or :func:`interpolation.diagnostics` computes them.
+    """
     n = t.shape[0]
     last = y[n - 1]
     out[S_STATUS] = status
