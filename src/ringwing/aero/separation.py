@@ -118,7 +118,11 @@ def _gauss_legendre(points: int) -> tuple[np.ndarray, np.ndarray]:
 
 @dataclass(frozen=True)
 class BlendNodes:
-    """The quadrature of :func:`blend_integral` for angles ``a`` and members, set up once.
+    """The blend integrals ``int_onset^min(a, onset+width) [w att + (1 - w) sep] da``, set up once.
+
+    ``w = 1 - smoothstep((x - onset) / width)`` falls from 1 at the onset to 0
+    at complete separation; the integrals are Gauss-Legendre on each interval,
+    for angles ``a`` (J,) and members ``onset``, ``width`` (K, 1).
 
     The three blend integrals of :func:`lift_drag` share their angles and
     members, hence their nodes ``x`` and weights ``w``: computing them (and the
@@ -164,31 +168,6 @@ class BlendNodes:
         out[:, self.inside] = values[:, :-1]
         out[:, self.beyond] = values[:, -1:]
         return out
-
-
-def blend_integral(a, onset, width, attached_slope, separated_slope, gauss_points: int = GAUSS_POINTS):
-    """``int_onset^min(a, onset+width) [w att + (1 - w) sep] da`` with the smoothstep weight ``w``.
-
-    ``w = 1 - smoothstep((x - onset) / width)`` falls from 1 at the onset to 0
-    at complete separation.
-
-    Parameters
-    ----------
-    a : ndarray, shape (J,)
-        Angles (rad).
-    onset, width : ndarray, shape (K, 1)
-        Separation onset and width (rad) of each member.
-    attached_slope, separated_slope : callable
-        Slopes at angles of shape (K, J', G).
-    gauss_points : int
-        Gauss-Legendre points per interval.
-
-    Returns
-    -------
-    ndarray, shape (K, J)
-    """
-    nodes = BlendNodes.build(a, onset, width, gauss_points)
-    return nodes.integrate(attached_slope(nodes.x), separated_slope(nodes.x))
 
 
 def _column(name: str, value) -> np.ndarray:
@@ -294,7 +273,7 @@ def blend_cop(aoa, onset, width, cop_attached, cop90: float = 0.5):
 
     A model for tables whose attached COP comes from potential flow: below
     ``onset`` the attached COP; above it the weight ``w`` of
-    :func:`blend_integral` mixes the attached COP with a separated COP that
+    :class:`BlendNodes` mixes the attached COP with a separated COP that
     runs linearly in the angle from the attached value at the onset to
     ``cop90`` at 90 deg (the half chord of a ring in crossflow, by symmetry).
     Both are assumptions, not flow solutions.
