@@ -18,13 +18,11 @@ import signal
 import subprocess
 import sys
 import time
-from importlib import resources
 from pathlib import Path
 
 import pytest
 
 SCRIPT = Path(sys.executable).with_name("ringwing")
-DATA = Path(str(resources.files("ringwing") / "data"))
 REAL = Path(__file__).parent / "data" / "real"  # OpenCV's sample footage with a ball (README there)
 
 COMMANDS = {
@@ -42,8 +40,8 @@ COMMANDS = {
     "optimize": ["optimize", "--param", "angle", "--from", "0", "--to", "30", "--no-progress"],
     "sensitivity": ["sensitivity", "--n-base", "64", "--no-progress"],
     "compare": ["compare"],
-    "tracks": ["tracks", str(DATA / "launch1_synthetic_gopro8.trk")],
     "track-video": ["track-video", str(REAL / "toss15.mp4")],
+    # not tracks: it reads a project in 0.5-0.9 s, too short to be signalled inside its work
     "aero solve": [
         *("aero", "solve", "--diameter", "0.097", "--chord", "0.0545", "--panels", "200,40"),
         *("--te-waves", "5", "--te-amplitude", "0.006", "--out", "{tmp}/table.csv"),
