@@ -19,6 +19,7 @@ from .bodies import Body, Ring
 from .flight import Flight, simulate
 from .launch import Environment, Launch
 from .scenario import Scenario
+from .wind import Gusts, Wind
 
 _LAZY_MODULES = ("aero", "analysis", "experiment", "plotting", "results", "core")
 
@@ -26,10 +27,12 @@ __all__ = [
     "Body",
     "Environment",
     "Flight",
+    "Gusts",
     "Launch",
     "Ring",
     "Scenario",
     "__version__",
+    "Wind",
     "simulate",
     *_LAZY_MODULES,
 ]

@@ -54,6 +54,8 @@ def parameter_vectors(
     scales: dict,
     aero_on: bool,
     wind=(0.0, 0.0, 0.0),
+    wind_shape=None,
+    gusts=None,
 ) -> np.ndarray:
     """The per-flight parameter vectors of :mod:`ringwing.core.layout`, one row per flight.
 
@@ -85,14 +87,18 @@ def parameter_vectors(
     aero_on : bool
         False for the reference parabola.
     wind : sequence of 3 (scalar or array), optional
-        Velocity of the air over the ground, m/s (x downrange, y left, z up); still air by
-        default.  The extension point of the wind (:data:`ringwing.core.layout.WIND_X`): the
-        core reads it where the air velocity is formed; no public input sets it yet.
+        Mean velocity of the air over the ground at the profile's reference height, m/s (x
+        downrange, y left, z up); still air by default (:data:`ringwing.core.layout.WIND_X`).
+    wind_shape : Wind, optional
+        Whose profile (and its reference height, roughness length, exponent) the mean wind
+        follows over height; uniform by default.
+    gusts : ndarray, shape (M,) or (n, M), optional
+        Gust modes (:func:`ringwing.core.gusts.gust_modes`) appended to each row.
 
     Returns
     -------
-    ndarray, shape (n, N_PARAMS)
-        ``n = 1`` when every argument is a scalar.
+    ndarray, shape (n, N_PARAMS + M)
+        ``n = 1`` when every argument is a scalar; ``M = 0`` without gusts.
     """
     columns = {
         lay.MASS: mass,
@@ -109,12 +115,20 @@ def parameter_vectors(
         lay.WIND_Y: wind[1],
         lay.WIND_Z: wind[2],
     }
+    if wind_shape is not None:
+        columns[lay.WIND_PROFILE] = lay.WIND_PROFILES[wind_shape.profile]
+        columns[lay.WIND_REF_HEIGHT] = wind_shape.reference_height
+        columns[lay.WIND_ROUGHNESS] = wind_shape.roughness_length
+        columns[lay.WIND_EXPONENT] = wind_shape.exponent
     for name in SCALE_NAMES:
         columns[PARAMETERS[name].slot] = scales.get(name, 1.0)
-    shape = np.broadcast_shapes(*(np.shape(v) for v in columns.values()))
-    p = np.zeros((int(np.prod(shape)), lay.N_PARAMS))
+    gusts = np.zeros((1, 0)) if gusts is None else np.atleast_2d(np.asarray(gusts, dtype=float))
+    shapes = [np.shape(v) for v in columns.values()]
+    shape = np.broadcast_shapes(*shapes, gusts.shape[:1] if gusts.shape[0] > 1 else ())
+    p = np.zeros((int(np.prod(shape)), lay.N_PARAMS + gusts.shape[1]))
     for index, value in columns.items():
         p[:, index] = value
+    p[:, lay.N_PARAMS :] = gusts
     return p
 
 

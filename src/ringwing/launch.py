@@ -16,6 +16,7 @@ from . import _validation as check
 from ._validation import show
 from .core import layout as lay
 from .errors import InputError
+from .wind import STILL_AIR, Wind
 
 #: Spin directions, named as the thrower sees the ring from behind.
 #: ``"cw"`` (clockwise seen from behind) is right-handed about the flight
@@ -207,7 +208,7 @@ SUTHERLAND_S = 110.4
 
 @dataclass(frozen=True)
 class Environment:
-    """Still air and gravity.
+    """The air (its density, viscosity and wind) and gravity.
 
     Parameters
     ----------
@@ -217,6 +218,8 @@ class Environment:
         kg/(m s); default 1.825e-5 (paper, 20 C).
     gravity : float
         m/s^2; default 9.81 (paper, +- 0.02).
+    wind : Wind, optional
+        The wind over the ground (:class:`ringwing.Wind`); default still air, the paper's gym.
 
     Notes
     -----
@@ -228,10 +231,38 @@ class Environment:
     density: float = 1.204
     dynamic_viscosity: float = 1.825e-5
     gravity: float = 9.81
+    wind: Wind = STILL_AIR
 
     def __post_init__(self):
         for name, unit in (("density", " kg/m^3"), ("dynamic_viscosity", " kg/(m s)"), ("gravity", " m/s^2")):
             object.__setattr__(self, name, check.positive(name, getattr(self, name), unit))
+        if self.wind is None:
+            object.__setattr__(self, "wind", STILL_AIR)
+        if not isinstance(self.wind, Wind):
+            raise InputError(
+                "wind", f"{show(self.wind)} is not a Wind, e.g. Wind.uniform(3.0, direction_deg=180)",
+                value=self.wind, allowed="Wind",
+            )  # fmt: skip
+
+    @property
+    def wind_speed(self) -> float:
+        """The mean wind's horizontal speed at its reference height, m/s (the registry's ``wind_speed``)."""
+        return self.wind.speed
+
+    @property
+    def gust_intensity(self) -> float:
+        """Standard deviation of the horizontal gusts, m/s; 0 without (the registry's ``gust_intensity``)."""
+        return 0.0 if self.wind.gusts is None else self.wind.gusts.intensity
+
+    @property
+    def gust_seed(self) -> float:
+        """Seed of the gust field; 0 without gusts (the registry's ``gust_seed``)."""
+        return 0.0 if self.wind.gusts is None else float(self.wind.gusts.seed)
+
+    @property
+    def wind_direction_deg(self) -> float:
+        """Where the mean wind blows towards, degrees (the registry's ``wind_direction``)."""
+        return self.wind.direction_deg
 
     @property
     def kinematic_viscosity(self) -> float:

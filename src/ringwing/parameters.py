@@ -296,6 +296,28 @@ PARAMETERS = {
             env_field="gravity", uncertainty=0.02,
         ),
         Parameter("density", "density_kg_m3", "kg/m^3", "air density", 0.0, _INF, env_field="density"),
+        # the wind (ringwing.wind): the mean wind's speed at its reference height and where it
+        # blows towards (counter-clockwise from x seen from above: 180 is a headwind of heading 0)
+        Parameter(
+            "wind_speed", "wind_speed_m_s", "m/s", "mean wind speed at its reference height", 0.0,
+            MACH_LIMIT * SPEED_OF_SOUND, closed_low=True, closed_high=True, env_field="wind_speed",
+            search=(0.0, 10.0), fit_bounds=(0.0, 30.0), fit_step=0.5, flag="--wind", field="wind_speed",
+        ),
+        Parameter(
+            "wind_direction", "wind_direction_deg", "deg", "direction the wind blows towards", -360.0,
+            360.0, closed_low=True, closed_high=True, env_field="wind_direction_deg",
+            search=(-180.0, 180.0), fit_bounds=(-360.0, 360.0), fit_step=10.0, flag="--wind-direction",
+            field="wind_direction",
+        ),
+        Parameter(
+            "gust_intensity", "gust_intensity_m_s", "m/s", "standard deviation of the horizontal gusts",
+            0.0, MACH_LIMIT * SPEED_OF_SOUND, closed_low=True, closed_high=True,
+            env_field="gust_intensity", flag="--gusts", field="gust_intensity",
+        ),
+        Parameter(
+            "gust_seed", "gust_seed", "1", "seed of the gust field", 0.0, 2.0**53, closed_low=True,
+            closed_high=True, env_field="gust_seed", flag="--gust-seed",
+        ),
         _scale("cl", "lift coefficient", lay.CL_SCALE),
         _scale("cd", "drag coefficient", lay.CD_SCALE),
         _scale("cop", "centre-of-pressure distance", lay.COP_SCALE),

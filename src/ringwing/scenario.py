@@ -378,6 +378,9 @@ def _parameter_row(body: Body, env: Environment, spin_sign: float, aero_on: bool
         spin_sign=spin_sign,
         scales=dict(scales),
         aero_on=aero_on,
+        wind=tuple(env.wind.velocity),
+        wind_shape=env.wind,
+        gusts=None if env.wind.gusts is None else env.wind.gusts.modes_array(),
     )[0]
     return row
 

@@ -117,8 +117,15 @@ _SCALES = tuple(PARAMETERS[name] for name in SCALE_NAMES)
 
 
 def _launch_quantities(y0s: np.ndarray, params: np.ndarray) -> dict:
-    """Speed, spin, angle of attack, heights of each launch (rows of ``y0s`` and ``params``)."""
-    v = y0s[:, lay.VX : lay.VZ + 1]
+    """Airspeed, spin, angle of attack, heights of each launch (rows of ``y0s`` and ``params``).
+
+    The speed and the angle of attack are against the air (the ground velocity less the wind at
+    the launch, :func:`ringwing.core.wind.launch_air`); in still air, against the ground.
+    """
+    from .core.wind import launch_airs
+
+    air = launch_airs(np.ascontiguousarray(y0s), np.ascontiguousarray(params))
+    v = air[:, :3]
     momentum = y0s[:, lay.LX : lay.LZ + 1]
     # hypot does not overflow: a launch at 1e308 m/s is reported as such
     speed = np.hypot(np.hypot(v[:, 0], v[:, 1]), v[:, 2])
@@ -132,8 +139,10 @@ def _launch_quantities(y0s: np.ndarray, params: np.ndarray) -> dict:
         "speed": speed,
         "omega": lmag / params[:, lay.SPIN_INERTIA],
         "aoa": aoa,
-        # the highest speed the flight can reach: no force of the model adds energy
-        "speed_max": np.sqrt(speed**2 + 2.0 * gravity * np.maximum(tip_z + params[:, lay.X_COM], 0.0)),
+        # the highest airspeed the flight can reach: no force of the model adds energy in the
+        # frame of a steady uniform wind; a wind that changes over height or place can add its own
+        "speed_max": np.sqrt(speed**2 + 2.0 * gravity * np.maximum(tip_z + params[:, lay.X_COM], 0.0))
+        + air[:, 3],
     }
 
 

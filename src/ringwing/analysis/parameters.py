@@ -60,6 +60,7 @@ from .. import _validation as check
 from .._inputs import parameter_vectors
 from ..aero.base import FamilyParameter
 from ..bodies import Body, Ring, shell_spin_inertia, shell_wetted_area
+from ..errors import InputError
 from ..launch import Environment, Launch, initial_states
 
 # The registry of every flight parameter lives below this module (ringwing.parameters); its
@@ -74,6 +75,7 @@ from ..parameters import (
     paper_uncertainties,
     parameter,
 )
+from ..wind import wind_components
 
 #: Parameters whose uncertainty is relative (a fraction of the nominal 1): the
 #: multipliers a single flight takes as ``simulate(scales=...)``.
@@ -386,6 +388,9 @@ def batch_inputs(
         spin_sign=launch.spin_sign,
         scales={name: v[name] for name in SCALE_PARAMETERS},
         aero_on=aero_on,
+        wind=(*wind_components(v["wind_speed"], v["wind_direction"]), env.wind.vertical),
+        wind_shape=env.wind,
+        gusts=_gust_rows(env.wind.gusts, v["gust_intensity"], v["gust_seed"], arrays),
     )
     headings = np.radians(v["heading"])
     y0s = initial_states(
@@ -400,6 +405,26 @@ def batch_inputs(
         flown["spin_inertia"],
     )
     return np.ascontiguousarray(y0s), params, np.ascontiguousarray(headings), flown
+
+
+def _gust_rows(gusts, intensity: np.ndarray, seed: np.ndarray, varied: dict):
+    """Each flight's gust modes (one row for all when they share their gusts), or None."""
+    if gusts is None:
+        asked = [name for name in ("gust_intensity", "gust_seed") if name in varied]
+        if asked:
+            raise InputError(
+                asked[0],
+                "gusts need a gust field to vary: Environment(wind=Wind(...).with_gusts(intensity, "
+                "length_scale)) gives it its length scale",
+            )
+        return None
+    if np.any(seed != np.round(seed)):
+        i = int(np.argmax(seed != np.round(seed)))
+        raise InputError("gust_seed", f"{seed[i]!r} is not a whole number", value=float(seed[i]))
+    pairs = np.stack([seed, intensity], axis=1)
+    unique, index = np.unique(pairs, axis=0, return_inverse=True)
+    rows = np.stack([gusts.modes_array(seed=int(s), intensity=float(u)) for s, u in unique])
+    return rows[0] if len(unique) == 1 else rows[np.ravel(index)]
 
 
 __all__ = [

@@ -26,8 +26,9 @@ Equations (labels of the paper)
   the choice; we use the physically correct sign and define the default spin
   direction from the observed drift instead (see :class:`ringwing.Launch`).
 * the air velocity: forces, torques and the spin decay see the velocity relative to the air,
-  ``v - wind`` (the per-flight wind of :mod:`ringwing.core.layout`, zero in still air: the
-  paper's case); the position moves with the ground velocity ``v``.
+  ``v - w(P_COM)`` (the wind of :mod:`ringwing.core.wind` at the centre of mass: a mean wind
+  with its height profile, and gusts; zero in still air, the paper's case); the position moves
+  with the ground velocity ``v``.
 * spin decay  (eq:RotDecreaseEquation).  As printed the equation subtracts a
   torque from an angular momentum without a time step and is not
   dimensionally consistent; we integrate
@@ -44,6 +45,7 @@ import math
 from . import aerokernel as ak
 from . import layout as lay
 from ._cache import njit
+from .wind import wind_velocity
 
 
 @njit(cache=True)
@@ -111,14 +113,16 @@ def rhs(y, p, kernel, dydt, diag):
     spin_poly = kernel.spin_poly
     scalars = kernel.scalars
     cm_coef = kernel.cm_coef
-    # the ground velocity moves the body; the air velocity (ground velocity minus the wind) makes
-    # the aerodynamic forces, torques and the spin decay (with no wind: the same numbers, v - 0 = v)
+    # the ground velocity moves the body; the air velocity (ground velocity minus the wind at the
+    # centre of mass, core.wind) makes the aerodynamic forces, torques and the spin decay (in
+    # still air the same numbers: v - 0 = v)
     gx = y[lay.VX]
     gy = y[lay.VY]
     gz = y[lay.VZ]
-    vx = gx - p[lay.WIND_X]
-    vy = gy - p[lay.WIND_Y]
-    vz = gz - p[lay.WIND_Z]
+    wx, wy, wz = wind_velocity(y[lay.X], y[lay.Y], y[lay.Z], p)
+    vx = gx - wx
+    vy = gy - wy
+    vz = gz - wz
     lx = y[lay.LX]
     ly = y[lay.LY]
     lz = y[lay.LZ]

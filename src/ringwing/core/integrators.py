@@ -57,6 +57,7 @@ from .interpolation import ROOT_TIP_HEIGHT, hermite, locate_root
 
 # the explicit Runge-Kutta methods are data: one step function (rk_step) for all of them
 from .tableaux import DORMAND_PRINCE, RK4
+from .wind import steady_uniform
 
 # The tableaux' arrays as module globals: numba compiles them into the loop as constants (the
 # step's loops over the stages then unroll and skip the zero weights at compile time).
@@ -99,9 +100,17 @@ def _grow(t, y, f, d, n):
 
 @njit(cache=True)
 def _conservation_limits(y0, p):
-    """Largest energy per mass and |L| a physical flight from ``y0`` can have (module docstring)."""
+    """Largest energy per mass and |L| a physical flight from ``y0`` can have (module docstring).
+
+    The energy is the one in the air's frame, ``|v - w|^2/2 + g z`` (in still air the ground's).
+    """
     gravity = p[lay.GRAVITY]
-    speed2 = y0[lay.VX] ** 2 + y0[lay.VY] ** 2 + y0[lay.VZ] ** 2
+    # in a steady uniform wind the air's frame is inertial and the model's forces do no work in it
+    # (Galilean invariance); in still air w = 0 and these are the ground-frame numbers, bit for bit
+    ux = y0[lay.VX] - p[lay.WIND_X]
+    uy = y0[lay.VY] - p[lay.WIND_Y]
+    uz = y0[lay.VZ] - p[lay.WIND_Z]
+    speed2 = ux**2 + uy**2 + uz**2
     energy = 0.5 * speed2 + gravity * y0[lay.Z]
     scale = 0.5 * speed2 + gravity * (tip_height(y0, p) + p[lay.X_COM])
     lmag = math.sqrt(y0[lay.LX] ** 2 + y0[lay.LY] ** 2 + y0[lay.LZ] ** 2)
@@ -109,10 +118,21 @@ def _conservation_limits(y0, p):
 
 
 @njit(cache=True)
-def _unphysical(y, p, energy_max, lmag_max):
-    """True if the state ``y`` has more energy or spin than the launch allows."""
-    energy = 0.5 * (y[lay.VX] ** 2 + y[lay.VY] ** 2 + y[lay.VZ] ** 2) + p[lay.GRAVITY] * y[lay.Z]
+def _unphysical(y, p, energy_max, lmag_max, t):
+    """True if the state ``y`` at ``t`` has more energy (in the air's frame) or spin than the launch allows.
+
+    The air's frame moves with the wind ``w``: its height is ``z - w_z t``.  A wind that changes
+    with height or place (a profile, gusts) can feed a body energy (as the wind shear feeds an
+    albatross in dynamic soaring), so only the spin is bounded then.
+    """
     lmag = math.sqrt(y[lay.LX] ** 2 + y[lay.LY] ** 2 + y[lay.LZ] ** 2)
+    if not steady_uniform(p):
+        return not (lmag <= lmag_max)
+    ux = y[lay.VX] - p[lay.WIND_X]
+    uy = y[lay.VY] - p[lay.WIND_Y]
+    uz = y[lay.VZ] - p[lay.WIND_Z]
+    # in still air z - 0 t = z: the ground-frame numbers, bit for bit
+    energy = 0.5 * (ux**2 + uy**2 + uz**2) + p[lay.GRAVITY] * (y[lay.Z] - p[lay.WIND_Z] * t)
     return not (energy <= energy_max and lmag <= lmag_max)
 
 
@@ -375,7 +395,7 @@ def _integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps, keep
             if err_norm > 1.0:
                 h *= max(MIN_FACTOR, SAFETY * err_norm**exponent)
                 continue
-            if _unphysical(y_new, p, energy_max, lmag_max):
+            if _unphysical(y_new, p, energy_max, lmag_max, t_cur + h):
                 status = lay.UNPHYSICAL
                 break
             g_new = tip_height(y_new, p)
@@ -387,7 +407,7 @@ def _integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps, keep
             if not math.isfinite(g_new):
                 status = lay.NON_FINITE
                 break
-            if _unphysical(y_new, p, energy_max, lmag_max):
+            if _unphysical(y_new, p, energy_max, lmag_max, t_cur + h):
                 status = lay.UNPHYSICAL
                 break
         # --- storage and the landing

@@ -21,6 +21,7 @@ import numpy as np
 from . import aerokernel as ak
 from . import layout as lay
 from ._cache import njit
+from .wind import launch_air
 
 #: A check counts as clear when its quantity is this far (relative) inside its limit.
 MARGIN = 1e-6
@@ -92,7 +93,8 @@ def quiet_launches(y0s, params, breaks, cl_coef, cd_coef, cop_coef, spin_poly, s
             cop_max = max(cop_max, cop_coef[3, j])
     for k in range(y0s.shape[0]):
         y, p = y0s[k], params[k]
-        vx, vy, vz = y[lay.VX], y[lay.VY], y[lay.VZ]
+        # the air's velocity against the body: the ground velocity less the wind (core.wind)
+        vx, vy, vz, allowance = launch_air(y, p)
         speed = math.hypot(math.hypot(vx, vy), vz)
         lmag = math.hypot(math.hypot(y[lay.LX], y[lay.LY]), y[lay.LZ])
         if not (math.isfinite(speed) and math.isfinite(lmag) and lmag > 0.0):
@@ -122,7 +124,7 @@ def quiet_launches(y0s, params, breaks, cl_coef, cd_coef, cop_coef, spin_poly, s
             continue
         # the linearised rates at launch (validity.launch_rates)
         tip_z = y[lay.Z] + p[lay.X_COM] * az
-        speed_max = math.sqrt(speed**2 + 2.0 * p[lay.GRAVITY] * max(tip_z + p[lay.X_COM], 0.0))
+        speed_max = math.sqrt(speed**2 + 2.0 * p[lay.GRAVITY] * max(tip_z + p[lay.X_COM], 0.0)) + allowance
         x = min(aoa, breaks[-1])
         w = min(omega, spin_max)
         cl_slope = _piece_value_and_slope(cl_coef, breaks, x)[1]

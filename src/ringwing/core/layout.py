@@ -35,7 +35,20 @@ AERO_ON = 13  #: 1.0 with aerodynamics, 0.0 for the reference parabola (gravity 
 #: aerodynamics see ``v - wind`` (:func:`ringwing.core.dynamics.rhs`); zero for every shipped
 #: study so far (still air, as in the paper's gym)
 WIND_X, WIND_Y, WIND_Z = 14, 15, 16
-N_PARAMS = 17
+#: How the horizontal wind varies with height (:mod:`ringwing.core.wind`): ``WIND_UNIFORM`` (the
+#: same everywhere), ``WIND_LOG`` (a logarithmic boundary layer) or ``WIND_POWER`` (a power law);
+#: ``WIND_X`` and ``WIND_Y`` are then the wind at ``WIND_REF_HEIGHT``
+WIND_PROFILE = 17
+WIND_REF_HEIGHT = 18  #: height at which the profile's wind is given, m
+WIND_ROUGHNESS = 19  #: roughness length of the logarithmic profile, m
+WIND_EXPONENT = 20  #: exponent of the power-law profile
+N_PARAMS = 21
+WIND_UNIFORM, WIND_LOG, WIND_POWER = 0, 1, 2
+WIND_PROFILES = {"uniform": WIND_UNIFORM, "log": WIND_LOG, "power": WIND_POWER}
+#: Gusts (:func:`ringwing.core.wind.gust_modes`) follow the N_PARAMS entries of a row: each
+#: random Fourier mode is its wave vector (3, rad/m) and, per velocity component, the amplitudes
+#: of its cosine and sine (6, m/s).  A row of N_PARAMS entries has no gusts.
+GUST_MODE_SIZE = 9
 
 # --- diagnostics, filled by the right-hand side ---------------------------------
 D_AOA = 0  #: angle of attack, rad (eq:angleOfAttack)
