@@ -137,6 +137,8 @@ def _launch_quantities(y0s: np.ndarray, params: np.ndarray) -> dict:
     gravity = params[:, lay.GRAVITY]
     return {
         "speed": speed,
+        # the speed is against the air, not the launch speed, where the launch meets a wind
+        "windy": np.any(air[:, :3] != y0s[:, lay.VX : lay.VZ + 1], axis=1) | (air[:, 3] > 0.0),
         "omega": lmag / params[:, lay.SPIN_INERTIA],
         "aoa": aoa,
         # the highest airspeed the flight can reach: no force of the model adds energy in the
@@ -144,6 +146,11 @@ def _launch_quantities(y0s: np.ndarray, params: np.ndarray) -> dict:
         "speed_max": np.sqrt(speed**2 + 2.0 * gravity * np.maximum(tip_z + params[:, lay.X_COM], 0.0))
         + air[:, 3],
     }
+
+
+def _against_air(launch: dict, i: int) -> str:
+    """Words for a speed against the air that is not the launch speed (a wind), else nothing."""
+    return " against the air (the launch speed less the wind)" if launch["windy"][i] else ""
 
 
 def _piece(kernel, aoa):
@@ -368,7 +375,8 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
         aero_on & (speed > limit_speed),
         "speed",
         lambda i: (
-            f"{speed[i]:.6g} m/s is Mach {speed[i] / SPEED_OF_SOUND:.3g}; the model is "
+            f"{speed[i]:.6g} m/s{_against_air(launch, i)} is Mach {speed[i] / SPEED_OF_SOUND:.3g}; the "
+            "model is "
             f"incompressible (tables made at Mach 0.05) and valid below Mach {MACH_LIMIT:g} "
             f"({limit_speed:.0f} m/s, docs/validity.md)"
         ),
@@ -427,7 +435,7 @@ def _check(y0s, params, kernel, model, settings, body_length, spin_radius, label
             (reynolds < low) | (reynolds > high),
             "speed",
             lambda i: (
-                f"{speed[i]:.6g} m/s gives a Reynolds number of {reynolds[i]:.3g}, "
+                f"{speed[i]:.6g} m/s{_against_air(launch, i)} gives a Reynolds number of {reynolds[i]:.3g}, "
                 f"outside {low:.3g} to {high:.3g}, where the coefficients of {model.name!r} hold (the "
                 f"paper neglects the Reynolds number from {PAPER_SPEED_RANGE[0]:g} to "
                 f"{PAPER_SPEED_RANGE[1]:g} m/s for tables made at {PAPER_TABLE_SPEED:g} m/s; "

@@ -654,6 +654,10 @@ def monte_carlo(
         sigmas = NORMAL_SIGMAS if dists.get(name, "normal") == "normal" else 1.0
         check_uncertainties(nominal, {name: delta}, sigmas=sigmas, known=known)
     values = draw(nominal, uncertainties, n, seed, distribution, correlation, known=known)
+    gusts = None if env is None else env.wind.gusts
+    if gusts is not None and "gust_seed" not in values:
+        # each flight meets gusts of its own: the field's seed, then the next ones (docs/studies.md)
+        values["gust_seed"] = gusts.seed + np.arange(n, dtype=float)
     if bands:
         probe = simulate_many(
             ring,

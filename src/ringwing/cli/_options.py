@@ -79,6 +79,7 @@ def add_flight_options(parser: argparse.ArgumentParser) -> None:
         "--spin-direction", default=None, choices=("cw", "ccw"),
         help=f"spin direction as seen from behind (default: {DEFAULT_SPIN_DIRECTION})",
     )  # fmt: skip
+    add_wind_options(parser)
     run = parser.add_argument_group("integration")
     run.add_argument(
         "--method", default=ADAPTIVE_METHOD, choices=METHODS,
@@ -103,6 +104,118 @@ def add_flight_options(parser: argparse.ArgumentParser) -> None:
         "--t-max", type=number("s"), default=None, metavar="S",
         help=f"stop a flight still in the air after this time, s (default: {DEFAULT_T_MAX:g})",
     )  # fmt: skip
+
+
+def add_wind_options(parser: argparse.ArgumentParser) -> None:
+    """The wind flags (:class:`ringwing.Wind`; docs/physics.md, 'Wind'); still air without them."""
+    from ..core.gusts import GUST_MODES
+    from ..wind import OPEN_TERRAIN_EXPONENT, OPEN_TERRAIN_ROUGHNESS, PROFILES, STANDARD_HEIGHT
+
+    wind = parser.add_argument_group("wind (default: still air, the paper's gym)")
+    wind.add_argument(
+        "--wind", type=number("m/s"), default=None, metavar="M/S",
+        help="mean wind speed, m/s (at --wind-height for a profile); needs --wind-direction",
+    )  # fmt: skip
+    wind.add_argument(
+        "--wind-direction", type=number("degrees"), default=None, metavar="DEG",
+        help="direction the wind blows towards, degrees counter-clockwise from the x axis seen from "
+        "above, -360 to 360: 180 is a headwind of a launch with heading 0, -90 blows to its right",
+    )  # fmt: skip
+    wind.add_argument(
+        "--wind-profile", choices=PROFILES, default=None,
+        help="how the wind changes with height: uniform (the default), log (a boundary layer over "
+        "ground of --roughness) or power (--wind-exponent)",
+    )  # fmt: skip
+    wind.add_argument(
+        "--wind-height", type=number("m"), default=None, metavar="M",
+        help=f"height at which --wind is given, m, for --wind-profile log or power (default: "
+        f"{STANDARD_HEIGHT:g}, the standard anemometer's)",
+    )  # fmt: skip
+    wind.add_argument(
+        "--roughness", type=number("m"), default=None, metavar="M",
+        help=f"roughness length of --wind-profile log, m (default: {OPEN_TERRAIN_ROUGHNESS:g}, open grass)",
+    )  # fmt: skip
+    wind.add_argument(
+        "--wind-exponent", type=number(), default=None, metavar="A",
+        help=f"exponent of --wind-profile power, 0 to 1 (default: 1/7 = {OPEN_TERRAIN_EXPONENT:.4f})",
+    )  # fmt: skip
+    wind.add_argument(
+        "--gusts", type=number("m/s"), default=None, metavar="M/S",
+        help="gusts: standard deviation of each horizontal component, m/s (the vertical one is half); "
+        "needs --gust-length",
+    )  # fmt: skip
+    wind.add_argument(
+        "--gust-length", type=number("m"), default=None, metavar="M",
+        help="length scale of the gusts' correlation exp(-distance/L), m",
+    )  # fmt: skip
+    wind.add_argument(
+        "--gust-seed", type=int, default=None, metavar="N",
+        help=f"seed of the gust field (default: 0; {GUST_MODES} random Fourier modes); a Monte Carlo "
+        "gives each flight the next seed",
+    )  # fmt: skip
+
+
+#: The profiles whose wind is given at a reference height.
+PROFILED = ("log", "power")
+#: Wind flags that only mean something with another: flag -> (attribute, what it needs, check).
+_WIND_NEEDS = {
+    "--wind-height": ("wind_height", "--wind-profile log or power", lambda a: a.wind_profile in PROFILED),
+    "--roughness": ("roughness", "--wind-profile log", lambda a: a.wind_profile == "log"),
+    "--wind-exponent": ("wind_exponent", "--wind-profile power", lambda a: a.wind_profile == "power"),
+    "--wind-profile": ("wind_profile", "--wind M/S", lambda a: a.wind is not None),
+    "--gust-length": ("gust_length", "--gusts M/S", lambda a: a.gusts is not None),
+    "--gust-seed": ("gust_seed", "--gusts M/S", lambda a: a.gusts is not None),
+}
+
+
+def env_from(args):
+    """The :class:`~ringwing.Environment` of the wind flags, or None for still air (the default).
+
+    Raises
+    ------
+    UsageError
+        A wind flag that would change nothing (``--roughness`` without ``--wind-profile log``...),
+        ``--wind`` without ``--wind-direction`` (or the reverse), ``--gusts`` without
+        ``--gust-length``, or a value the :class:`~ringwing.Wind` refuses (named by its flag).
+    """
+    for flag, (attribute, needs, given) in _WIND_NEEDS.items():
+        if getattr(args, attribute, None) is not None and not given(args):
+            raise UsageError(f"{flag}: applies only with {needs}; give it, or drop {flag}")
+    if (args.wind is None) != (args.wind_direction is None):
+        given, missing = ("--wind", "--wind-direction DEG") if args.wind is not None else (
+            "--wind-direction", "--wind M/S")  # fmt: skip
+        raise UsageError(
+            f"{given}: needs {missing} too (the direction is where the wind blows towards, degrees "
+            "counter-clockwise from the x axis seen from above: 180 is a headwind)"
+        )
+    if args.gusts is not None and args.gust_length is None:
+        raise UsageError("--gusts: needs --gust-length M, the length scale of the gusts' correlation")
+    if args.wind is None and args.gusts is None:
+        return None
+    from ..errors import InputError
+    from ..launch import Environment
+    from ..wind import Gusts, Wind
+
+    flags = {
+        "speed": "--wind", "direction_deg": "--wind-direction", "reference_height": "--wind-height",
+        "roughness_length": "--roughness", "exponent": "--wind-exponent", "intensity": "--gusts",
+        "length_scale": "--gust-length", "seed": "--gust-seed",
+    }  # fmt: skip
+    mean = {
+        "speed": args.wind if args.wind is not None else 0.0,
+        "direction_deg": args.wind_direction if args.wind_direction is not None else 0.0,
+        "profile": args.wind_profile or "uniform",
+        **({"reference_height": args.wind_height} if args.wind_height is not None else {}),
+        **({"roughness_length": args.roughness} if args.roughness is not None else {}),
+        **({"exponent": args.wind_exponent} if args.wind_exponent is not None else {}),
+    }
+    try:
+        gusts = None
+        if args.gusts is not None:
+            gusts = Gusts(args.gusts, args.gust_length, 0 if args.gust_seed is None else args.gust_seed)
+        return Environment(wind=Wind(**mean, gusts=gusts))
+    except InputError as exc:
+        raise UsageError(exc.words(flags.get(exc.field))) from None
 
 
 def _model_names() -> str:
@@ -247,6 +360,7 @@ __all__ = [
     "check_flight_flags",
     "check_integration",
     "check_model",
+    "env_from",
     "integration",
     "launch_from",
 ]

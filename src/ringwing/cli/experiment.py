@@ -361,18 +361,19 @@ def cmd_compare(args) -> int:
     observed = read_observed(args.observed)
     flags.check_integration(args)
     launch = flags.launch_from(args)
+    env = flags.env_from(args)
     from ..experiment.compare import compare
     from ..flight import simulate
 
     with compile_notice():
-        flight = simulate(ring, launch, aero=aero, method=args.method, **flags.integration(args))
+        flight = simulate(ring, launch, aero=aero, env=env, method=args.method, **flags.integration(args))
         band = None
         if args.corridor and flight.landed:
             from ..analysis.outcome import FlightsDidNotLand
             from ..analysis.uncertainty import corridor
 
             try:
-                band = corridor(ring, launch, aero, method=args.method, **flags.integration(args))
+                band = corridor(ring, launch, aero, env, method=args.method, **flags.integration(args))
             except FlightsDidNotLand as exc:  # the metrics stand without the corridor's fractions
                 print(f"ringwing: no corridor ({exc}); its fractions are left out", file=sys.stderr)
         results = [compare(flight, o, corridor=band) for o in observed]

@@ -24,6 +24,7 @@ from ._options import (
     check_flight_flags,
     check_integration,
     check_model,
+    env_from,
     integration,
     launch_from,
 )
@@ -127,8 +128,9 @@ def cmd_simulate(args) -> int:
     ring, _ = check_model(args.ring, aero)
     check_integration(args)
     launch = launch_from(args)
+    env = env_from(args)
     with compile_notice():
-        flight = simulate(ring, launch, aero=aero, method=args.method, **integration(args))
+        flight = simulate(ring, launch, aero=aero, env=env, method=args.method, **integration(args))
         summary = flight.summary()
     replaced = [p for p in (csv, plot) if p is not None and p.exists()]
     if csv is not None:

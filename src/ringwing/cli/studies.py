@@ -21,6 +21,7 @@ from ._options import (
     check_flight_flags,
     check_integration,
     check_model,
+    env_from,
     integration,
     launch_from,
 )
@@ -98,7 +99,10 @@ def _common(args):
                     f"add --only {name}, or drop it"
                 )
         uncertainties = {n: uncertainties[n] for n in args.only}
-    flight = {"ring": args.ring, "launch": launch_from(args), "aero": aero, "method": args.method}
+    flight = {
+        "ring": args.ring, "launch": launch_from(args), "aero": aero, "env": env_from(args),
+        "method": args.method,
+    }  # fmt: skip
     if args.body is not None and not _is_solver(aero):
         raise UsageError(
             f"--body: {args.body} applies only with --aero solver (a body that follows the ring's geometry)"
@@ -156,12 +160,20 @@ def _definition(kind, args, flight, uncertainties, **extra):
         argv=list(getattr(args, "argv", [])),
         ring=ring_obj or body,  # its dimensions, not only a preset name
         launch=flight["launch"],
+        # the air it was flown in (its wind), so that the file says so
+        env=flight["env"] if flight["env"] is not None else _still_air(),
         # the versioned table name, so that the file says which table version it was flown with
         aero=versioned_name(flight["aero"]) if isinstance(flight["aero"], str) else flight["aero"].name,
         method=flight["method"],
         uncertainties=uncertainties,
         **extra,
     )
+
+
+def _still_air():
+    from ..launch import Environment
+
+    return Environment()
 
 
 def _save(table, path, study) -> None:
