@@ -262,3 +262,21 @@ def test_the_airspeed_is_what_the_validity_checks_see():
     with pytest.raises(ValueError, match=r"^speed: .* Mach"):
         fly(fast, wind=rw.Wind.uniform(20.0, 180.0))
     assert fly(fast, wind=rw.Wind.uniform(20.0, 0.0)).termination in ("landed", "aoa_out_of_model")
+
+
+def test_a_monte_carlo_gives_each_flight_the_next_gust_seed():
+    from ringwing.analysis import monte_carlo
+
+    wind = rw.Wind.uniform(3.0, 180.0).with_gusts(0.6, 20.0, seed=40)
+    env = rw.Environment(wind=wind)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        mc = monte_carlo("xzylo-painted", LAUNCH, env=env, n=6, seed=2, uncertainties={"speed": 0.2})
+    table = mc.samples
+    assert table["gust_seed"].tolist() == [40.0, 41.0, 42.0, 43.0, 44.0, 45.0]
+    k = 3
+    single = fly(
+        LAUNCH.with_changes(speed=float(table["speed_m_s"][k])),
+        wind=rw.Wind.uniform(3.0, 180.0).with_gusts(0.6, 20.0, seed=43),
+    )
+    assert table["distance_m"][k] == single.summary()["distance_m"]
