@@ -56,6 +56,9 @@ def parameter_vectors(
     wind=(0.0, 0.0, 0.0),
     wind_shape=None,
     gusts=None,
+    magnus_coef=0.0,
+    cop_offset=0.0,
+    cop_offset_side=0.0,
 ) -> np.ndarray:
     """The per-flight parameter vectors of :mod:`ringwing.core.layout`, one row per flight.
 
@@ -94,6 +97,8 @@ def parameter_vectors(
         follows over height; uniform by default.
     gusts : ndarray, shape (M,) or (n, M), optional
         Gust modes (:func:`ringwing.core.gusts.gust_modes`) appended to each row.
+    magnus_coef, cop_offset, cop_offset_side : float or ndarray, optional
+        The body's missing terms (:class:`ringwing.Body`), 0 by default.
 
     Returns
     -------
@@ -114,6 +119,9 @@ def parameter_vectors(
         lay.WIND_X: wind[0],
         lay.WIND_Y: wind[1],
         lay.WIND_Z: wind[2],
+        lay.MAGNUS_COEF: magnus_coef,
+        lay.COP_OFFSET: cop_offset,
+        lay.COP_OFFSET_SIDE: cop_offset_side,
     }
     if wind_shape is not None:
         columns[lay.WIND_PROFILE] = lay.WIND_PROFILES[wind_shape.profile]

@@ -36,6 +36,37 @@ def shell_wetted_area(outer_radius, inner_radius, chord):
     return 2 * math.pi * (outer_radius + inner_radius) * chord
 
 
+#: Largest |magnus_coef|: in potential flow a cylinder whose surface drags the air round with it
+#: has the lift coefficient 2 pi times its spin ratio (Kutta-Joukowski), and Prandtl's limit
+#: bounds a rotating cylinder's lift coefficient by 4 pi (W. M. Swanson, "The Magnus effect: a
+#: summary of investigations to date", J. Basic Eng. 83, 1961); real ones lie far below both.
+MAGNUS_LIMIT = 10.0
+
+
+def check_terms(body, radius: float) -> None:
+    """Check (and store as floats) the missing terms of a Body or Ring: finite, and within range."""
+    from .errors import InputError
+
+    coef = check.finite("magnus_coef", body.magnus_coef)
+    if abs(coef) > MAGNUS_LIMIT:
+        raise InputError(
+            "magnus_coef", f"{show(coef)} is outside [-{MAGNUS_LIMIT:g}, {MAGNUS_LIMIT:g}]",
+            value=coef, allowed=f"[-{MAGNUS_LIMIT:g}, {MAGNUS_LIMIT:g}]",
+        )  # fmt: skip
+    object.__setattr__(body, "magnus_coef", coef)
+    for name in ("cop_offset", "cop_offset_side"):
+        offset = check.finite(name, getattr(body, name))
+        if abs(offset) > radius:
+            raise InputError(
+                name,
+                f"{show(offset)} m puts the centre of pressure off the body, more than the radius "
+                f"{show(radius)} m from the axis",
+                value=offset,
+                allowed=f"[-{show(radius)}, {show(radius)}] m",
+            )
+        object.__setattr__(body, name, offset)
+
+
 @dataclass(frozen=True)
 class Body:
     """What the flight core needs to know about a spinning axisymmetric body.
@@ -57,6 +88,12 @@ class Body:
     reference_area : float
         Area of the body's own aerodynamic reference, m^2 (informative: the
         forces use the aerodynamic model's reference area).
+    magnus_coef, cop_offset, cop_offset_side : float
+        The ring's missing terms (sec:OpenIssues, item v; :mod:`ringwing.core.dynamics`), 0 by
+        default: the coefficient ``C_M`` of a Magnus side force ``rho S C_M r_a (omega x v)/2``
+        (in [-10, 10]), and the centre of pressure's offset from the axis along the lift
+        direction and normal to the plane of the axis and the airspeed, m (at most the spin
+        radius, off the body beyond).
     """
 
     mass: float
@@ -66,10 +103,14 @@ class Body:
     spin_radius: float
     wetted_area: float
     reference_area: float
+    magnus_coef: float = 0.0
+    cop_offset: float = 0.0
+    cop_offset_side: float = 0.0
 
     def __post_init__(self):
         for name in ("mass", "spin_inertia", "length", "spin_radius", "wetted_area", "reference_area"):
             object.__setattr__(self, name, check.positive(name, getattr(self, name)))
+        check_terms(self, self.spin_radius)
         object.__setattr__(self, "com_from_nose", check.finite("com_from_nose", self.com_from_nose))
         if not 0.0 < self.com_from_nose < self.length:
             raise ValueError(
@@ -103,6 +144,8 @@ class Ring:
         default ``(chord_max - chord_min) / 2``.
     thickness_trailing_edge : float, optional
         Wall thickness at the trailing edge, m (informative).
+    magnus_coef, cop_offset, cop_offset_side : float
+        The missing terms of :class:`Body`, 0 by default.
     name : str
         A label.
 
@@ -126,6 +169,9 @@ class Ring:
     trailing_edge_waves: int = 0
     trailing_edge_amplitude: float | None = None
     thickness_trailing_edge: float | None = None
+    magnus_coef: float = 0.0
+    cop_offset: float = 0.0
+    cop_offset_side: float = 0.0
     name: str = field(default="ring", compare=False)
 
     def __post_init__(self):
@@ -175,6 +221,7 @@ class Ring:
         if self.thickness_trailing_edge is not None:
             thin = check.positive("thickness_trailing_edge", self.thickness_trailing_edge, " m")
             object.__setattr__(self, "thickness_trailing_edge", thin)
+        check_terms(self, self.outer_radius)
 
     # --- derived geometry ---------------------------------------------------
     @property
@@ -217,6 +264,9 @@ class Ring:
             spin_radius=self.outer_radius,
             wetted_area=self.wetted_area,
             reference_area=self.reference_area,
+            magnus_coef=self.magnus_coef,
+            cop_offset=self.cop_offset,
+            cop_offset_side=self.cop_offset_side,
         )
 
     def with_changes(self, **changes) -> Ring:

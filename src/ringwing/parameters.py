@@ -318,6 +318,21 @@ PARAMETERS = {
             "gust_seed", "gust_seed", "1", "seed of the gust field", 0.0, 2.0**53, closed_low=True,
             closed_high=True, env_field="gust_seed", flag="--gust-seed",
         ),
+        # the ring's missing terms (sec:OpenIssues, item v), 0 for every shipped body
+        Parameter(
+            "magnus", "magnus_coef", "1", "Magnus side-force coefficient", -10.0, 10.0, closed_low=True,
+            closed_high=True, body_field="magnus_coef", search=(-1.0, 1.0), fit_bounds=(-10.0, 10.0),
+            fit_step=0.05, flag="--magnus",
+        ),
+        Parameter(
+            "cop_offset", "cop_offset_m", "m", "centre-of-pressure offset from the axis, along the lift",
+            -_INF, _INF, body_field="cop_offset", search=(-0.005, 0.005), fit_step=1e-4, flag="--cop-offset",
+        ),
+        Parameter(
+            "cop_offset_side", "cop_offset_side_m", "m", "centre-of-pressure offset from the axis, sideways",
+            -_INF, _INF, body_field="cop_offset_side", search=(-0.005, 0.005), fit_step=1e-4,
+            flag="--cop-offset-side",
+        ),
         _scale("cl", "lift coefficient", lay.CL_SCALE),
         _scale("cd", "drag coefficient", lay.CD_SCALE),
         _scale("cop", "centre-of-pressure distance", lay.COP_SCALE),

@@ -381,6 +381,9 @@ def _parameter_row(body: Body, env: Environment, spin_sign: float, aero_on: bool
         wind=tuple(env.wind.velocity),
         wind_shape=env.wind,
         gusts=None if env.wind.gusts is None else env.wind.gusts.modes_array(),
+        magnus_coef=body.magnus_coef,
+        cop_offset=body.cop_offset,
+        cop_offset_side=body.cop_offset_side,
     )[0]
     return row
 

@@ -368,6 +368,16 @@ def batch_inputs(
         if bad.any():
             first = float(flown[name][np.argmax(bad)])
             raise ValueError(f"{name}: {first!r} of the body flown is not > 0")
+    for name in ("cop_offset", "cop_offset_side"):  # a COP off the body means nothing
+        off = np.abs(v[name]) > flown["spin_radius"]
+        if off.any():
+            i = int(np.argmax(off))
+            raise InputError(
+                name,
+                f"{float(v[name][i])!r} m puts the centre of pressure off the body, more than the radius "
+                f"{float(flown['spin_radius'][i])!r} m from the axis",
+                value=float(v[name][i]),
+            )
     outside = (flown["com"] <= 0.0) | (flown["com"] >= flown["length"])
     if outside.any():
         i = int(np.argmax(outside))
@@ -391,6 +401,9 @@ def batch_inputs(
         wind=(*wind_components(v["wind_speed"], v["wind_direction"]), env.wind.vertical),
         wind_shape=env.wind,
         gusts=_gust_rows(env.wind.gusts, v["gust_intensity"], v["gust_seed"], arrays),
+        magnus_coef=v["magnus"],
+        cop_offset=v["cop_offset"],
+        cop_offset_side=v["cop_offset_side"],
     )
     headings = np.radians(v["heading"])
     y0s = initial_states(

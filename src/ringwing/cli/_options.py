@@ -50,6 +50,20 @@ def add_flight_options(parser: argparse.ArgumentParser) -> None:
         help="only with --aero-table: a table not covering 0-90 deg is an error (error, the default) "
         "or extended with its end values (clamp)",
     )  # fmt: skip
+    terms = parser.add_argument_group("the ring's missing terms (sec:OpenIssues v; default 0, off)")
+    terms.add_argument(
+        "--magnus", type=number(), default=None, metavar="C",
+        help="Magnus side-force coefficient C_M, -10 to 10: force rho S C_M r_a (omega x v)/2 "
+        "(docs/physics.md)",
+    )  # fmt: skip
+    terms.add_argument(
+        "--cop-offset", type=number("m"), default=None, metavar="M",
+        help="centre of pressure off the axis along the lift direction, m (at most the ring's radius)",
+    )  # fmt: skip
+    terms.add_argument(
+        "--cop-offset-side", type=number("m"), default=None, metavar="M",
+        help="centre of pressure off the axis, normal to the plane of axis and airspeed, m",
+    )  # fmt: skip
     launch = parser.add_argument_group("launch (default: the paper's launch 1)")
     launch.add_argument(
         "--speed", type=number("m/s"), default=LAUNCH1["speed"], metavar="M/S",
@@ -322,6 +336,32 @@ def check_model(ring_name: str, aero):
     return ring or body, model
 
 
+#: The missing-term flags -> the Ring field each sets.
+_TERM_FLAGS = {"magnus": "magnus_coef", "cop_offset": "cop_offset", "cop_offset_side": "cop_offset_side"}
+
+
+def ring_with_terms(args, ring):
+    """``ring`` (a name or a Ring) with the terms of ``--magnus``, ``--cop-offset``, ``--cop-offset-side``.
+
+    Without those flags ``ring`` itself (a preset's name stays a name, as studies record it).
+    """
+    given = {flag: getattr(args, flag) for flag in _TERM_FLAGS}
+    changes = {_TERM_FLAGS[flag]: value for flag, value in given.items() if value is not None}
+    if not changes:
+        return ring
+    from ..bodies import Ring
+    from ..errors import InputError
+
+    ring = Ring.preset(ring) if isinstance(ring, str) else ring
+    if not isinstance(ring, Ring):
+        raise UsageError("--magnus, --cop-offset: apply to a ring (--ring)")
+    try:
+        return ring.with_changes(**changes)
+    except InputError as exc:
+        flag = {field: "--" + flag.replace("_", "-") for flag, field in _TERM_FLAGS.items()}.get(exc.field)
+        raise UsageError(exc.words(flag)) from None
+
+
 def integration(args) -> dict:
     """Integration settings of the flight flags (only the given ones: the API fills the defaults)."""
     settings = {"dt": args.dt, "rtol": args.rtol, "max_step": args.max_step}
@@ -363,4 +403,5 @@ __all__ = [
     "env_from",
     "integration",
     "launch_from",
+    "ring_with_terms",
 ]

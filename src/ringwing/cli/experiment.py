@@ -362,6 +362,7 @@ def cmd_compare(args) -> int:
     flags.check_integration(args)
     launch = flags.launch_from(args)
     env = flags.env_from(args)
+    ring = flags.ring_with_terms(args, ring)
     from ..experiment.compare import compare
     from ..flight import simulate
 

@@ -27,6 +27,7 @@ from ._options import (
     env_from,
     integration,
     launch_from,
+    ring_with_terms,
 )
 from ._outputs import CSV_FORMATS, check_file, check_folder, figure_suffixes, note_replaced
 from ._parser import UsageError
@@ -126,6 +127,7 @@ def cmd_simulate(args) -> int:
     plot = check_file(args.plot, "--plot", figure_suffixes(), replace=True) if args.plot is not None else None
     aero = aero_from(args)
     ring, _ = check_model(args.ring, aero)
+    ring = ring_with_terms(args, ring)
     check_integration(args)
     launch = launch_from(args)
     env = env_from(args)

@@ -24,6 +24,7 @@ from ._options import (
     env_from,
     integration,
     launch_from,
+    ring_with_terms,
 )
 from ._outcome import NoLanding, census, refused_for_landings, report
 from ._outputs import check_file, check_folder
@@ -100,8 +101,8 @@ def _common(args):
                 )
         uncertainties = {n: uncertainties[n] for n in args.only}
     flight = {
-        "ring": args.ring, "launch": launch_from(args), "aero": aero, "env": env_from(args),
-        "method": args.method,
+        "ring": ring_with_terms(args, args.ring), "launch": launch_from(args), "aero": aero,
+        "env": env_from(args), "method": args.method,
     }  # fmt: skip
     if args.body is not None and not _is_solver(aero):
         raise UsageError(

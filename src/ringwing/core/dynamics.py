@@ -29,6 +29,13 @@ Equations (labels of the paper)
   ``v - w(P_COM)`` (the wind of :mod:`ringwing.core.wind` at the centre of mass: a mean wind
   with its height profile, and gusts; zero in still air, the paper's case); the position moves
   with the ground velocity ``v``.
+* the ring's missing terms (sec:OpenIssues, item v), zero for every shipped body
+  (:class:`ringwing.Body`): a Magnus side force ``rho S C_M r_a (omega x u) / 2`` of the spin
+  vector ``omega = L / I`` in the airspeed ``u``, acting at the COM (its size is that of a
+  cylinder's Magnus lift ``q S C_M (omega r_a / |u|) sin alpha``: the spin ratio times the
+  crossflow's share, the "small Magnus force when drifting sideways" the paper neglects); and a
+  COP off the axis, by ``cop_offset`` along the lift direction ``e/|e|`` and ``cop_offset_side``
+  along ``R_axis x e/|e|``, whose arm adds ``r_off x F`` to the torque.
 * spin decay  (eq:RotDecreaseEquation).  As printed the equation subtracts a
   torque from an angular momentum without a time step and is not
   dimensionally consistent; we integrate
@@ -212,11 +219,42 @@ def rhs(y, p, kernel, dydt, diag):
     fx -= drag * vx / speed
     fy -= drag * vy / speed
     fz -= drag * vz / speed
+    # the missing terms (sec:OpenIssues, item v), zero for every shipped body: their torques first,
+    # from the aerodynamic force above acting at a COP off the axis (along e and along axis x e)
+    off_lift = p[lay.COP_OFFSET]
+    off_side = p[lay.COP_OFFSET_SIDE]
+    off_x = 0.0
+    off_y = 0.0
+    off_z = 0.0
+    if (off_lift != 0.0 or off_side != 0.0) and enorm > 1e-14:
+        ux = ex / enorm
+        uy = ey / enorm
+        uz = ez / enorm
+        off_x = off_lift * ux + off_side * (axy * uz - axz * uy)
+        off_y = off_lift * uy + off_side * (axz * ux - axx * uz)
+        off_z = off_lift * uz + off_side * (axx * uy - axy * ux)
+    # the Magnus side force of the spin in the crossflow, at the COM: rho S C_M r_a (omega x u) / 2,
+    # omega = L / I the spin vector and u the airspeed (see the module docstring)
+    magnus = p[lay.MAGNUS_COEF]
+    if magnus != 0.0:
+        k = 0.5 * rho * scalars[ak.REFERENCE_AREA] * magnus * p[lay.SPIN_RADIUS] / p[lay.SPIN_INERTIA]
+        magnus_x = k * (ly * vz - lz * vy)
+        magnus_y = k * (lz * vx - lx * vz)
+        magnus_z = k * (lx * vy - ly * vx)
+    else:
+        magnus_x = 0.0
+        magnus_y = 0.0
+        magnus_z = 0.0
 
-    # eq:TotalAcc
-    ax = fx / mass
-    ay = fy / mass
-    az = fz / mass - gravity
+    # eq:TotalAcc (with the Magnus force, zero unless the body has one)
+    if magnus != 0.0:
+        ax = (fx + magnus_x) / mass
+        ay = (fy + magnus_y) / mass
+        az = (fz + magnus_z) / mass - gravity
+    else:
+        ax = fx / mass
+        ay = fy / mass
+        az = fz / mass - gravity
     dydt[lay.VX] = ax
     dydt[lay.VY] = ay
     dydt[lay.VZ] = az
@@ -227,6 +265,10 @@ def rhs(y, p, kernel, dydt, diag):
     mx = -arm * (axy * fz - axz * fy)
     my = -arm * (axz * fx - axx * fz)
     mz = -arm * (axx * fy - axy * fx)
+    if off_x != 0.0 or off_y != 0.0 or off_z != 0.0:
+        mx += off_y * fz - off_z * fy
+        my += off_z * fx - off_x * fz
+        mz += off_x * fy - off_y * fx
     # a pitching moment of the body's own (core.aerokernel, cm_coef: CM times the reference length):
     # q S cm about v_hat x e_hat, nose up; a ring's kernel has none and skips this
     if cm_coef.shape[1] == breaks.shape[0] - 1 and enorm > 1e-14:

@@ -42,7 +42,14 @@ WIND_PROFILE = 17
 WIND_REF_HEIGHT = 18  #: height at which the profile's wind is given, m
 WIND_ROUGHNESS = 19  #: roughness length of the logarithmic profile, m
 WIND_EXPONENT = 20  #: exponent of the power-law profile
-N_PARAMS = 21
+#: The ring's missing terms (sec:OpenIssues, item v), zero for every shipped body
+#: (:mod:`ringwing.core.dynamics`): the coefficient of a Magnus side force from the spin and the
+#: crossflow, and the offset of the centre of pressure from the axis along the lift direction and
+#: normal to the plane of axis and airspeed, m
+MAGNUS_COEF = 21
+COP_OFFSET = 22
+COP_OFFSET_SIDE = 23
+N_PARAMS = 24
 WIND_UNIFORM, WIND_LOG, WIND_POWER = 0, 1, 2
 WIND_PROFILES = {"uniform": WIND_UNIFORM, "log": WIND_LOG, "power": WIND_POWER}
 #: Gusts (:func:`ringwing.core.wind.gust_modes`) follow the N_PARAMS entries of a row: each
