@@ -20,7 +20,7 @@ import base64
 
 from . import compute, views
 from .fields import OBSERVATION_FIELDS, FieldError
-from .inputs import NO_COMPARISON, read_form, ring_texts
+from .inputs import NO_COMPARISON, read_form, ring_texts, wind_fields_applying
 from .observations import read_observations
 
 #: Leave the output as it is (:mod:`.wiring` turns it into ``dash.no_update``).
@@ -46,6 +46,26 @@ def step_fields(method: str | None) -> tuple[bool, bool]:
     """Which step field is disabled: ``(dt disabled, rtol disabled)`` (rk45 takes rtol, the others dt)."""
     adaptive = (method or "rk45") == "rk45"
     return adaptive, not adaptive
+
+
+#: The wind's controls that apply only with a wind speed, a profile or gusts (the rest always do).
+WIND_DEPENDENT = (
+    "wind_direction",
+    "wind_direction_pm",
+    "wind_profile",
+    "wind_height",
+    "roughness",
+    "wind_exponent",
+    "gust_length",
+    "gust_seed",
+)
+
+
+def wind_fields(speed: str | None, profile: str | None, gusts: str | None) -> tuple[bool, ...]:
+    """Which of :data:`WIND_DEPENDENT` are disabled, for the wind speed's and the gust intensity's
+    texts and the profile (:func:`~.inputs.wind_fields_applying`: the fields that change nothing)."""
+    applying = wind_fields_applying({"wind_speed": speed, "wind_profile": profile, "gust_intensity": gusts})
+    return tuple(name not in applying for name in WIND_DEPENDENT)
 
 
 #: Key of a stored spec that holds the form's texts as flown (the last good value of each field).
@@ -262,4 +282,5 @@ __all__ = [
     "step_fields",
     "upload_observations",
     "upload_table",
+    "wind_fields",
 ]

@@ -2,9 +2,10 @@
 
 Everything here calls the library (:func:`ringwing.simulate`,
 :func:`ringwing.analysis.corridor`, :func:`~ringwing.analysis.sweep`,
-:func:`~ringwing.analysis.optimize`); the explorer adds no physics.  Results
-are memoized by the spec: redrawing with other axes, downloading or exporting
-the figure flies nothing again.
+:func:`~ringwing.analysis.optimize`); the explorer adds no physics.  Every flight (the
+nominal one, the corridor's, the second model's, the study's and its parabolas) flies in the
+spec's :func:`environment`, the wind of the form.  Results are memoized by the spec:
+redrawing with other axes, downloading or exporting the figure flies nothing again.
 
 The library's refusals (a ring or launch it cannot fly, a step beyond its
 method's stability bound) come back as :class:`~.fields.FieldError` on the
@@ -25,7 +26,7 @@ import warnings
 import numpy as np
 
 from .fields import FieldError
-from .inputs import ADAPTIVE, field_of
+from .inputs import ADAPTIVE, field_of, wind_of
 from .models import model_for
 
 #: Step of the corridor's common time grid, s (the paper's plots: 0.01 s).
@@ -103,6 +104,17 @@ def objects(spec: dict):
     return body, Launch(**spec["launch"])
 
 
+def environment(spec: dict):
+    """The :class:`~ringwing.Environment` of a spec: the paper's air with the spec's wind.
+
+    Still air (a spec's ``wind`` None, or a spec stored before the wind) is ``Environment()``,
+    the environment ``simulate`` flies without one: the same flight, to the last bit.
+    """
+    from ..launch import Environment
+
+    return Environment(wind=wind_of(spec.get("wind")))
+
+
 def settings(spec: dict) -> dict:
     """The integration keywords of ``simulate`` (and the batches): ``method`` and ``dt`` or ``rtol``."""
     step = {"rtol": spec["rtol"]} if spec["method"] == ADAPTIVE else {"dt": spec["dt"]}
@@ -137,7 +149,7 @@ def _fly(spec: dict, aero: dict, notices: list):
     with _library_calls(notices):
         model, fit_notices = model_for(aero, ring)
         notices.extend(fit_notices)
-        flight = simulate(ring, launch, aero=model, **settings(spec))
+        flight = simulate(ring, launch, aero=model, env=environment(spec), **settings(spec))
         return flight, flight.summary(), model
 
 
@@ -160,6 +172,7 @@ def _explore(key: str) -> Exploration:
                     ring,
                     launch,
                     model,
+                    environment(spec),
                     uncertainties=spec["uncertainties"],
                     output_dt=OUTPUT_DT,
                     progress=False,
@@ -204,6 +217,7 @@ def _study(key: str) -> Study:
 
     spec = json.loads(key)
     ring, launch = objects(spec)
+    env = environment(spec)
     notices: list[str] = []
     uncertainties = {k: v for k, v in spec["uncertainties"].items() if k != "angle"}
     with _library_calls(notices):
@@ -213,6 +227,7 @@ def _study(key: str) -> Study:
             ring,
             launch,
             model,
+            env,
             param="angle",
             values=STUDY_ANGLES,
             band="corridor",
@@ -220,7 +235,8 @@ def _study(key: str) -> Study:
             progress=False,
             **settings(spec),
         )
-        parabola = simulate_many(ring, launch, "none", values={"angle": STUDY_ANGLES}, progress=False)
+        # in the same air: a uniform wind moves no parabola (no aerodynamics), but nothing is left out
+        parabola = simulate_many(ring, launch, "none", env, values={"angle": STUDY_ANGLES}, progress=False)
     table = pd.DataFrame(
         {
             "angle_deg": STUDY_ANGLES,
@@ -235,6 +251,7 @@ def _study(key: str) -> Study:
                 ring,
                 launch,
                 model,
+                env,
                 param="angle",
                 bounds=STUDY_BOUNDS,
                 uncertainties=uncertainties,
@@ -266,6 +283,7 @@ __all__ = [
     "Study",
     "canonical",
     "compare",
+    "environment",
     "explore",
     "objects",
     "settings",

@@ -10,6 +10,7 @@ else is in the units of the command line (m/s, degrees, Hz, m, s).
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 
 from ..bodies import XZYLO_PAINTED
@@ -41,6 +42,9 @@ class NumberField:
         (<= with ``closed_high``); ``None`` is no bound.
     whole : bool
         Only whole numbers.
+    shown : str or None
+        The default's text when :func:`format_number` would round it (``"1/7"``); read back, it
+        is the default exactly.
     """
 
     name: str
@@ -52,11 +56,12 @@ class NumberField:
     closed_low: bool = False
     closed_high: bool = False
     whole: bool = False
+    shown: str | None = None
 
     @property
     def default_text(self) -> str:
         """The default as the field shows it."""
-        return format_number(self.default)
+        return self.shown or format_number(self.default)
 
     def read(self, text) -> float:
         """The number in ``text``.
@@ -74,7 +79,7 @@ class NumberField:
         if isinstance(text, bool):
             raise FieldError(self.name, f"{text!r} is not a number")
         try:
-            value = float(text.strip().replace("\u2212", "-")) if isinstance(text, str) else float(text)
+            value = _number(text.strip().replace("\u2212", "-")) if isinstance(text, str) else float(text)
         except (TypeError, ValueError):
             raise FieldError(self.name, f"{str(text).strip()!r} is not a number") from None
         if not math.isfinite(value):
@@ -99,6 +104,25 @@ class NumberField:
         low = None if self.low is None else (">= " if self.closed_low else "> ") + format_number(self.low)
         high = None if self.high is None else ("<= " if self.closed_high else "< ") + format_number(self.high)
         return " and ".join(b for b in (low, high) if b) + unit if (low or high) else "a number"
+
+
+#: A fraction as typed, ``1/7``: numerator and denominator.
+_FRACTION = re.compile(r"^\s*([^/\s]+)\s*/\s*([^/\s]+)\s*$")
+
+
+def _number(text: str) -> float:
+    """The number in ``text``: a decimal (``"0.03"``, ``"1e-3"``) or a fraction (``"1/7"``).
+
+    A zero denominator gives inf (refused as not finite); anything else raises ValueError.
+    """
+    try:
+        return float(text)
+    except ValueError:
+        match = _FRACTION.match(text)
+        if not match:
+            raise
+        numerator, denominator = float(match.group(1)), float(match.group(2))
+        return numerator / denominator if denominator != 0.0 else math.inf
 
 
 def format_number(value: float) -> str:
@@ -194,6 +218,89 @@ UNCERTAINTY_FIELDS = tuple(
     for f in LAUNCH_FIELDS
 )
 
+#: The wind values in the registry, with their defaults (still air, and a headwind's direction
+#: of a launch with heading 0 once a speed is given); labels in the explorer's words.
+_WIND_DEFAULTS = {
+    "wind_speed": ("wind speed", 0.0),
+    "wind_direction": ("wind direction (towards)", 180.0),
+    "gust_intensity": ("gust intensity", 0.0),
+    "gust_seed": ("gust seed", 0),
+}
+
+
+def _registry_field(name: str) -> NumberField:
+    """A wind field whose unit and domain are the parameter registry's (:mod:`ringwing.parameters`)."""
+    p = PARAMETERS[name]
+    label, default = _WIND_DEFAULTS[name]
+    return NumberField(
+        p.field or name,
+        label,
+        "" if p.unit == "1" else p.unit,
+        default,
+        low=p.low,
+        high=None if math.isinf(p.high) else p.high,
+        closed_low=p.closed_low,
+        closed_high=p.closed_high,
+        whole=name == "gust_seed",
+    )
+
+
+def _wind_field(name: str, label: str, unit: str, default: float, shown: str | None = None) -> NumberField:
+    """A wind field the registry does not hold: :class:`ringwing.Wind` checks its domain."""
+    return NumberField(name, label, unit, default, shown=shown)
+
+
+def _wind_fields():
+    from ..wind import OPEN_TERRAIN_EXPONENT, OPEN_TERRAIN_ROUGHNESS, STANDARD_HEIGHT
+
+    speed, direction = _registry_field("wind_speed"), _registry_field("wind_direction")
+    return (
+        (speed, direction),
+        (
+            _wind_field("wind_height", "reference height", "m", STANDARD_HEIGHT),
+            _wind_field("roughness", "roughness length", "m", OPEN_TERRAIN_ROUGHNESS),
+            _wind_field("wind_exponent", "exponent", "", OPEN_TERRAIN_EXPONENT, shown="1/7"),
+        ),
+        (
+            _registry_field("gust_intensity"),
+            # tens of metres near the ground (ringwing.Gusts); the command line has no default
+            _wind_field("gust_length", "gust length scale", "m", DEFAULT_GUST_LENGTH),
+            _registry_field("gust_seed"),
+        ),
+    )
+
+
+#: Default length scale of the gusts in the explorer, m.
+DEFAULT_GUST_LENGTH = 20.0
+#: The mean wind (speed, direction), its profile's fields and the gusts' fields, as the command
+#: line's ``--wind --wind-direction``, ``--wind-height --roughness --wind-exponent`` and
+#: ``--gusts --gust-length --gust-seed`` (docs/physics.md, 'Wind').
+MEAN_WIND_FIELDS, PROFILE_FIELDS, GUST_FIELDS = _wind_fields()
+WIND_FIELDS = (*MEAN_WIND_FIELDS, *PROFILE_FIELDS, *GUST_FIELDS)
+#: Wind field -> the :class:`ringwing.Wind` (or, for the gusts, :class:`ringwing.Gusts`) attribute.
+WIND_ATTRIBUTES = {
+    "wind_speed": "speed",
+    "wind_direction": "direction_deg",
+    "wind_height": "reference_height",
+    "roughness": "roughness_length",
+    "wind_exponent": "exponent",
+}
+GUST_ATTRIBUTES = {"gust_intensity": "intensity", "gust_length": "length_scale", "gust_seed": "seed"}
+#: Profile field -> the profiles it applies to (``--wind-height``: log or power, and so on).
+PROFILES_OF = {"wind_height": ("log", "power"), "roughness": ("log",), "wind_exponent": ("power",)}
+#: The uncertainty (one sigma) of the wind's speed and direction, default none: the paper's gym.
+WIND_UNCERTAINTY_FIELDS = tuple(
+    NumberField(f.name + PLUS_MINUS, f"uncertainty of the {what}", f.unit, 0.0, low=0.0, closed_low=True)
+    for f, what in zip(MEAN_WIND_FIELDS, ("wind speed", "wind direction"), strict=True)
+)
+#: Field -> the study parameter (:data:`ringwing.parameters.PARAMETERS`) of every value with an
+#: uncertainty field.
+UNCERTAIN_PARAMETERS = {
+    **{name: parameter for name, (_, parameter) in LAUNCH_ATTRIBUTES.items()},
+    "wind_speed": "wind_speed",
+    "wind_direction": "wind_direction",
+}
+
 #: The step of a fixed-step method and the tolerance of rk45 (the library's defaults).
 INTEGRATION_FIELDS = (
     NumberField("dt", "time step", "s", 1e-3, low=0.0),
@@ -205,19 +312,37 @@ OBSERVATION_FIELDS = (NumberField("obs_offset", "launch time on the track's cloc
 
 NUMBER_FIELDS = {
     f.name: f
-    for f in (*RING_FIELDS, *LAUNCH_FIELDS, *UNCERTAINTY_FIELDS, *INTEGRATION_FIELDS, *OBSERVATION_FIELDS)
+    for f in (
+        *RING_FIELDS,
+        *LAUNCH_FIELDS,
+        *UNCERTAINTY_FIELDS,
+        *WIND_FIELDS,
+        *WIND_UNCERTAINTY_FIELDS,
+        *INTEGRATION_FIELDS,
+        *OBSERVATION_FIELDS,
+    )
 }
 
 __all__ = [
+    "DEFAULT_GUST_LENGTH",
+    "GUST_ATTRIBUTES",
+    "GUST_FIELDS",
     "INTEGRATION_FIELDS",
     "LAUNCH_ATTRIBUTES",
     "LAUNCH_FIELDS",
+    "MEAN_WIND_FIELDS",
     "NUMBER_FIELDS",
     "OBSERVATION_FIELDS",
     "PLUS_MINUS",
+    "PROFILES_OF",
+    "PROFILE_FIELDS",
     "RING_ATTRIBUTES",
     "RING_FIELDS",
     "UNCERTAINTY_FIELDS",
+    "UNCERTAIN_PARAMETERS",
+    "WIND_ATTRIBUTES",
+    "WIND_FIELDS",
+    "WIND_UNCERTAINTY_FIELDS",
     "FieldError",
     "NumberField",
     "format_number",

@@ -14,14 +14,22 @@ import math
 import re
 
 from .fields import (
+    GUST_ATTRIBUTES,
+    GUST_FIELDS,
     INTEGRATION_FIELDS,
     LAUNCH_ATTRIBUTES,
     LAUNCH_FIELDS,
+    MEAN_WIND_FIELDS,
     NUMBER_FIELDS,
     PLUS_MINUS,
+    PROFILE_FIELDS,
+    PROFILES_OF,
     RING_ATTRIBUTES,
     RING_FIELDS,
+    UNCERTAIN_PARAMETERS,
     UNCERTAINTY_FIELDS,
+    WIND_ATTRIBUTES,
+    WIND_UNCERTAINTY_FIELDS,
     FieldError,
 )
 
@@ -35,6 +43,7 @@ CHOICES = {
     "preset": "xzylo-painted",
     "spin_direction": "cw",
     "aero": "k-omega-sst",
+    "wind_profile": "uniform",
     "method": ADAPTIVE,
 }
 #: The uncertainties of the ring, the air and the CFD that the paper gives, added when asked.
@@ -61,8 +70,8 @@ def field_of(message: str) -> str | None:
     """The field a library message is about (``"thickness: ..."`` -> ``"thickness"``), else None."""
     match = _UNCERTAINTY_OF.match(message)
     if match:
-        launch = {parameter: name for name, (_, parameter) in LAUNCH_ATTRIBUTES.items()}
-        return launch[match.group(1)] + PLUS_MINUS if match.group(1) in launch else None
+        fields = {parameter: name for name, parameter in UNCERTAIN_PARAMETERS.items()}
+        return fields[match.group(1)] + PLUS_MINUS if match.group(1) in fields else None
     match = _NAME.match(message)
     return _LIBRARY_NAMES.get(match.group(1)) if match else None
 
@@ -138,12 +147,93 @@ def _launch(form: dict, messages: dict) -> dict | None:
 def _uncertainties(form: dict, aero: str | None, messages: dict) -> dict:
     from ..analysis.parameters import paper_uncertainties
 
-    values = _read_numbers(form, UNCERTAINTY_FIELDS, messages)
-    deltas = {LAUNCH_ATTRIBUTES[name.removesuffix(PLUS_MINUS)][1]: v for name, v in values.items() if v > 0}
+    applying = wind_fields_applying(form)
+    wind = [f for f in WIND_UNCERTAINTY_FIELDS if f.name in applying]
+    values = _read_numbers(form, (*UNCERTAINTY_FIELDS, *wind), messages)
+    deltas = {UNCERTAIN_PARAMETERS[name.removesuffix(PLUS_MINUS)]: v for name, v in values.items() if v > 0}
     if form.get("paper_terms"):
         paper = paper_uncertainties(aero if isinstance(aero, str) else "k-omega-sst")
         deltas.update({k: paper[k] for k in PAPER_TERMS if k in paper})
     return deltas
+
+
+def _is_zero(field, text) -> bool:
+    """True when ``text`` reads as 0 in ``field`` (text that does not read is not 0: it gets a message)."""
+    try:
+        return field.read(text) == 0
+    except FieldError:
+        return False
+
+
+def wind_fields_applying(form: dict) -> set[str]:
+    """The wind fields (and their uncertainties, and the profile) that change the flight of ``form``.
+
+    As on the command line (``--wind-profile`` needs ``--wind``, ``--roughness`` needs
+    ``--wind-profile log``, ``--gust-length`` needs ``--gusts``): the direction and the profile
+    apply when the wind speed is not 0, the reference height to the log and power profiles,
+    the roughness length to the log profile, the exponent to the power law, and the gusts'
+    length scale and seed when their intensity is not 0.  The page greys the others out and
+    :func:`read_form` does not read them.
+    """
+    speed, direction = MEAN_WIND_FIELDS
+    intensity = GUST_FIELDS[0]
+    applying = {speed.name, speed.name + PLUS_MINUS, intensity.name}
+    if not _is_zero(speed, form.get(speed.name)):
+        profile = form.get("wind_profile") or CHOICES["wind_profile"]
+        applying |= {direction.name, direction.name + PLUS_MINUS, "wind_profile"}
+        applying |= {name for name, profiles in PROFILES_OF.items() if profile in profiles}
+    if not _is_zero(intensity, form.get(intensity.name)):
+        applying |= {f.name for f in GUST_FIELDS}
+    return applying
+
+
+#: Attributes of a :class:`ringwing.Wind` or :class:`ringwing.Gusts` -> the field that holds them.
+_WIND_FIELD_OF = {
+    **{attribute: name for name, attribute in WIND_ATTRIBUTES.items()},
+    "profile": "wind_profile",
+    **{attribute: name for name, attribute in GUST_ATTRIBUTES.items()},
+    "vertical_intensity": "gust_intensity",  # half the intensity
+}
+
+
+def wind_of(spec_wind: dict | None):
+    """The :class:`ringwing.Wind` of a spec's ``wind`` entry (None: still air)."""
+    from ..wind import STILL_AIR, Gusts, Wind
+
+    if spec_wind is None:
+        return STILL_AIR
+    gusts = spec_wind.get("gusts")
+    mean = {k: v for k, v in spec_wind.items() if k != "gusts"}
+    return Wind(**mean, gusts=None if gusts is None else Gusts(**gusts))
+
+
+def _wind(form: dict, messages: dict) -> dict | None:
+    """The wind as plain values (the keywords of :class:`ringwing.Wind`), None for still air.
+
+    Only the fields that apply are read (:func:`wind_fields_applying`); the Wind's own checks
+    (a roughness length <= 0, a reference height not above it, an exponent outside 0 to 1)
+    come back on the field that holds the value.
+    """
+    from ..errors import InputError
+
+    applying = wind_fields_applying(form)
+    fields = [f for f in (*MEAN_WIND_FIELDS, *PROFILE_FIELDS, *GUST_FIELDS) if f.name in applying]
+    values = _read_numbers(form, fields, messages)
+    if len(values) < len(fields):
+        return None
+    wind = {WIND_ATTRIBUTES[n]: v for n, v in values.items() if n in WIND_ATTRIBUTES}
+    gusts = {GUST_ATTRIBUTES[n]: v for n, v in values.items() if n in GUST_ATTRIBUTES}
+    if "wind_profile" in applying:
+        wind["profile"] = form.get("wind_profile") or CHOICES["wind_profile"]
+    wind["gusts"] = gusts if gusts["intensity"] > 0 else None
+    if wind["speed"] == 0 and wind["gusts"] is None:
+        return None  # still air: the flight of the paper's gym, as without a wind
+    try:
+        wind_of(wind)
+    except InputError as exc:
+        messages[_WIND_FIELD_OF.get(exc.field, MEAN_WIND_FIELDS[0].name)] = exc.words("")
+        return None
+    return wind
 
 
 def model_names() -> tuple[str, ...]:
@@ -202,20 +292,24 @@ def read_form(form: dict, table: dict | None = None) -> tuple[dict | None, dict]
     Returns
     -------
     spec : dict or None
-        ``ring``, ``launch``, ``uncertainties``, ``aero``, ``method`` and
-        ``dt`` or ``rtol``, as plain values; None when any field is wrong.
+        ``ring``, ``launch``, ``wind`` (the keywords of :class:`ringwing.Wind`, with ``gusts``
+        those of :class:`ringwing.Gusts` or None; the whole entry None for still air),
+        ``uncertainties``, ``aero``, ``method`` and ``dt`` or ``rtol``, as plain values; None
+        when any field is wrong.
     messages : dict
         Field name -> what is wrong with it (empty when ``spec`` is given).
     """
     messages: dict[str, str] = {}
     ring = _ring(form, messages)
     launch = _launch(form, messages)
+    wind = _wind(form, messages)
     aero = _aero(form, table, messages)
     uncertainties = _uncertainties(form, (aero or {}).get("name"), messages)
     integration = _integration(form, messages)
     if messages:
         return None, messages
-    return {"ring": ring, "launch": launch, "aero": aero, "uncertainties": uncertainties, **integration}, {}
+    spec = {"ring": ring, "launch": launch, "wind": wind, "aero": aero, "uncertainties": uncertainties}
+    return {**spec, **integration}, {}
 
 
 __all__ = [
@@ -227,4 +321,6 @@ __all__ = [
     "field_of",
     "read_form",
     "ring_texts",
+    "wind_fields_applying",
+    "wind_of",
 ]

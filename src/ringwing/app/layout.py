@@ -11,12 +11,18 @@ from __future__ import annotations
 from . import views
 from ._dash import dcc, html
 from .fields import (
+    GUST_FIELDS,
     INTEGRATION_FIELDS,
     LAUNCH_FIELDS,
+    MEAN_WIND_FIELDS,
     OBSERVATION_FIELDS,
     PLUS_MINUS,
+    PROFILE_FIELDS,
+    PROFILES_OF,
     RING_FIELDS,
     UNCERTAINTY_FIELDS,
+    WIND_FIELDS,
+    WIND_UNCERTAINTY_FIELDS,
 )
 from .figures import CONFIG, empty
 from .inputs import CHOICES, NO_COMPARISON, PAPER_TERMS, UPLOADED_TABLE, model_options
@@ -26,9 +32,11 @@ from .observations import CAMERAS, LENGTH_UNITS
 #: Fields with a message beside them: the number fields of the form and the choices that can be wrong.
 MESSAGE_FIELDS = (
     *(f.name for f in (*RING_FIELDS, *LAUNCH_FIELDS, *UNCERTAINTY_FIELDS, *INTEGRATION_FIELDS)),
+    *(f.name for f in (*WIND_FIELDS, *WIND_UNCERTAINTY_FIELDS)),
     "aero",
     "method",
     "spin_direction",
+    "wind_profile",
 )
 
 
@@ -54,9 +62,11 @@ def _unit(field) -> html.Span:
     return html.Span(field.unit, className="unit")
 
 
-def _row(field) -> html.Div:
+def _row(field, applies: str = "") -> html.Div:
+    """A number field's row; ``applies`` says when it applies (``"log profile"``), if not always."""
+    label = f"{field.label} ({applies})" if applies else field.label
     return html.Div(
-        [html.Label(field.label, htmlFor=field.name), number(field), _unit(field), message(field.name)],
+        [html.Label(label, htmlFor=field.name), number(field), _unit(field), message(field.name)],
         className="row",
     )
 
@@ -133,6 +143,41 @@ def _launch_section():
     )
 
 
+#: The wind's profiles, as the drop-down offers them.
+WIND_PROFILE_OPTIONS = [
+    {"label": "uniform (the same at every height)", "value": "uniform"},
+    {"label": "log (boundary layer over ground of a roughness length)", "value": "log"},
+    {"label": "power (power law of an exponent)", "value": "power"},
+]
+
+
+def _wind_section():
+    speed, direction = MEAN_WIND_FIELDS
+    speed_pm, direction_pm = WIND_UNCERTAINTY_FIELDS
+    return html.Fieldset(
+        [
+            html.Legend("Wind (default: still air, the paper's gym)"),
+            _launch_row(speed, speed_pm),
+            _launch_row(direction, direction_pm),
+            _choice("wind_profile", "profile", WIND_PROFILE_OPTIONS, CHOICES["wind_profile"]),
+            *[_row(f, " or ".join(PROFILES_OF[f.name]) + " profile") for f in PROFILE_FIELDS],
+            _row(GUST_FIELDS[0]),
+            *[_row(f, "with gusts") for f in GUST_FIELDS[1:]],
+            html.P(
+                "The direction is where the wind blows towards, counter-clockwise from the x axis "
+                "seen from above: 180 is a headwind of a launch with heading 0, -90 blows to its "
+                "right. The speed is at the reference height (everywhere for uniform); the launch "
+                "values are against the ground. The gust intensity is each horizontal component's "
+                "standard deviation (the vertical one is half). Greyed-out fields change nothing "
+                "and are not read: the direction and the profile need a wind speed, the reference "
+                "height the log or power profile, the roughness length the log one, the exponent "
+                "the power law, and the gust length scale and seed a gust intensity.",
+                className="hint",
+            ),
+        ]
+    )
+
+
 def _aero_section():
     models = [*model_options(), {"label": "uploaded table (below)", "value": UPLOADED_TABLE}]
     return html.Fieldset(
@@ -161,7 +206,8 @@ def _integration_section():
 
 def _inputs():
     return html.Div(
-        [_ring_section(), _launch_section(), _aero_section(), _integration_section()], className="inputs"
+        [_ring_section(), _launch_section(), _wind_section(), _aero_section(), _integration_section()],
+        className="inputs",
     )
 
 

@@ -10,12 +10,29 @@ from __future__ import annotations
 
 from . import callbacks as cb
 from ._dash import Input, Output, State, html, no_update
-from .fields import INTEGRATION_FIELDS, LAUNCH_FIELDS, RING_FIELDS, UNCERTAINTY_FIELDS
+from .fields import (
+    INTEGRATION_FIELDS,
+    LAUNCH_FIELDS,
+    RING_FIELDS,
+    UNCERTAINTY_FIELDS,
+    WIND_FIELDS,
+    WIND_UNCERTAINTY_FIELDS,
+)
 from .inputs import CHOICES
 from .layout import MESSAGE_FIELDS
 
 #: Number fields of the form, in the order the flight callback receives them.
-FORM_FIELDS = tuple(f.name for f in (*RING_FIELDS, *LAUNCH_FIELDS, *UNCERTAINTY_FIELDS, *INTEGRATION_FIELDS))
+FORM_FIELDS = tuple(
+    f.name
+    for f in (
+        *RING_FIELDS,
+        *LAUNCH_FIELDS,
+        *UNCERTAINTY_FIELDS,
+        *WIND_FIELDS,
+        *WIND_UNCERTAINTY_FIELDS,
+        *INTEGRATION_FIELDS,
+    )
+)
 #: Choices of the form, likewise.
 FORM_CHOICES = tuple(CHOICES)
 
@@ -53,6 +70,15 @@ def register(app) -> None:
     @app.callback(Output("dt", "disabled"), Output("rtol", "disabled"), Input("method", "value"))
     def _steps(method):
         return cb.step_fields(method)
+
+    @app.callback(
+        [Output(name, "disabled") for name in cb.WIND_DEPENDENT],
+        Input("wind_speed", "value"),
+        Input("wind_profile", "value"),
+        Input("gust_intensity", "value"),
+    )
+    def _wind(speed, profile, gusts):
+        return list(cb.wind_fields(speed, profile, gusts))
 
     @app.callback(
         Output("spec", "data"),
