@@ -198,3 +198,32 @@ def test_downloads_of_the_trajectory_and_the_figure(page):
     with page.expect_download() as download:
         page.click("#download-png")
     assert Path(download.value.path()).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def _summary_changes(page, before: str) -> None:
+    page.wait_for_function(
+        f"document.querySelector('#summary tbody tr td:nth-child(2)').textContent !== {before!r}"
+    )
+
+
+def test_a_wind_changes_the_summary_and_its_fields_apply_with_their_profile(page):
+    """Issue 18, item 1: a 3 m/s headwind (the default direction, 180 deg) shortens launch 1; the
+    roughness length applies to the log profile only, and a bad one gets its message."""
+    still = _distance(page)
+    assert page.is_disabled("#wind_direction") and page.is_disabled("#roughness")  # still air
+    page.fill("#wind_speed", "3")
+    page.press("#wind_speed", "Enter")
+    _summary_changes(page, still)
+    headwind = _distance(page)
+    assert float(headwind) < float(still) - 1.0  # 39.55 m against 41.00 m
+    assert page.is_enabled("#wind_direction") and page.is_disabled("#roughness")
+    _choose(page, "wind_profile", "log (boundary layer over ground of a roughness length)")
+    page.wait_for_function("!document.getElementById('roughness').disabled")
+    _summary_changes(page, headwind)  # weaker near the ground: 40.31 m
+    assert float(headwind) < float(_distance(page)) < float(still)
+    assert page.is_disabled("#wind_exponent")
+    shown = _distance(page)
+    page.fill("#roughness", "0")
+    page.press("#roughness", "Enter")
+    page.wait_for_function("document.getElementById('roughness-msg').textContent.includes('not allowed')")
+    assert "> 0 m" in page.locator("#roughness-msg").text_content() and _distance(page) == shown
