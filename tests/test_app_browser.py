@@ -217,7 +217,7 @@ def test_a_wind_changes_the_summary_and_its_fields_apply_with_their_profile(page
     headwind = _distance(page)
     assert float(headwind) < float(still) - 1.0  # 39.55 m against 41.00 m
     assert page.is_enabled("#wind_direction") and page.is_disabled("#roughness")
-    _choose(page, "wind_profile", "log (boundary layer over ground of a roughness length)")
+    _choose(page, "wind_profile", "log (boundary layer)")
     page.wait_for_function("!document.getElementById('roughness').disabled")
     _summary_changes(page, headwind)  # weaker near the ground: 40.31 m
     assert float(headwind) < float(_distance(page)) < float(still)

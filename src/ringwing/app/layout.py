@@ -25,7 +25,15 @@ from .fields import (
     WIND_UNCERTAINTY_FIELDS,
 )
 from .figures import CONFIG, empty
-from .inputs import CHOICES, NO_COMPARISON, PAPER_TERMS, UPLOADED_TABLE, model_options
+from .inputs import (
+    CHOICES,
+    NO_COMPARISON,
+    PAPER_TERMS,
+    UPLOADED_TABLE,
+    default_form,
+    model_options,
+    wind_fields_applying,
+)
 from .models import CLAMP_LABEL
 from .observations import CAMERAS, LENGTH_UNITS
 
@@ -62,22 +70,27 @@ def _unit(field) -> html.Span:
     return html.Span(field.unit, className="unit")
 
 
-def _row(field, applies: str = "") -> html.Div:
+def _row(field, applies: str = "", disabled: bool = False) -> html.Div:
     """A number field's row; ``applies`` says when it applies (``"log profile"``), if not always."""
     label = f"{field.label} ({applies})" if applies else field.label
     return html.Div(
-        [html.Label(label, htmlFor=field.name), number(field), _unit(field), message(field.name)],
+        [
+            html.Label(label, htmlFor=field.name),
+            number(field, disabled=disabled),
+            _unit(field),
+            message(field.name),
+        ],
         className="row",
     )
 
 
-def _launch_row(field, uncertainty) -> html.Div:
+def _launch_row(field, uncertainty, disabled: bool = False) -> html.Div:
     return html.Div(
         [
             html.Label(field.label, htmlFor=field.name),
-            number(field),
+            number(field, disabled=disabled),
             html.Span("\u00b1", className="pm"),
-            number(uncertainty, placeholder="sigma"),
+            number(uncertainty, placeholder="sigma", disabled=disabled),
             _unit(field),
             message(field.name),
             message(uncertainty.name),
@@ -86,17 +99,17 @@ def _launch_row(field, uncertainty) -> html.Div:
     )
 
 
-def _dropdown(id_, options, value) -> dcc.Dropdown:
-    return dcc.Dropdown(id=id_, options=options, value=value, clearable=False, searchable=False)
+def _dropdown(id_, options, value, **extra) -> dcc.Dropdown:
+    return dcc.Dropdown(id=id_, options=options, value=value, clearable=False, searchable=False, **extra)
 
 
 def _options(names) -> list[dict]:
     return [{"label": name, "value": name} for name in names]
 
 
-def _choice(name: str, label: str, options, value, *, row: str = "row") -> html.Div:
+def _choice(name: str, label: str, options, value, *, row: str = "row", **extra) -> html.Div:
     """A labelled drop-down, with a message slot in the form's rows."""
-    parts = [html.Label(label, htmlFor=name), _dropdown(name, options, value)]
+    parts = [html.Label(label, htmlFor=name), _dropdown(name, options, value, **extra)]
     return html.Div([*parts, message(name)] if row == "row" else parts, className=row)
 
 
@@ -143,35 +156,48 @@ def _launch_section():
     )
 
 
-#: The wind's profiles, as the drop-down offers them.
+#: The wind's profiles, as the drop-down offers them (the hint below says what each takes).
 WIND_PROFILE_OPTIONS = [
-    {"label": "uniform (the same at every height)", "value": "uniform"},
-    {"label": "log (boundary layer over ground of a roughness length)", "value": "log"},
-    {"label": "power (power law of an exponent)", "value": "power"},
+    {"label": "uniform", "value": "uniform"},
+    {"label": "log (boundary layer)", "value": "log"},
+    {"label": "power law", "value": "power"},
 ]
 
 
 def _wind_section():
     speed, direction = MEAN_WIND_FIELDS
     speed_pm, direction_pm = WIND_UNCERTAINTY_FIELDS
+    # greyed out from the start as the page's callback greys them out (no flash of enabled fields)
+    applying = wind_fields_applying(default_form())
     return html.Fieldset(
         [
             html.Legend("Wind (default: still air, the paper's gym)"),
             _launch_row(speed, speed_pm),
-            _launch_row(direction, direction_pm),
-            _choice("wind_profile", "profile", WIND_PROFILE_OPTIONS, CHOICES["wind_profile"]),
-            *[_row(f, " or ".join(PROFILES_OF[f.name]) + " profile") for f in PROFILE_FIELDS],
+            _launch_row(direction, direction_pm, disabled=direction.name not in applying),
+            _choice(
+                "wind_profile",
+                "profile",
+                WIND_PROFILE_OPTIONS,
+                CHOICES["wind_profile"],
+                disabled="wind_profile" not in applying,
+            ),
+            *[
+                _row(f, " or ".join(PROFILES_OF[f.name]) + " profile", f.name not in applying)
+                for f in PROFILE_FIELDS
+            ],
             _row(GUST_FIELDS[0]),
-            *[_row(f, "with gusts") for f in GUST_FIELDS[1:]],
+            *[_row(f, "with gusts", f.name not in applying) for f in GUST_FIELDS[1:]],
             html.P(
                 "The direction is where the wind blows towards, counter-clockwise from the x axis "
                 "seen from above: 180 is a headwind of a launch with heading 0, -90 blows to its "
-                "right. The speed is at the reference height (everywhere for uniform); the launch "
-                "values are against the ground. The gust intensity is each horizontal component's "
-                "standard deviation (the vertical one is half). Greyed-out fields change nothing "
-                "and are not read: the direction and the profile need a wind speed, the reference "
-                "height the log or power profile, the roughness length the log one, the exponent "
-                "the power law, and the gust length scale and seed a gust intensity.",
+                "right. The speed is at the reference height; uniform: everywhere, log: a boundary "
+                "layer over ground of the roughness length, power: a power law of the exponent "
+                "(both weaker near the ground). The launch values are against the ground. The gust "
+                "intensity is each horizontal component's standard deviation (the vertical one is "
+                "half). Greyed-out fields change nothing and are not read: the direction and the "
+                "profile need a wind speed, the reference height the log or power profile, the "
+                "roughness length the log one, the exponent the power law, and the gust length "
+                "scale and seed a gust intensity.",
                 className="hint",
             ),
         ]
