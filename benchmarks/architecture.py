@@ -27,7 +27,7 @@ LAYERS = (
         "ringwing._system",
     ),
     ("ringwing.parameters", "ringwing.aero"),
-    ("ringwing.bodies", "ringwing.launch"),
+    ("ringwing.bodies", "ringwing.launch", "ringwing.wind", "ringwing.disc"),
     ("ringwing._inputs", "ringwing.validity", "ringwing.results", "ringwing.scenario", "ringwing.flight"),
     ("ringwing.analysis",),
     ("ringwing.experiment",),

@@ -16,6 +16,7 @@ from importlib import import_module
 
 from ._version import __version__
 from .bodies import Body, Ring
+from .disc import Disc
 from .flight import Flight, simulate
 from .launch import Environment, Launch
 from .scenario import Scenario
@@ -25,6 +26,7 @@ _LAZY_MODULES = ("aero", "analysis", "experiment", "plotting", "results", "core"
 
 __all__ = [
     "Body",
+    "Disc",
     "Environment",
     "Flight",
     "Gusts",

@@ -59,6 +59,9 @@ def parameter_vectors(
     magnus_coef=0.0,
     cop_offset=0.0,
     cop_offset_side=0.0,
+    rim_radius=0.0,
+    spin_damping=0.0,
+    disc_damping=(0.0, 0.0, 0.0),
 ) -> np.ndarray:
     """The per-flight parameter vectors of :mod:`ringwing.core.layout`, one row per flight.
 
@@ -99,6 +102,10 @@ def parameter_vectors(
         Gust modes (:func:`ringwing.core.gusts.gust_modes`) appended to each row.
     magnus_coef, cop_offset, cop_offset_side : float or ndarray, optional
         The body's missing terms (:class:`ringwing.Body`), 0 by default.
+    rim_radius, spin_damping : float or ndarray, optional
+        A disc's rim radius (m) and spin damping (m s) (:class:`ringwing.Body`); 0 for a ring.
+    disc_damping : sequence of 3, optional
+        A disc's roll damping, pitch damping and roll from the spin, m s (:class:`ringwing.Body`).
 
     Returns
     -------
@@ -122,6 +129,11 @@ def parameter_vectors(
         lay.MAGNUS_COEF: magnus_coef,
         lay.COP_OFFSET: cop_offset,
         lay.COP_OFFSET_SIDE: cop_offset_side,
+        lay.RIM_RADIUS: rim_radius,
+        lay.SPIN_DAMPING: spin_damping,
+        lay.ROLL_DAMPING: disc_damping[0],
+        lay.PITCH_DAMPING: disc_damping[1],
+        lay.SPIN_ROLL: disc_damping[2],
     }
     if wind_shape is not None:
         columns[lay.WIND_PROFILE] = lay.WIND_PROFILES[wind_shape.profile]

@@ -45,8 +45,6 @@ MAGNUS_LIMIT = 10.0
 
 def check_terms(body, radius: float) -> None:
     """Check (and store as floats) the missing terms of a Body or Ring: finite, and within range."""
-    from .errors import InputError
-
     coef = check.finite("magnus_coef", body.magnus_coef)
     if abs(coef) > MAGNUS_LIMIT:
         raise InputError(
@@ -94,6 +92,16 @@ class Body:
         (in [-10, 10]), and the centre of pressure's offset from the axis along the lift
         direction and normal to the plane of the axis and the airspeed, m (at most the spin
         radius, off the body beyond).
+    rim_radius : float
+        A flying disc's rim radius, m: it touches down at its lowest rim point, and its centre
+        of mass is its centre (``com_from_nose = 0``); 0 (the default) for a ring, which
+        touches down at its tip.
+    spin_damping : float
+        Spin damping ``k`` of a disc, m s: a torque ``q S k omega`` against the spin on top of
+        the wall shear (Hummel's ``-C_Nr`` times the diameter); 0 by default.
+    disc_damping : tuple of 3 floats
+        A disc's roll damping, pitch damping and roll torque from the spin, m s (Hummel's
+        coefficients times the diameter; :mod:`ringwing.core.dynamics`); zeros by default.
     """
 
     mass: float
@@ -106,13 +114,28 @@ class Body:
     magnus_coef: float = 0.0
     cop_offset: float = 0.0
     cop_offset_side: float = 0.0
+    rim_radius: float = 0.0
+    spin_damping: float = 0.0
+    disc_damping: tuple = (0.0, 0.0, 0.0)
 
     def __post_init__(self):
         for name in ("mass", "spin_inertia", "length", "spin_radius", "wetted_area", "reference_area"):
             object.__setattr__(self, name, check.positive(name, getattr(self, name)))
         check_terms(self, self.spin_radius)
+        for name in ("rim_radius", "spin_damping"):
+            object.__setattr__(self, name, check.non_negative(name, getattr(self, name)))
+        damping = tuple(check.finite(f"disc_damping[{i}]", v) for i, v in enumerate(self.disc_damping))
+        if len(damping) != 3:
+            raise InputError("disc_damping", f"{len(damping)} values; 3 are needed (roll, pitch, spin roll)")
+        object.__setattr__(self, "disc_damping", damping)
         object.__setattr__(self, "com_from_nose", check.finite("com_from_nose", self.com_from_nose))
-        if not 0.0 < self.com_from_nose < self.length:
+        if self.rim_radius > 0.0:  # a disc, centred on its COM: no tip ahead of it
+            if self.com_from_nose != 0.0:
+                raise InputError(
+                    "com_from_nose", f"{show(self.com_from_nose)} m is not allowed for a disc (a body with a "
+                    "rim); its centre of mass is its centre, 0", value=self.com_from_nose, allowed="0 m",
+                )  # fmt: skip
+        elif not 0.0 < self.com_from_nose < self.length:
             raise ValueError(
                 f"com_from_nose: {show(self.com_from_nose)} m is outside the body; "
                 f"it must lie in (0, {show(self.length)}) m behind the tip"

@@ -59,7 +59,18 @@ class Launch:
         towards y (left), in (-180, 180].  Default 0.
     spin_direction : str
         ``"cw"`` or ``"ccw"`` as seen by the thrower from behind; see
-        :data:`DEFAULT_SPIN_DIRECTION`.
+        :data:`DEFAULT_SPIN_DIRECTION`.  For a :class:`~ringwing.Disc`, as seen from above
+        (``"cw"``: a right-handed backhand or a left-handed forehand).
+    roll_deg : float
+        Roll of the body about its velocity at release, degrees, in [-90, 90], right-handed
+        about the flight direction; default 0.  It turns the axis about the velocity: a ring
+        launched with an angle of attack then meets the air in a tilted plane; a disc's right
+        edge goes down (with heading 0: anhyzer for a right-handed backhand, hyzer for a
+        forehand).
+
+    For a disc (:class:`~ringwing.Disc`) the axis is its upper normal: the velocity direction
+    pitched up by ``90 deg + aoa_deg``, so ``aoa_deg`` is the angle between the velocity and
+    the disc's plane (positive: the air meets its underside), then rolled by ``roll_deg``.
     """
 
     speed: float
@@ -69,6 +80,7 @@ class Launch:
     aoa_deg: float = 0.0
     heading_deg: float = 0.0
     spin_direction: str = DEFAULT_SPIN_DIRECTION
+    roll_deg: float = 0.0
 
     def __post_init__(self):
         checked = {
@@ -78,7 +90,13 @@ class Launch:
             "height": check.finite("height", self.height),
             "aoa_deg": check.open_interval("aoa_deg", self.aoa_deg, -90.0, 90.0, " deg"),
             "heading_deg": check.finite("heading_deg", self.heading_deg),
+            "roll_deg": check.finite("roll_deg", self.roll_deg),
         }
+        if not -90.0 <= checked["roll_deg"] <= 90.0:
+            raise InputError(
+                "roll_deg", f"{show(self.roll_deg)} deg is outside the allowed range [-90, 90] deg",
+                value=self.roll_deg, allowed="[-90, 90] deg",
+            )  # fmt: skip
         if checked["height"] <= 0.0:
             raise InputError(
                 "height",
@@ -118,22 +136,85 @@ class Launch:
         """+1 when the angular momentum points forward along the axis."""
         return SPIN_DIRECTIONS[self.spin_direction]
 
+    @property
+    def roll(self) -> float:
+        """Roll at release, rad."""
+        return math.radians(self.roll_deg)
+
     def velocity(self) -> np.ndarray:
         """Launch velocity vector ``v(t0)`` (section 'Basic Mechanics'), m/s."""
         return launch_vectors(self.speed, self.angle, self.aoa, self.heading)[0]
 
-    def axis(self) -> np.ndarray:
-        """Unit ring axis at release: the velocity direction pitched up by ``aoa``.
+    def axis(self, disc: bool = False) -> np.ndarray:
+        """Unit axis at release: the velocity pitched up by ``aoa`` (a disc: ``90 deg + aoa``), rolled.
 
-        With ``aoa_deg == 0`` this is eq:RingAxisInitial, ``R_axis = v/|v|``.
+        For a ring with ``aoa_deg == 0`` this is eq:RingAxisInitial, ``R_axis = v/|v|``.
         """
-        return launch_vectors(self.speed, self.angle, self.aoa, self.heading)[1]
+        return launch_vectors(self.speed, self.angle, self.aoa, self.heading, self.roll, disc)[1]
 
-    def initial_state(self, com_from_nose: float, spin_inertia: float) -> np.ndarray:
+    def initial_state(self, com_from_nose: float, spin_inertia: float, disc: bool = False) -> np.ndarray:
         """State vector at release for a body with the given COM and inertia (see :func:`initial_states`)."""
+        sign = disc_spin_sign(self.spin_sign) if disc else self.spin_sign
         return initial_states(
-            self.speed, self.angle, self.spin, self.height, self.aoa, self.heading, self.spin_sign,
-            com_from_nose, spin_inertia,
+            self.speed, self.angle, self.spin, self.height, self.aoa, self.heading, sign,
+            com_from_nose, spin_inertia, self.roll, disc,
+        )  # fmt: skip
+
+    @classmethod
+    def from_shotshaper(
+        cls, *, speed: float, omega: float, pitch: float, roll_angle: float = 0.0,
+        nose_angle: float = 0.0, position=(0.0, 0.0, 1.5), yaw: float = 0.0,
+    ) -> Launch:  # fmt: skip
+        """The launch of a disc thrown as shotshaper's ``DiscGolfDisc.shoot`` takes it, in its units.
+
+        shotshaper (K. E. Giljarhus et al., https://github.com/kegiljarhus/shotshaper) starts a
+        throw from ``speed`` (m/s), ``omega`` (the spin, rad/s; positive as a right-handed
+        backhand spins, clockwise seen from above), ``pitch`` (the launch angle, deg), ``yaw``
+        (deg, positive to the right), ``roll_angle`` and ``nose_angle`` (its Euler angles phi
+        and theta, deg) and ``position`` (m, z up).  Its ``initialize_shot`` makes the velocity
+        ``U (cos pitch cos yaw, -cos pitch sin yaw, sin pitch)`` and the attitude ``(phi,
+        theta, 0) + T_12(phi, theta, 0) (0, pitch, 0)``, whose disc normal in its Earth axes is
+        the last row of ``T_12``: ``(-sin theta, sin phi cos theta, cos phi cos theta)``.  This
+        Launch has the same velocity, the same normal and the same spin (docs/discs.md gives the
+        mapping; tests/test_disc.py checks it on three throws).
+
+        Raises
+        ------
+        ValueError
+            For a release away from the vertical through the origin (``position`` x or y not 0:
+            ringwing releases at ``(0, 0, height)``), or values a Launch refuses.
+        """
+        from .disc import shotshaper_state
+
+        velocity, normal = shotshaper_state(speed, pitch, yaw, roll_angle, nose_angle)
+        x, y, z = (float(v) for v in position)
+        if x != 0.0 or y != 0.0:
+            raise InputError(
+                "position", f"({show(x)}, {show(y)}, {show(z)}) m is not allowed; ringwing releases at "
+                "(0, 0, height): give (0, 0, z) and shift the flight by (x, y)", value=position,
+                allowed="(0, 0, z) m",
+            )  # fmt: skip
+        return cls.for_disc(velocity, normal, spin=omega, height=z)
+
+    @classmethod
+    def for_disc(cls, velocity, normal, *, spin: float, height: float) -> Launch:
+        """The disc launch of a velocity (m/s), an upper normal and a spin (rad/s, > 0 cw from above)."""
+        v = np.asarray(velocity, dtype=float)
+        n = np.asarray(normal, dtype=float) / np.linalg.norm(normal)
+        speed = float(np.linalg.norm(v))
+        v_hat = v / speed
+        angle = math.atan2(v[2], math.hypot(v[0], v[1]))
+        heading = math.atan2(v[1], v[0])
+        aoa = math.asin(max(-1.0, min(1.0, -float(n @ v_hat))))
+        reference = launch_vectors(speed, angle, aoa, heading, 0.0, True)[1]
+        # the roll turns the reference normal about the velocity into the given one
+        ref_perp = reference - (reference @ v_hat) * v_hat
+        n_perp = n - (n @ v_hat) * v_hat
+        roll = math.atan2(float(np.cross(ref_perp, n_perp) @ v_hat), float(ref_perp @ n_perp))
+        return cls(
+            speed=speed, angle_deg=math.degrees(angle), spin_hz=abs(spin) / (2 * math.pi), height=height,
+            aoa_deg=math.degrees(aoa), heading_deg=math.degrees(heading), roll_deg=math.degrees(roll),
+            spin_direction="cw" if spin >= 0 else "ccw",
         )  # fmt: skip
 
     def with_changes(self, **changes) -> Launch:
@@ -142,21 +223,22 @@ class Launch:
         return replace(self, **changes)
 
 
-def launch_vectors(speed, angle, aoa, heading):
+def launch_vectors(speed, angle, aoa, heading, roll=0.0, disc: bool = False):
     """Launch velocity and unit axis for scalars or arrays (SI, radians).
 
     ``v(t0) = speed (cos a cos psi, cos a sin psi, sin a)`` (section 'Basic
     Mechanics', with the heading ``psi``); the axis is the velocity direction
-    pitched up by the initial angle of attack in the vertical plane.
+    pitched up by the initial angle of attack in the vertical plane (a disc's normal: by
+    ``pi/2 + aoa``), then turned about the velocity by ``roll`` (right-handed; Rodrigues).
 
     Returns
     -------
     velocity, axis : ndarray, shape (..., 3)
     """
-    speed, angle, aoa, heading = np.broadcast_arrays(
-        *(np.asarray(v, dtype=float) for v in (speed, angle, aoa, heading))
+    speed, angle, aoa, heading, roll = np.broadcast_arrays(
+        *(np.asarray(v, dtype=float) for v in (speed, angle, aoa, heading, roll))
     )
-    pitch = angle + aoa
+    pitch = angle + aoa + (0.5 * math.pi if disc else 0.0)
     velocity = np.stack(
         [
             speed * np.cos(angle) * np.cos(heading),
@@ -168,21 +250,31 @@ def launch_vectors(speed, angle, aoa, heading):
     axis = np.stack(
         [np.cos(pitch) * np.cos(heading), np.cos(pitch) * np.sin(heading), np.sin(pitch)], axis=-1
     )
+    if np.any(roll != 0.0):  # (without a roll, the axis of before to the last bit)
+        v_hat = velocity / np.linalg.norm(velocity, axis=-1, keepdims=True)
+        c, s = np.cos(roll)[..., None], np.sin(roll)[..., None]
+        along = np.sum(v_hat * axis, axis=-1, keepdims=True)
+        axis = axis * c + np.cross(v_hat, axis) * s + v_hat * along * (1.0 - c)
     return velocity, axis
 
 
-def initial_states(speed, angle, spin, height, aoa, heading, spin_sign, com_from_nose, spin_inertia):
+def initial_states(
+    speed, angle, spin, height, aoa, heading, spin_sign, com_from_nose, spin_inertia, roll=0.0,
+    disc: bool = False,
+):  # fmt: skip
     """State vectors at release, for scalars or arrays of launches (SI, radians, rad/s).
 
     The tip starts at ``(0, 0, height)`` and the COM lies ``com_from_nose``
     behind it on the axis (the equation after eq:RingAxisInitial);
-    ``L = sign * I * omega * R_axis``.
+    ``L = sign * I * omega * R_axis``.  A disc (``disc``) has its centre at ``(0, 0, height)``
+    (``com_from_nose = 0``) and its normal as the axis; its ``spin_sign`` is the one of
+    :func:`disc_spin_sign`.
 
     Returns
     -------
     ndarray, shape (..., 9)
     """
-    velocity, axis = launch_vectors(speed, angle, aoa, heading)
+    velocity, axis = launch_vectors(speed, angle, aoa, heading, roll, disc)
     shape = velocity.shape[:-1]
     state = np.empty((*shape, lay.N_STATE))
     tip = np.zeros((*shape, 3))
@@ -196,6 +288,11 @@ def initial_states(speed, angle, spin, height, aoa, heading, spin_sign, com_from
     )
     state[..., lay.LX : lay.LZ + 1] = momentum[..., None] * axis
     return state
+
+
+def disc_spin_sign(spin_direction_sign):
+    """The core's spin sign of a disc from a Launch's ``spin_sign``: ``"cw"`` from above is ``L`` down."""
+    return -np.asarray(spin_direction_sign, dtype=float)
 
 
 #: Specific gas constant of dry air, J/(kg K).

@@ -280,6 +280,11 @@ PARAMETERS = {
             field="heading",
         ),
         Parameter(
+            "roll", "roll_deg", "deg", "roll about the velocity at release (a disc's hyzer or anhyzer)",
+            -90.0, 90.0, closed_low=True, closed_high=True, launch_field="roll_deg", search=(-45.0, 45.0),
+            fit_bounds=(-90.0, 90.0), fit_step=1.0, flag="--roll", field="roll",
+        ),
+        Parameter(
             "mass", "mass_kg", "kg", "ring mass", 0.0, _INF, body_field="mass", uncertainty=0.16e-3,
             fit_step=1e-3,
         ),

@@ -50,16 +50,30 @@ def _body_of(ring: Ring) -> Body:
 
 
 def resolve_ring(ring) -> tuple[Ring | None, Body]:
-    """Accept a :class:`Ring`, a preset name or a generic :class:`Body`."""
+    """Accept a :class:`Ring`, a preset name, a :class:`~ringwing.Disc` or a generic :class:`Body`."""
+    from .disc import Disc
+
     if isinstance(ring, str):
         ring = _preset(ring)
-    if isinstance(ring, Ring):
-        return ring, _body_of(ring)
+    if isinstance(ring, Ring | Disc):
+        return (ring if isinstance(ring, Ring) else None), _body_of(ring)
     if isinstance(ring, Body):
         return None, ring
     raise InputError(
-        "ring", f"{show(ring)} is not a Ring, a Body or one of the presets {Ring.preset_names()}", value=ring
-    )
+        "ring", f"{show(ring)} is not a Ring, a Disc, a Body or one of the presets {Ring.preset_names()}",
+        value=ring,
+    )  # fmt: skip
+
+
+def own_model(ring, aero):
+    """``aero``, or the body's own model when ``aero`` is left at its default and it has one (a Disc)."""
+    from .disc import Disc
+
+    return ring.aero if isinstance(ring, Disc) and isinstance(aero, str) and aero == DEFAULT_AERO else aero
+
+
+#: The aerodynamic model of a flight that names none: the paper's k-omega-SST tables.
+DEFAULT_AERO = "k-omega-sst"
 
 
 class KernelModel:
@@ -231,6 +245,7 @@ class Scenario:
         settings = integration_settings(
             method, dt=dt, rtol=rtol, max_step=max_step, t_max=t_max, max_steps=max_steps
         )
+        aero = own_model(ring, aero)  # a disc flies its own model unless aero= says otherwise
         ring_obj, body = resolve_ring(ring)
         model = resolve_aero(aero, ring_obj)
         name = aero if isinstance(aero, str) else None
@@ -256,13 +271,15 @@ class Scenario:
     def params(self) -> np.ndarray:
         """The per-flight parameter vector (:mod:`ringwing.core.layout`)."""
         return _parameter_vector(
-            self.body, self.env, self.launch.spin_sign, self.aero is not None, self.scales
-        )
+            self.body, self.env, body_spin_sign(self.body, self.launch.spin_sign), self.aero is not None,
+            self.scales,
+        )  # fmt: skip
 
     @cached_property
     def y0(self) -> np.ndarray:
         """The state at release (:meth:`ringwing.Launch.initial_state`)."""
-        return _initial_state(self.launch, self.body.com_from_nose, self.body.spin_inertia).copy()
+        disc = self.body.rim_radius > 0.0
+        return _initial_state(self.launch, self.body.com_from_nose, self.body.spin_inertia, disc).copy()
 
     def check(self, stacklevel: int = 2) -> None:
         """Refuse or warn about a flight outside the model's validity (:mod:`ringwing.validity`).
@@ -297,9 +314,16 @@ def _default_environment() -> Environment:
 
 
 @functools.lru_cache(maxsize=1024)
-def _initial_state(launch: Launch, com_from_nose: float, spin_inertia: float) -> np.ndarray:
+def _initial_state(launch: Launch, com_from_nose: float, spin_inertia: float, disc: bool) -> np.ndarray:
     # a copy is flown: the cached state is shared by every flight of this launch and body
-    return launch.initial_state(com_from_nose, spin_inertia)
+    return launch.initial_state(com_from_nose, spin_inertia, disc)
+
+
+def body_spin_sign(body: Body, spin_sign):
+    """The core's spin sign of a launch's ``spin_sign`` for ``body``: a disc's spin is named from above."""
+    from .launch import disc_spin_sign
+
+    return disc_spin_sign(spin_sign) if body.rim_radius > 0.0 else spin_sign
 
 
 #: The keyword defaults of the functions that take a Scenario in place of their first five arguments.
@@ -325,7 +349,8 @@ def study_arguments(ring, launch, aero, env, method, options: dict) -> tuple:
         study varies those as ``values``).
     """
     if not isinstance(ring, Scenario):
-        return ring, launch, aero, env, method, options
+        # a disc flies its own model unless aero= says otherwise, in studies as alone
+        return ring, launch, own_model(ring, aero), env, method, options
     scenario = ring
     given = {"launch": launch, "aero": aero, "env": env, "method": method}
     extra = [name for name, value in given.items() if value != _STUDY_DEFAULTS[name]]
@@ -384,6 +409,9 @@ def _parameter_row(body: Body, env: Environment, spin_sign: float, aero_on: bool
         magnus_coef=body.magnus_coef,
         cop_offset=body.cop_offset,
         cop_offset_side=body.cop_offset_side,
+        rim_radius=body.rim_radius,
+        spin_damping=body.spin_damping,
+        disc_damping=body.disc_damping,
     )[0]
     return row
 

@@ -61,7 +61,7 @@ from .._inputs import parameter_vectors
 from ..aero.base import FamilyParameter
 from ..bodies import Body, Ring, shell_spin_inertia, shell_wetted_area
 from ..errors import InputError
-from ..launch import Environment, Launch, initial_states
+from ..launch import Environment, Launch, disc_spin_sign, initial_states
 
 # The registry of every flight parameter lives below this module (ringwing.parameters); its
 # names stay importable from here, where studies have always found them.
@@ -378,13 +378,12 @@ def batch_inputs(
                 f"{float(flown['spin_radius'][i])!r} m from the axis",
                 value=float(v[name][i]),
             )
-    outside = (flown["com"] <= 0.0) | (flown["com"] >= flown["length"])
+    disc = isinstance(ring, Body) and ring.rim_radius > 0.0  # centred on its COM: com 0
+    outside = (flown["com"] != 0.0) if disc else (flown["com"] <= 0.0) | (flown["com"] >= flown["length"])
     if outside.any():
         i = int(np.argmax(outside))
-        raise ValueError(
-            f"com: {float(flown['com'][i])!r} m is outside the body; it must lie in "
-            f"(0, {float(flown['length'][i])!r}) m"
-        )
+        allowed = "0 m (a disc's centre)" if disc else f"(0, {float(flown['length'][i])!r}) m"
+        raise ValueError(f"com: {float(flown['com'][i])!r} m is outside the body; it must lie in {allowed}")
 
     params = parameter_vectors(
         mass=flown["mass"],
@@ -395,7 +394,6 @@ def batch_inputs(
         density=v["density"],
         nu=env.dynamic_viscosity / v["density"],
         gravity=v["gravity"],
-        spin_sign=launch.spin_sign,
         scales={name: v[name] for name in SCALE_PARAMETERS},
         aero_on=aero_on,
         wind=(*wind_components(v["wind_speed"], v["wind_direction"]), env.wind.vertical),
@@ -404,6 +402,10 @@ def batch_inputs(
         magnus_coef=v["magnus"],
         cop_offset=v["cop_offset"],
         cop_offset_side=v["cop_offset_side"],
+        rim_radius=ring.rim_radius if disc else 0.0,
+        spin_damping=ring.spin_damping if disc else 0.0,
+        disc_damping=ring.disc_damping if disc else (0.0, 0.0, 0.0),
+        spin_sign=disc_spin_sign(launch.spin_sign) if disc else launch.spin_sign,
     )
     headings = np.radians(v["heading"])
     y0s = initial_states(
@@ -413,9 +415,11 @@ def batch_inputs(
         v["height"],
         np.radians(v["aoa"]),
         headings,
-        launch.spin_sign,
+        disc_spin_sign(launch.spin_sign) if disc else launch.spin_sign,
         flown["com"],
         flown["spin_inertia"],
+        np.radians(v["roll"]),
+        disc,
     )
     return np.ascontiguousarray(y0s), params, np.ascontiguousarray(headings), flown
 

@@ -90,6 +90,11 @@ def add_flight_options(parser: argparse.ArgumentParser) -> None:
         help="launch heading from the x axis, degrees, -180 to 180 (default: 0)",
     )  # fmt: skip
     launch.add_argument(
+        "--roll", type=number("degrees"), default=0.0, metavar="DEG",
+        help="roll about the velocity at release, degrees, -90 to 90, right-handed about the flight "
+        "direction (a disc's right edge down; default: 0)",
+    )  # fmt: skip
+    launch.add_argument(
         "--spin-direction", default=None, choices=("cw", "ccw"),
         help=f"spin direction as seen from behind (default: {DEFAULT_SPIN_DIRECTION})",
     )  # fmt: skip
@@ -389,6 +394,7 @@ def launch_from(args):
         aoa_deg=args.aoa,
         heading_deg=args.heading,
         spin_direction=args.spin_direction or DEFAULT_SPIN_DIRECTION,
+        roll_deg=args.roll,
     )
 
 

@@ -85,9 +85,51 @@ def spin_factor(spin_poly, row, omega):
 
 @njit(cache=True)
 def tip_height(y, p):
-    """Height of the tip (the leading-edge point on the axis), m."""
+    """Height of the point that touches down first, m: a ring's tip, or a disc's lowest rim point.
+
+    The tip is the leading-edge point on the axis; a disc (``p[RIM_RADIUS] > 0``) centred on its
+    COM has its lowest rim point ``R sqrt(1 - n_z^2)`` below the centre, ``n`` its axis.
+    """
     lmag = math.sqrt(y[lay.LX] ** 2 + y[lay.LY] ** 2 + y[lay.LZ] ** 2)
+    rim = p[lay.RIM_RADIUS]
+    if rim > 0.0:
+        nz = y[lay.LZ] / lmag
+        return y[lay.Z] - rim * math.sqrt(max(0.0, 1.0 - nz * nz))
     return y[lay.Z] + p[lay.X_COM] * p[lay.SPIN_SIGN] * y[lay.LZ] / lmag
+
+
+@njit(cache=True, inline="always")
+def _disc_damping(mx, my, mz, axx, axy, axz, vx, vy, vz, speed, cos_aoa, enorm, qs, omega, lmag, p):
+    """The torque with a disc's rate damping and its roll from the spin (Hummel 2003, as FrisPy).
+
+    In the disc's axes (FrisPy's and Hummel's): ``x_d`` the airspeed's direction in the disc's
+    plane, ``y_d = n x x_d``, ``n`` the axis.  The damping torques are ``q S k_r p x_d`` and ``q S
+    k_q q y_d`` of the axis' roll and pitch rates ``p, q``, and the spin adds ``q S k_s w_z x_d``
+    (``w_z`` the spin about ``n``).  Without nutation the axis turns at ``L_hat x M / |L|``, so
+    ``p = -s M_y / |L|`` and ``q = s M_x / |L|`` (``L_hat = s n``) depend on the total torque
+    ``M`` itself; the linear equations ``M_x = A_x - s a M_y``, ``M_y = A_y + s b M_x`` (``a, b =
+    q S k_r / |L|, q S k_q / |L|``) solve in closed form: ``M_x = (A_x - s a A_y) / (1 + a b)``.
+    """
+    sign = p[lay.SPIN_SIGN]
+    # x_d = (v_hat - n cos(theta)) / sin(theta); |v_hat - n cos(theta)| = sin(theta) = enorm
+    xdx = (vx / speed - axx * cos_aoa) / enorm
+    xdy = (vy / speed - axy * cos_aoa) / enorm
+    xdz = (vz / speed - axz * cos_aoa) / enorm
+    ydx = axy * xdz - axz * xdy
+    ydy = axz * xdx - axx * xdz
+    ydz = axx * xdy - axy * xdx
+    a_x = mx * xdx + my * xdy + mz * xdz + qs * p[lay.SPIN_ROLL] * sign * omega
+    a_y = mx * ydx + my * ydy + mz * ydz
+    a_n = mx * axx + my * axy + mz * axz
+    a = qs * p[lay.ROLL_DAMPING] / lmag
+    b = qs * p[lay.PITCH_DAMPING] / lmag
+    m_x = (a_x - sign * a * a_y) / (1.0 + a * b)
+    m_y = a_y + sign * b * m_x
+    return (
+        m_x * xdx + m_y * ydx + a_n * axx,
+        m_x * xdy + m_y * ydy + a_n * axy,
+        m_x * xdz + m_y * ydz + a_n * axz,
+    )
 
 
 @njit(cache=True)
@@ -278,12 +320,21 @@ def rhs(y, p, kernel, dydt, diag):
         my += scale * (vz * ex - vx * ez)
         mz += scale * (vx * ey - vy * ex)
 
+    # a disc's damping of its axis' rotation and roll from its spin (zero for a ring)
+    damped = p[lay.ROLL_DAMPING] != 0.0 or p[lay.PITCH_DAMPING] != 0.0 or p[lay.SPIN_ROLL] != 0.0
+    if damped and enorm > 1e-14:
+        mx, my, mz = _disc_damping(
+            mx, my, mz, axx, axy, axz, vx, vy, vz, speed, cos_aoa, enorm, qs, omega, lmag, p
+        )
+
     # eq:RotDecreaseEquation as a torque along -L
     r_a = p[lay.SPIN_RADIUS]
     rim_speed = omega * r_a
     surface_speed = math.sqrt(rim_speed * rim_speed + speed * speed)
     tau_w = scalars[ak.SHEAR] * rho * math.sqrt(nu * surface_speed) * surface_speed * p[lay.SHEAR_SCALE]
     spin_torque = tau_w * p[lay.WETTED_AREA] * r_a * rim_speed / surface_speed
+    if p[lay.SPIN_DAMPING] != 0.0:  # a disc's spin damping (Hummel's C_Nr), zero for a ring
+        spin_torque += qs * p[lay.SPIN_DAMPING] * omega
     dydt[lay.LX] = mx - spin_torque * lx / lmag
     dydt[lay.LY] = my - spin_torque * ly / lmag
     dydt[lay.LZ] = mz - spin_torque * lz / lmag

@@ -49,7 +49,20 @@ WIND_EXPONENT = 20  #: exponent of the power-law profile
 MAGNUS_COEF = 21
 COP_OFFSET = 22
 COP_OFFSET_SIDE = 23
-N_PARAMS = 24
+#: A flying disc (:class:`ringwing.Disc`): the radius of its rim, m, where it touches down (0 for a
+#: ring, which touches down at its tip), and its spin damping: the torque ``q S k omega`` against
+#: the spin, ``k`` in m s (Hummel's ``C_Nr`` times the diameter; 0 for a ring, whose spin decays
+#: by the wall shear alone)
+RIM_RADIUS = 24
+SPIN_DAMPING = 25
+#: A disc's damping of its axis' rotation and its roll torque from the spin, m s (Hummel's
+#: ``C_Rp``, ``C_Mq`` and ``C_Rr`` times the diameter; FrisPy's ``PTxwx``, ``PTywy``, ``PTxwz``):
+#: torques ``q S k w`` about the disc's roll axis (the airspeed's direction in its plane) and
+#: pitch axis, with ``w`` the axis' roll and pitch rates and the spin (:mod:`ringwing.core.dynamics`)
+ROLL_DAMPING = 26
+PITCH_DAMPING = 27
+SPIN_ROLL = 28
+N_PARAMS = 29
 WIND_UNIFORM, WIND_LOG, WIND_POWER = 0, 1, 2
 WIND_PROFILES = {"uniform": WIND_UNIFORM, "log": WIND_LOG, "power": WIND_POWER}
 #: Gusts (:func:`ringwing.core.wind.gust_modes`) follow the N_PARAMS entries of a row: each
