@@ -347,23 +347,46 @@ def test_ignored_flags_are_errors(args, fragment, capsys):
 # -- issue 7: the compile notice ------------------------------------------------------------------
 
 
-def test_compile_notice_only_when_the_cache_is_cold(tmp_path):
+#: Core functions left out of the compile-notice test's cache: the first one `simulate` calls, a
+#: function it calls from compiled code (a compilation inside another), and one called after the flight.
+COLD_FUNCTIONS = ("launch_check.quiet_launches", "launch_check._clear_above", "summary.torque_flips")
+
+
+def test_compile_notice_only_when_the_cache_is_cold(tmp_path, capsys):
     """Issue 7: the first flight after installing compiles the core (20-60 s) in silence.
 
-    With a fresh numba cache (NUMBA_CACHE_DIR), one line on stderr before compiling; the next
-    run, from the warm cache, prints nothing."""
+    With a cold numba cache (NUMBA_CACHE_DIR), one line on stderr before compiling; the next
+    run, from the warm cache, prints nothing.
+
+    The cache is cold for three of the functions the command flies, not all (issue 16: 5 s instead
+    of 60-90 s of compiling): the rest is this process's warm cache, copied.  The notice listens to
+    numba's compile event, which fires for each function that is not in the cache, whichever it is:
+    three compilations (one inside another, one after the flight) must still print one line, and
+    a cache that holds everything must print none.  Where numba cannot cache the core here, the
+    cache is fully cold, as before.
+    """
     import os
 
     from ringwing.cli._notice import NOTICE
+    from tests import _core_cache
 
-    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "numba-cache")}
+    assert main(["simulate", "--json"]) == 0  # warms this process's cache with what the command flies
+    capsys.readouterr()
+    cache_dir = tmp_path / "numba-cache"
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(cache_dir)}
+    warm = _core_cache.warm_folder()
+    if warm is not None:
+        root = cache_dir / _core_cache.numba_subfolder()
+        _core_cache.copy_folder(warm, root / warm.name, leave_out=COLD_FUNCTIONS)
     args = [sys.executable, "-m", "ringwing", "simulate", "--json"]
     cold = subprocess.run(args, capture_output=True, text=True, timeout=600, env=env)
     assert cold.returncode == 0, cold.stderr
     assert cold.stderr.splitlines() == [NOTICE]
     assert json.loads(cold.stdout)["termination"] == "landed"
-    warm = subprocess.run(args, capture_output=True, text=True, timeout=120, env=env)
-    assert warm.returncode == 0 and warm.stderr == ""
+    if warm is not None:  # each function left out compiled and is cached now
+        assert all(list(root.glob(f"{warm.name}/{name}-*.nbi")) for name in COLD_FUNCTIONS)
+    warm_run = subprocess.run(args, capture_output=True, text=True, timeout=120, env=env)
+    assert warm_run.returncode == 0 and warm_run.stderr == ""
 
 
 def test_compile_notice_names_only_the_core(capsys):
