@@ -358,8 +358,9 @@ def test_compile_notice_only_when_the_cache_is_cold(tmp_path, capsys):
     With a cold numba cache (NUMBA_CACHE_DIR), one line on stderr before compiling; the next
     run, from the warm cache, prints nothing.
 
-    The cache is cold for three of the functions the command flies, not all (issue 16: 5 s instead
-    of 60-90 s of compiling): the rest is this process's warm cache, copied.  The notice listens to
+    The cache is cold for three of the functions the command flies, not all (issue 16: the test
+    takes 9-18 s on the loaded 2-core machine instead of 90 s): the rest is this process's warm
+    cache, copied.  The notice listens to
     numba's compile event, which fires for each function that is not in the cache, whichever it is:
     three compilations (one inside another, one after the flight) must still print one line, and
     a cache that holds everything must print none.  Where numba cannot cache the core here, the
