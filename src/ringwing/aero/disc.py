@@ -133,9 +133,20 @@ class DiscAero(AeroModel):
 
     # -- makers -----------------------------------------------------------------------
     @classmethod
-    def hummel(cls, diameter: float = ULTRASTAR_DIAMETER, coefficients: dict | None = None) -> DiscAero:
-        """Hummel's linear model with FrisPy's coefficients (:data:`HUMMEL`), exact (one piece each)."""
+    def hummel(
+        cls, diameter: float = ULTRASTAR_DIAMETER, coefficients: dict | None = None, *, rate_terms: bool = False
+    ) -> DiscAero:
+        """Hummel's linear model with FrisPy's coefficients (:data:`HUMMEL`), exact (one piece each).
+
+        ``rate_terms`` adds the damping of the axis' roll and pitch rates and the roll from the
+        spin (``PTxwx``, ``PTywy``, ``PTxwz``).  They are off by default: FrisPy multiplies them by
+        rates in rad/s, and with them the default throw of docs/discs.md (14 m/s, 10 Hz) climbs
+        and stalls, 9.9 m in 3.1 s, against 17.6 m in 2.0 s without; no measured throw here
+        decides between the two (docs/discs.md).
+        """
         c = {**HUMMEL, **(coefficients or {})}
+        if not rate_terms:
+            c = {**c, "PTxwx": 0.0, "PTywy": 0.0, "PTxwz": 0.0}
         offset = 0.5 * math.pi  # alpha = theta - pi/2 on the one piece [0, pi] (dx = theta)
         a0 = math.radians(c["alpha_0_deg"])
         cl = [c["PLa"], c["PL0"] - c["PLa"] * offset]
