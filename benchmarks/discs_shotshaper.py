@@ -49,7 +49,12 @@ def ringwing_landing(disc, values, wind_speed: float):
 
     pitch, roll, nose, speed, omega, yaw, _ = values
     launch = rw.Launch.from_shotshaper(
-        speed=speed, omega=omega, pitch=pitch, roll_angle=roll, nose_angle=nose, position=(0, 0, RELEASE_HEIGHT)
+        speed=speed,
+        omega=omega,
+        pitch=pitch,
+        roll_angle=roll,
+        nose_angle=nose,
+        position=(0, 0, RELEASE_HEIGHT),
     )
     # shotshaper flies at yaw 0 and turns the track by the yaw afterwards (positive to the left
     # in its rotz): the same as a heading of yaw here; its wind blows along x in the turned frame
@@ -94,15 +99,20 @@ def main() -> None:
     for throw, values in THROWS.items():
         track = measured(args.shotshaper / "data" / f"throw{throw}")
         end = track[-1, 1:3]
-        print(f"throw {throw}: measured end ({end[0]:.1f}, {end[1]:.1f}) m, {np.hypot(*end):.1f} m from the origin")
+        print(
+            f"throw {throw}: measured end ({end[0]:.1f}, {end[1]:.1f}) m, "
+            f"{np.hypot(*end):.1f} m from the origin"
+        )
         for label, wind in (("still air", 0.0), (f"wind {values[6]:g} m/s", values[6])):
             ours = ringwing_landing(disc, values, wind)
-            line = f"  ringwing, {label:13s} ({ours[0]:6.1f}, {ours[1]:6.1f}) m, error {np.hypot(*(ours - end)):5.1f} m"
+            error = np.hypot(*(ours - end))
+            line = f"  ringwing, {label:13s} ({ours[0]:6.1f}, {ours[1]:6.1f}) m, error {error:5.1f} m"
             theirs = shotshaper_landing(args.shotshaper, values, wind)
             if isinstance(theirs, str):
                 line += f"; shotshaper {theirs}"
             else:
-                line += f"; shotshaper ({theirs[0]:6.1f}, {theirs[1]:6.1f}) m, error {np.hypot(*(theirs - end)):5.1f} m"
+                error = np.hypot(*(theirs - end))
+                line += f"; shotshaper ({theirs[0]:6.1f}, {theirs[1]:6.1f}) m, error {error:5.1f} m"
             print(line)
 
 

@@ -134,7 +134,7 @@ class DiscAero(AeroModel):
     # -- makers -----------------------------------------------------------------------
     @classmethod
     def hummel(
-        cls, diameter: float = ULTRASTAR_DIAMETER, coefficients: dict | None = None, *, rate_terms: bool = False
+        cls, diameter: float = ULTRASTAR_DIAMETER, coefficients: dict | None = None, *, rate_terms=False
     ) -> DiscAero:
         """Hummel's linear model with FrisPy's coefficients (:data:`HUMMEL`), exact (one piece each).
 
