@@ -60,7 +60,7 @@ def resolve_ring(ring) -> tuple[Ring | None, Body]:
     if isinstance(ring, Body):
         return None, ring
     raise InputError(
-        "ring", f"{show(ring)} is not a Ring, a Disc, a Body or one of the presets {Ring.preset_names()}",
+        "ring", f"{show(ring)} is not a Ring, a Body or one of the presets {Ring.preset_names()} (or a Disc)",
         value=ring,
     )  # fmt: skip
 
