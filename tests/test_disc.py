@@ -103,7 +103,8 @@ def test_the_core_sees_the_disc_model_at_the_disc_angle():
     scenario, y0 = state_of(disc, launch)
     dydt, diag = np.empty(lay.N_STATE), np.empty(lay.N_DIAG)
     assert rhs(y0, scenario.params, scenario.kernel, dydt, diag) == lay.OK
-    assert math.degrees(diag[lay.D_AOA]) == pytest.approx(96.0, abs=1e-9)  # theta = 90 deg + alpha
+    # the diagnostic is the disc's own angle of attack; its model is looked up at theta = 96 deg
+    assert math.degrees(diag[lay.D_AOA]) == pytest.approx(6.0, abs=1e-9)
     expected = disc.aero.coefficients(6.0)
     assert diag[lay.D_CL] == pytest.approx(expected["cl"], rel=1e-12)
     assert diag[lay.D_CD] == pytest.approx(expected["cd"], rel=1e-12)  # no viscous term for a disc

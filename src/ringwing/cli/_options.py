@@ -64,6 +64,15 @@ def add_flight_options(parser: argparse.ArgumentParser) -> None:
         "--cop-offset-side", type=number("m"), default=None, metavar="M",
         help="centre of pressure off the axis, normal to the plane of axis and airspeed, m",
     )  # fmt: skip
+    ring.add_argument(
+        "--disc", metavar="NAME|FILE", default=None,
+        help="fly a flying disc instead of the ring: ultrastar (FrisPy's frisbee, Hummel's model) or a "
+        "shotshaper disc file (.yaml); it flies its own model unless --aero says otherwise (docs/discs.md)",
+    )  # fmt: skip
+    ring.add_argument(
+        "--disc-mass", type=number("kg"), default=None, metavar="KG",
+        help="the mass of a --disc FILE (shotshaper's files give none; default: 0.175)",
+    )  # fmt: skip
     launch = parser.add_argument_group("launch (default: the paper's launch 1)")
     launch.add_argument(
         "--speed", type=number("m/s"), default=LAUNCH1["speed"], metavar="M/S",
@@ -341,6 +350,34 @@ def check_model(ring_name: str, aero):
     return ring or body, model
 
 
+def disc_from(args):
+    """The :class:`~ringwing.Disc` of ``--disc`` (and ``--disc-mass``), or None without ``--disc``."""
+    if args.disc is None:
+        if args.disc_mass is not None:
+            raise UsageError("--disc-mass: applies only with --disc FILE; give it, or drop --disc-mass")
+        return None
+    terms = [flag for flag in ("magnus", "cop_offset", "cop_offset_side") if getattr(args, flag) is not None]
+    if terms:
+        flag = "--" + terms[0].replace("_", "-")
+        raise UsageError(f"{flag}: applies to a ring; a --disc has its own model")
+    from pathlib import Path
+
+    from ..disc import Disc
+    from ..errors import InputError
+
+    if args.disc.strip().lower() == "ultrastar":
+        if args.disc_mass is not None:
+            raise UsageError("--disc-mass: applies to a --disc FILE; the ultrastar is 175 g")
+        return Disc.ultrastar()
+    path = Path(args.disc)
+    if not path.is_file():
+        raise UsageError(f"--disc: {args.disc!r} is neither ultrastar nor a file; give ultrastar or a .yaml")
+    try:
+        return Disc.from_shotshaper(path, mass=0.175 if args.disc_mass is None else args.disc_mass)
+    except InputError as exc:
+        raise UsageError(exc.words("--disc-mass" if exc.field == "mass" else "--disc")) from None
+
+
 #: The missing-term flags -> the Ring field each sets.
 _TERM_FLAGS = {"magnus": "magnus_coef", "cop_offset": "cop_offset", "cop_offset_side": "cop_offset_side"}
 
@@ -406,6 +443,7 @@ __all__ = [
     "check_flight_flags",
     "check_integration",
     "check_model",
+    "disc_from",
     "env_from",
     "integration",
     "launch_from",

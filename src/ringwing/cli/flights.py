@@ -24,6 +24,7 @@ from ._options import (
     check_flight_flags,
     check_integration,
     check_model,
+    disc_from,
     env_from,
     integration,
     launch_from,
@@ -63,6 +64,11 @@ def build(sub) -> None:
     demo.add_argument(
         "--out", default=DEFAULT_DEMO_FOLDER, metavar="DIR",
         help=f"folder of the CSV files and the figure, made if missing (default: ./{DEFAULT_DEMO_FOLDER})",
+    )  # fmt: skip
+    demo.add_argument(
+        "--disc", action="store_true",
+        help="a frisbee instead: FrisPy's Ultrastar with Hummel's model, a right-handed backhand at "
+        "14 m/s, in still air and in a 3 m/s crosswind from the left (docs/discs.md)",
     )  # fmt: skip
 
     launches = sub.add_parser("launches", description=DESCRIPTIONS["launches"] + ".")
@@ -127,7 +133,7 @@ def cmd_simulate(args) -> int:
     plot = check_file(args.plot, "--plot", figure_suffixes(), replace=True) if args.plot is not None else None
     aero = aero_from(args)
     ring, _ = check_model(args.ring, aero)
-    ring = ring_with_terms(args, ring)
+    ring = disc_from(args) or ring_with_terms(args, ring)
     check_integration(args)
     launch = launch_from(args)
     env = env_from(args)
@@ -152,6 +158,61 @@ def cmd_simulate(args) -> int:
     return 0
 
 
+#: The frisbee of ``demo --disc``: a flat right-handed backhand (docs/discs.md's example).
+DISC_DEMO = {"speed": 14.0, "angle_deg": 5.0, "spin_hz": 10.0, "height": 1.0, "aoa_deg": 5.0}
+#: Its crosswind, m/s, from the thrower's left (blowing towards -y, direction -90 deg).
+DISC_DEMO_WIND = 3.0
+
+
+def _demo_files(out, names: list[str]) -> tuple[list, list]:
+    """The demo's file set in ``out``, checked before any flight; and those that exist."""
+    files = [out / name for name in names]
+    if out.exists():  # before any flight: no file of the set is a folder or unwritable
+        for path in files:
+            check_file(str(path), "--out", (path.suffix,), replace=True)
+    return files, [p for p in files if p.exists()]
+
+
+def _demo_disc(out) -> int:
+    from .._io import written_together
+    from ..disc import Disc
+    from ..flight import simulate
+    from ..launch import Environment, Launch
+    from ..plotting import plot_trajectories
+    from ..wind import Wind
+
+    (still_csv, windy_csv, png), replaced = _demo_files(
+        out, ["disc_still.csv", "disc_crosswind.csv", "disc.png"]
+    )
+    disc, launch = Disc.ultrastar(), Launch(**DISC_DEMO)
+    print(
+        "ringwing demo --disc: FrisPy's Ultrastar (175 g, Hummel's model), a right-handed backhand at "
+        f"{DISC_DEMO['speed']:g} m/s, {DISC_DEMO['angle_deg']:g} deg, {DISC_DEMO['spin_hz']:g} Hz, "
+        f"{DISC_DEMO['aoa_deg']:g} deg angle of attack"
+    )
+    print(f"{'':26s}{'distance [m]':>14s}{'time aloft [s]':>16s}{'drift [m]':>11s}")
+    crosswind = Environment(wind=Wind.uniform(DISC_DEMO_WIND, direction_deg=-90.0))
+    flights = {}
+    with compile_notice(), written_together():
+        for label, env, path in (
+            ("still air", None, still_csv),
+            (f"{DISC_DEMO_WIND:g} m/s crosswind", crosswind, windy_csv),
+        ):
+            flight = simulate(disc, launch, env=env)
+            summary = flight.summary()
+            flights[label] = flight
+            out.mkdir(parents=True, exist_ok=True)
+            _write_csv(flight, path)
+            print(
+                f"{label:26s}{summary['distance_m']:14.2f}{summary['time_aloft_s']:16.2f}{summary['drift_m']:11.2f}"
+            )
+        plot_trajectories(flights, png, title="A frisbee throw in still air and in a crosswind from the left")
+    if replaced:
+        print(f"ringwing: replaced {len(replaced)} existing files in {out}", file=sys.stderr)
+    print(f"wrote {still_csv}, {windy_csv} and {png}")
+    return 0
+
+
 def cmd_demo(args) -> int:
     from .._io import written_together
     from ..flight import simulate
@@ -159,6 +220,8 @@ def cmd_demo(args) -> int:
     from ..plotting import plot_trajectories
 
     out = check_folder(args.out, "--out")
+    if args.disc:
+        return _demo_disc(out)
     launch = Launch(
         speed=LAUNCH1["speed"], angle_deg=LAUNCH1["angle"], spin_hz=LAUNCH1["spin"], height=LAUNCH1["height"]
     )

@@ -21,6 +21,7 @@ from ._options import (
     check_flight_flags,
     check_integration,
     check_model,
+    disc_from,
     env_from,
     integration,
     launch_from,
@@ -100,8 +101,11 @@ def _common(args):
                     f"add --only {name}, or drop it"
                 )
         uncertainties = {n: uncertainties[n] for n in args.only}
+    disc = disc_from(args)
     flight = {
-        "ring": ring_with_terms(args, args.ring), "launch": launch_from(args), "aero": aero,
+        "ring": disc or ring_with_terms(args, args.ring), "launch": launch_from(args),
+        # a disc flies its own model unless --aero says otherwise (and the study file names it)
+        "aero": disc.aero if disc is not None and args.aero is None and args.aero_table is None else aero,
         "env": env_from(args), "method": args.method,
     }  # fmt: skip
     if args.body is not None and not _is_solver(aero):

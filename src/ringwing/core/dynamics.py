@@ -211,7 +211,9 @@ def rhs(y, p, kernel, dydt, diag):
     ez = axz - vz * cos_aoa / speed if speed > 0.0 else 0.0
     enorm = math.sqrt(ex * ex + ey * ey + ez * ez)
     aoa = math.atan2(enorm, cos_aoa)
-    diag[lay.D_AOA] = aoa
+    # a disc's own angle of attack is between its plane and the air: theta - 90 deg (its models
+    # are looked up at theta, aero.disc); a ring's is theta itself
+    diag[lay.D_AOA] = aoa - 0.5 * math.pi if p[lay.RIM_RADIUS] > 0.0 else aoa
 
     if p[lay.AERO_ON] == 0.0 or speed == 0.0:
         # the reference parabola: gravity only, no torque, no spin decay
