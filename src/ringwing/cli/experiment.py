@@ -27,7 +27,9 @@ DESCRIPTIONS = {
 #: their own values and ring, at the default integration settings.
 TABLE_IGNORED = (
     "--ring", "--speed", "--angle", "--spin", "--height", "--aoa", "--heading", "--spin-direction",
-    "--method", "--dt", "--rtol", "--max-step", "--t-max",
+    "--method", "--dt", "--rtol", "--max-step", "--t-max", "--roll", "--disc", "--disc-mass", "--magnus",
+    "--cop-offset", "--cop-offset-side", "--wind", "--wind-direction", "--wind-profile", "--wind-height",
+    "--roughness", "--wind-exponent", "--gusts", "--gust-length", "--gust-seed",
 )  # fmt: skip
 
 
@@ -362,7 +364,7 @@ def cmd_compare(args) -> int:
     flags.check_integration(args)
     launch = flags.launch_from(args)
     env = flags.env_from(args)
-    ring = flags.ring_with_terms(args, ring)
+    ring = flags.disc_from(args) or flags.ring_with_terms(args, ring)
     from ..experiment.compare import compare
     from ..flight import simulate
 
