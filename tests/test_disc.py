@@ -265,3 +265,36 @@ def test_bad_discs_are_refused_by_name(changes, field):
 def test_roll_out_of_range_is_refused(roll):
     with pytest.raises(ValueError, match=r"^roll_deg: "):
         rw.Launch(speed=15.0, angle_deg=5.0, spin_hz=8.0, roll_deg=roll)
+
+
+def test_a_disc_that_lands_on_its_top_says_so():
+    """Released with its normal pitched past the vertical (60 deg up, 80 deg more), without
+    aerodynamics its axis stays: it touches down upside down, at the parabola's time for its rim."""
+    launch = rw.Launch(speed=8.0, angle_deg=60.0, spin_hz=10.0, height=1.5, aoa_deg=80.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        flight = rw.simulate(rw.Disc.ultrastar(), launch, aero="none")
+    assert flight.termination == "landed_upside_down" and not flight.landed
+    normal = launch.axis(disc=True)
+    assert normal[2] < 0
+    drop = 1.5 + disc_rim_drop(normal)
+    vz = 8.0 * math.sin(math.radians(60.0))
+    t = (vz + math.sqrt(vz**2 + 2 * 9.81 * drop)) / 9.81
+    assert flight.t[-1] == pytest.approx(t, abs=1e-9)
+
+
+def disc_rim_drop(normal) -> float:
+    """How far the lowest rim point of the Ultrastar lies below its centre, m (negative: below)."""
+    return -rw.Disc.ultrastar().radius * math.sqrt(1.0 - normal[2] ** 2)
+
+
+@pytest.mark.parametrize("spin_hz", [0.5, 2.5])
+def test_a_disc_without_enough_spin_ends_as_not_gyroscopic(spin_hz):
+    """The axis would turn faster than a tenth of the spin (Ultrastar at 14 m/s: below about
+    2.9 Hz): the gyroscopic model does not hold, and the flight says so instead of flying on."""
+    launch = rw.Launch(speed=14.0, angle_deg=5.0, spin_hz=spin_hz, height=1.0, aoa_deg=5.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        flight = rw.simulate(rw.Disc.ultrastar(), launch)
+    assert flight.termination == "not_gyroscopic"
+    assert rw.simulate(rw.Disc.ultrastar(), launch.with_changes(spin_hz=10.0)).termination == "landed"

@@ -172,7 +172,7 @@ def simulate(
         settings["t_max"],
         settings["max_steps"],
     )
-    if len(t) == 1 and status not in (lay.LANDED, lay.UNPHYSICAL):
+    if len(t) == 1 and status not in (lay.LANDED, lay.UNPHYSICAL, lay.NOT_GYROSCOPIC):
         _raise_for_initial_state(status, scenario.launch, kernel)
     return Flight(
         t,

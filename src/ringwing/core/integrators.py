@@ -137,6 +137,27 @@ def _unphysical(y, p, energy_max, lmag_max, t):
 
 
 @njit(cache=True)
+def _disc_end(y, p, diag):
+    """A disc's own ends (``layout.OK`` for a ring): its axis turning faster than the spin allows."""
+    if p[lay.RIM_RADIUS] <= 0.0:
+        return lay.OK
+    lmag = math.sqrt(y[lay.LX] ** 2 + y[lay.LY] ** 2 + y[lay.LZ] ** 2)
+    omega = lmag / p[lay.SPIN_INERTIA]
+    # the axis turns at |M_perp| / |L|; the aerodynamic torque is normal to L (D_TORQUE its size)
+    if diag[lay.D_TORQUE] / lmag > lay.GYROSCOPIC_LIMIT * omega:
+        return lay.NOT_GYROSCOPIC
+    return lay.OK
+
+
+@njit(cache=True)
+def _touchdown_status(y, p):
+    """``LANDED``, or ``LANDED_INVERTED`` for a disc whose upper normal points down."""
+    if p[lay.RIM_RADIUS] > 0.0 and p[lay.SPIN_SIGN] * y[lay.LZ] < 0.0:
+        return lay.LANDED_INVERTED
+    return lay.LANDED
+
+
+@njit(cache=True)
 def _land(t0, y0, f0, y1, f1, h, p, kernel, g0, g1, y_out, f_out, diag):
     """Landing time and state inside the step ``[t0, t0 + h]``."""
     theta = locate_root(ROOT_TIP_HEIGHT, y0, f0, y1, f1, h, p, kernel, g0, g1)
@@ -421,11 +442,14 @@ def _integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps, keep
             t[n] = _land(t_cur, y[cur], f[cur], y_new, f_new, h, p, kernel, g_old, g_new, y[n], f[n], diag)
             if keep_diagnostics:
                 d[n] = diag
+            status = _touchdown_status(y[n], p)
             n += 1
-            status = lay.LANDED
             break
         if s_new != lay.OK:
             status = s_new
+            break
+        if p[lay.RIM_RADIUS] > 0.0 and _disc_end(y_new, p, diag) != lay.OK:
+            status = lay.NOT_GYROSCOPIC  # the flight ends at the last state the model held for
             break
         # --- accept
         if method == lay.AB2 or method == lay.AB3:  # their history of derivatives

@@ -107,6 +107,16 @@ MAX_STEPS = 6  #: the step budget ran out (a very small dt, or a very slow spin)
 #: :mod:`ringwing.core.integrators` (no force of the model adds energy, no torque adds spin), so
 #: the numbers after it mean nothing (a step far too long for the dynamics)
 UNPHYSICAL = 7
+#: A disc (``RIM_RADIUS > 0``) touched down with its top facing down (its upper normal pointing
+#: below the horizon): a flight that ended, but not as a throw lands
+LANDED_INVERTED = 8
+#: A disc's axis turned faster than :data:`GYROSCOPIC_LIMIT` of its spin: the gyroscopic model
+#: (the angular momentum kept on the axis, a fast top; 'Basic Mechanics') no longer holds, as for a
+#: disc thrown without enough spin; the flight ends at the last state where it held
+NOT_GYROSCOPIC = 9
+#: Largest precession rate of a disc, as a fraction of its spin rate (validity.GYROSCOPIC_RATIO's
+#: value, the launch check's limit for every body)
+GYROSCOPIC_LIMIT = 0.1
 TERMINATION = {
     LANDED: "landed",
     MAX_TIME: "max_time",
@@ -116,4 +126,6 @@ TERMINATION = {
     NON_FINITE: "non_finite",
     MAX_STEPS: "max_steps",
     UNPHYSICAL: "unphysical",
+    LANDED_INVERTED: "landed_upside_down",
+    NOT_GYROSCOPIC: "not_gyroscopic",
 }
