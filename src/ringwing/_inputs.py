@@ -149,6 +149,9 @@ def parameter_vectors(
     for index, value in columns.items():
         p[:, index] = value
     p[:, lay.N_PARAMS :] = gusts
+    # the core's fast path: a ring in still air looks at none of the extra entries
+    extras = np.any(p[:, list(lay.EXTRA_SLOTS)] != 0.0, axis=1) | (gusts.shape[1] > 0)
+    p[:, lay.EXTRAS] = extras.astype(float)
     return p
 
 

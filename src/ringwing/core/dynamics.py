@@ -99,6 +99,32 @@ def tip_height(y, p):
 
 
 @njit(cache=True, inline="always")
+def _magnus_force(p, rho, area, lx, ly, lz, vx, vy, vz):
+    """The Magnus side force ``rho S C_M r_a (omega x u) / 2`` of the missing terms, N (zeros without)."""
+    magnus = p[lay.MAGNUS_COEF]
+    if magnus == 0.0:
+        return 0.0, 0.0, 0.0
+    k = 0.5 * rho * area * magnus * p[lay.SPIN_RADIUS] / p[lay.SPIN_INERTIA]  # omega = L / I
+    return k * (ly * vz - lz * vy), k * (lz * vx - lx * vz), k * (lx * vy - ly * vx)
+
+
+@njit(cache=True, inline="always")
+def _offset_torque(p, mx, my, mz, fx, fy, fz, axx, axy, axz, ex, ey, ez, enorm):
+    """The torque with ``r_off x F`` of a COP off the axis (along ``e/|e|`` and ``axis x e/|e|``)."""
+    off_lift = p[lay.COP_OFFSET]
+    off_side = p[lay.COP_OFFSET_SIDE]
+    if (off_lift == 0.0 and off_side == 0.0) or enorm <= 1e-14:
+        return mx, my, mz
+    ux = ex / enorm
+    uy = ey / enorm
+    uz = ez / enorm
+    off_x = off_lift * ux + off_side * (axy * uz - axz * uy)
+    off_y = off_lift * uy + off_side * (axz * ux - axx * uz)
+    off_z = off_lift * uz + off_side * (axx * uy - axy * ux)
+    return mx + off_y * fz - off_z * fy, my + off_z * fx - off_x * fz, mz + off_x * fy - off_y * fx
+
+
+@njit(cache=True, inline="always")
 def _disc_damping(mx, my, mz, axx, axy, axz, vx, vy, vz, speed, cos_aoa, enorm, qs, omega, lmag, p):
     """The torque with a disc's rate damping and its roll from the spin (Hummel 2003, as FrisPy).
 
@@ -168,7 +194,13 @@ def rhs(y, p, kernel, dydt, diag):
     gx = y[lay.VX]
     gy = y[lay.VY]
     gz = y[lay.VZ]
-    wx, wy, wz = wind_velocity(y[lay.X], y[lay.Y], y[lay.Z], p)
+    extras = p[lay.EXTRAS] != 0.0  # a wind, the missing terms or a disc (layout.EXTRAS)
+    if extras:
+        wx, wy, wz = wind_velocity(y[lay.X], y[lay.Y], y[lay.Z], p)
+    else:
+        wx = 0.0
+        wy = 0.0
+        wz = 0.0
     vx = gx - wx
     vy = gy - wy
     vz = gz - wz
@@ -213,7 +245,7 @@ def rhs(y, p, kernel, dydt, diag):
     aoa = math.atan2(enorm, cos_aoa)
     # a disc's own angle of attack is between its plane and the air: theta - 90 deg (its models
     # are looked up at theta, aero.disc); a ring's is theta itself
-    diag[lay.D_AOA] = aoa - 0.5 * math.pi if p[lay.RIM_RADIUS] > 0.0 else aoa
+    diag[lay.D_AOA] = aoa - 0.5 * math.pi if extras and p[lay.RIM_RADIUS] > 0.0 else aoa
 
     if p[lay.AERO_ON] == 0.0 or speed == 0.0:
         # the reference parabola: gravity only, no torque, no spin decay
@@ -263,35 +295,10 @@ def rhs(y, p, kernel, dydt, diag):
     fx -= drag * vx / speed
     fy -= drag * vy / speed
     fz -= drag * vz / speed
-    # the missing terms (sec:OpenIssues, item v), zero for every shipped body: their torques first,
-    # from the aerodynamic force above acting at a COP off the axis (along e and along axis x e)
-    off_lift = p[lay.COP_OFFSET]
-    off_side = p[lay.COP_OFFSET_SIDE]
-    off_x = 0.0
-    off_y = 0.0
-    off_z = 0.0
-    if (off_lift != 0.0 or off_side != 0.0) and enorm > 1e-14:
-        ux = ex / enorm
-        uy = ey / enorm
-        uz = ez / enorm
-        off_x = off_lift * ux + off_side * (axy * uz - axz * uy)
-        off_y = off_lift * uy + off_side * (axz * ux - axx * uz)
-        off_z = off_lift * uz + off_side * (axx * uy - axy * ux)
-    # the Magnus side force of the spin in the crossflow, at the COM: rho S C_M r_a (omega x u) / 2,
-    # omega = L / I the spin vector and u the airspeed (see the module docstring)
-    magnus = p[lay.MAGNUS_COEF]
-    if magnus != 0.0:
-        k = 0.5 * rho * scalars[ak.REFERENCE_AREA] * magnus * p[lay.SPIN_RADIUS] / p[lay.SPIN_INERTIA]
-        magnus_x = k * (ly * vz - lz * vy)
-        magnus_y = k * (lz * vx - lx * vz)
-        magnus_z = k * (lx * vy - ly * vx)
-    else:
-        magnus_x = 0.0
-        magnus_y = 0.0
-        magnus_z = 0.0
-
-    # eq:TotalAcc (with the Magnus force, zero unless the body has one)
-    if magnus != 0.0:
+    # eq:TotalAcc, with the Magnus force of the missing terms (zero unless the body has one)
+    if extras:
+        area = scalars[ak.REFERENCE_AREA]
+        magnus_x, magnus_y, magnus_z = _magnus_force(p, rho, area, lx, ly, lz, vx, vy, vz)
         ax = (fx + magnus_x) / mass
         ay = (fy + magnus_y) / mass
         az = (fz + magnus_z) / mass - gravity
@@ -309,10 +316,8 @@ def rhs(y, p, kernel, dydt, diag):
     mx = -arm * (axy * fz - axz * fy)
     my = -arm * (axz * fx - axx * fz)
     mz = -arm * (axx * fy - axy * fx)
-    if off_x != 0.0 or off_y != 0.0 or off_z != 0.0:
-        mx += off_y * fz - off_z * fy
-        my += off_z * fx - off_x * fz
-        mz += off_x * fy - off_y * fx
+    if extras:  # a COP off the axis adds r_off x F (the missing terms)
+        mx, my, mz = _offset_torque(p, mx, my, mz, fx, fy, fz, axx, axy, axz, ex, ey, ez, enorm)
     # a pitching moment of the body's own (core.aerokernel, cm_coef: CM times the reference length):
     # q S cm about v_hat x e_hat, nose up; a ring's kernel has none and skips this
     if cm_coef.shape[1] == breaks.shape[0] - 1 and enorm > 1e-14:
@@ -323,7 +328,9 @@ def rhs(y, p, kernel, dydt, diag):
         mz += scale * (vx * ey - vy * ex)
 
     # a disc's damping of its axis' rotation and roll from its spin (zero for a ring)
-    damped = p[lay.ROLL_DAMPING] != 0.0 or p[lay.PITCH_DAMPING] != 0.0 or p[lay.SPIN_ROLL] != 0.0
+    damped = extras and (
+        p[lay.ROLL_DAMPING] != 0.0 or p[lay.PITCH_DAMPING] != 0.0 or p[lay.SPIN_ROLL] != 0.0
+    )
     if damped and enorm > 1e-14:
         mx, my, mz = _disc_damping(
             mx, my, mz, axx, axy, axz, vx, vy, vz, speed, cos_aoa, enorm, qs, omega, lmag, p
@@ -335,7 +342,7 @@ def rhs(y, p, kernel, dydt, diag):
     surface_speed = math.sqrt(rim_speed * rim_speed + speed * speed)
     tau_w = scalars[ak.SHEAR] * rho * math.sqrt(nu * surface_speed) * surface_speed * p[lay.SHEAR_SCALE]
     spin_torque = tau_w * p[lay.WETTED_AREA] * r_a * rim_speed / surface_speed
-    if p[lay.SPIN_DAMPING] != 0.0:  # a disc's spin damping (Hummel's C_Nr), zero for a ring
+    if extras and p[lay.SPIN_DAMPING] != 0.0:  # a disc's spin damping (Hummel's C_Nr)
         spin_torque += qs * p[lay.SPIN_DAMPING] * omega
     dydt[lay.LX] = mx - spin_torque * lx / lmag
     dydt[lay.LY] = my - spin_torque * ly / lmag

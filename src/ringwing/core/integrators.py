@@ -105,8 +105,14 @@ def _conservation_limits(y0, p):
     The energy is the one in the air's frame, ``|v - w|^2/2 + g z`` (in still air the ground's).
     """
     gravity = p[lay.GRAVITY]
+    if p[lay.EXTRAS] == 0.0:  # still air: the ground's frame
+        speed2 = y0[lay.VX] ** 2 + y0[lay.VY] ** 2 + y0[lay.VZ] ** 2
+        energy = 0.5 * speed2 + gravity * y0[lay.Z]
+        scale = 0.5 * speed2 + gravity * (tip_height(y0, p) + p[lay.X_COM])
+        lmag = math.sqrt(y0[lay.LX] ** 2 + y0[lay.LY] ** 2 + y0[lay.LZ] ** 2)
+        return energy + ENERGY_TOLERANCE * scale, (1.0 + SPIN_TOLERANCE) * lmag
     # in a steady uniform wind the air's frame is inertial and the model's forces do no work in it
-    # (Galilean invariance); in still air w = 0 and these are the ground-frame numbers, bit for bit
+    # (Galilean invariance)
     ux = y0[lay.VX] - p[lay.WIND_X]
     uy = y0[lay.VY] - p[lay.WIND_Y]
     uz = y0[lay.VZ] - p[lay.WIND_Z]
@@ -125,13 +131,16 @@ def _unphysical(y, p, energy_max, lmag_max, t):
     with height or place (a profile, gusts) can feed a body energy (as the wind shear feeds an
     albatross in dynamic soaring), so only the spin is bounded then.
     """
+    if p[lay.EXTRAS] == 0.0:  # still air: the ground's frame
+        energy = 0.5 * (y[lay.VX] ** 2 + y[lay.VY] ** 2 + y[lay.VZ] ** 2) + p[lay.GRAVITY] * y[lay.Z]
+        lmag = math.sqrt(y[lay.LX] ** 2 + y[lay.LY] ** 2 + y[lay.LZ] ** 2)
+        return not (energy <= energy_max and lmag <= lmag_max)
     lmag = math.sqrt(y[lay.LX] ** 2 + y[lay.LY] ** 2 + y[lay.LZ] ** 2)
     if not steady_uniform(p):
         return not (lmag <= lmag_max)
     ux = y[lay.VX] - p[lay.WIND_X]
     uy = y[lay.VY] - p[lay.WIND_Y]
     uz = y[lay.VZ] - p[lay.WIND_Z]
-    # in still air z - 0 t = z: the ground-frame numbers, bit for bit
     energy = 0.5 * (ux**2 + uy**2 + uz**2) + p[lay.GRAVITY] * (y[lay.Z] - p[lay.WIND_Z] * t)
     return not (energy <= energy_max and lmag <= lmag_max)
 
@@ -448,7 +457,7 @@ def _integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps, keep
         if s_new != lay.OK:
             status = s_new
             break
-        if p[lay.RIM_RADIUS] > 0.0 and _disc_end(y_new, p, diag) != lay.OK:
+        if p[lay.EXTRAS] != 0.0 and _disc_end(y_new, p, diag) != lay.OK:
             status = lay.NOT_GYROSCOPIC  # the flight ends at the last state the model held for
             break
         # --- accept

@@ -62,7 +62,13 @@ SPIN_DAMPING = 25
 ROLL_DAMPING = 26
 PITCH_DAMPING = 27
 SPIN_ROLL = 28
-N_PARAMS = 29
+#: 1.0 when any entry from WIND_X on is not zero, or the row has gusts (the Python side sets it,
+#: :func:`ringwing._inputs.parameter_vectors`), 0.0 for a ring in still air: the core then runs
+#: the paper's flight alone, without looking at the wind, the missing terms or a disc's
+EXTRAS = 29
+#: The entries EXTRAS sums up.
+EXTRA_SLOTS = tuple(range(14, 29))
+N_PARAMS = 30
 WIND_UNIFORM, WIND_LOG, WIND_POWER = 0, 1, 2
 WIND_PROFILES = {"uniform": WIND_UNIFORM, "log": WIND_LOG, "power": WIND_POWER}
 #: Gusts (:func:`ringwing.core.wind.gust_modes`) follow the N_PARAMS entries of a row: each
