@@ -145,3 +145,22 @@ def test_top_help_lists_the_video_group(capsys):
     text = capsys.readouterr().out
     block = text[text.index("\nvideo:"):]
     assert "track-video " in block and "spin-rate " in block
+
+
+def test_a_clip_without_a_thrown_object_is_one_line_and_exit_2(tmp_path, capsys):
+    """A dark blob wandering at random (3 px steps every way, 16 frames) moves, but not as a thrown
+    object does: no track, the one line says so and names the most plausible path (paths.py)."""
+    image = render.background_image(320, 180)
+    rng = np.random.default_rng(2)
+    walk = np.cumsum(rng.normal(0.0, 3.0, (16, 2)), axis=0) + np.array([160.0, 90.0])
+    y, x = np.mgrid[0:180, 0:320]
+    frames = []
+    for cx, cy in walk:
+        frame = image.astype(np.float32)
+        frame[(x - cx) ** 2 + (y - cy) ** 2 <= 25] = 30.0
+        frames.append(frame.astype(np.uint8))
+    path = render.encode(frames, tmp_path / "wander.mp4", 30, 18)
+    assert main(["track-video", str(path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "no thrown object found in frames 0 to 15" in err[0], err
+    assert "the most plausible path (frames" in err[0] and "does not fly" in err[0]

@@ -119,3 +119,78 @@ def test_a_known_sub_pixel_shift_and_gain_are_recovered(real_frame):
     assert np.abs(seen @ back.T - original).max() < 0.05
     darker = np.clip(shaken.astype(float) * 0.85, 0, 255).astype(np.uint8)
     assert steadier.gain(steadier.warp_plane(darker, back)) == pytest.approx(0.85, rel=0.01)
+
+
+def test_the_flight_test_limit_is_the_chi_square_quantile():
+    """chi-square with 6 degrees of freedom exceeds 22.458 with probability 0.001 (Abramowitz &
+    Stegun 1964, table 26.8): six detections fitted by a parabola in each coordinate."""
+    from ringwing.experiment.video.paths import FLIGHT_WINDOW, flight_limit
+
+    assert FLIGHT_WINDOW == 6 and flight_limit() == pytest.approx(22.458, abs=1e-3)
+
+
+def _detections(points, times=None, size=6):
+    from ringwing.experiment.video.paths import Detection
+
+    times = range(len(points)) if times is None else times
+    pairs = zip(points, times, strict=True)
+    return [Detection(i, i, float(t), _ball(x, y, size)) for i, ((x, y), t) in enumerate(pairs)]
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.floats(0.4, 2.0), min_size=5, max_size=13), st.floats(-5.0, 5.0), st.floats(-60.0, 60.0),
+       st.floats(-40.0, 40.0))
+def test_an_exact_parabola_travels_from_its_first_detection_to_its_last(steps, g, vx, vy):
+    """Uneven times (a phone's, or dropped frames), any gravity and speed: the detections lie on the
+    parabola and keep their size, so the whole path is one run, and its travel is the distance from
+    its first detection to its last over its size (6 px: an area of 36)."""
+    from ringwing.experiment.video.paths import flight_travel
+
+    times = np.cumsum([0.0, *steps])
+    points = [(100 + vx * t, 300 + vy * t + 0.5 * g * t * t) for t in times]
+    travel = math.dist(points[0], points[-1]) / 6
+    assert flight_travel(_detections(points, times), 0.5) == pytest.approx(travel)
+
+
+def test_what_does_not_fly():
+    """A blob at rest (on a parabola, but travelling nothing), a throw jittered by 1.5 px (a
+    residual sum of squares of 12.3 px^2 in each window, over 0.25 x 22.458 = 5.6), and a throw whose
+    detection is 36 and 144 px in turn (candidates of different things strung together: 54 px from
+    their median, over the 34 px outline of a disk of that area) do not fly; the clean
+    throw does."""
+    from ringwing.experiment.video.paths import FLIGHT_TRAVEL, flight_travel
+
+    throw = [_throw(i) for i in range(8)]
+    assert flight_travel(_detections(throw), 0.5) >= FLIGHT_TRAVEL
+    assert flight_travel(_detections([(200.0, 200.0)] * 8), 0.5) == 0.0
+    jittered = [(x + 1.5 * (-1) ** i, y) for i, (x, y) in enumerate(throw)]
+    assert flight_travel(_detections(jittered), 0.5) == 0.0
+    from ringwing.experiment.video.paths import Detection
+
+    resized = [Detection(i, i, float(i), _ball(x, y, size=6 if i % 2 else 12))
+               for i, (x, y) in enumerate(throw)]
+    assert flight_travel(resized, 0.5) == 0.0
+
+
+def test_a_clip_without_a_thrown_object_gives_no_path_and_names_the_best():
+    """A blob wandering at random (a walker's limb, a leaf: 3 px steps every way) is linked, but
+    nothing flies: no path is chosen and the most plausible one is named for the message."""
+    rng = np.random.default_rng(5)
+    walk = np.cumsum(rng.normal(0.0, 3.0, (16, 2)), axis=0) + np.array([300.0, 200.0])
+    choice = _link([[_ball(x, y, size=8)] for x, y in walk])
+    assert choice.path is None and choice.refused is not None and len(choice.refused.detections) >= 3
+
+
+def test_timestamps_stored_in_decoding_order_are_put_back():
+    """OpenCV's Megamind.avi (MPEG-4 Part 2 with B-frames in AVI) hands its frames over with these
+    timestamps (read with PyAV); they come back increasing, and increasing ones are left as they are."""
+    from types import SimpleNamespace
+
+    from ringwing.experiment.video.reader import _in_presentation_order
+
+    stored = [1, 2, 3, 5, 4, 6, 8, 7, 9, 11, 10, 12, 14, 13]
+    frames = [SimpleNamespace(pts=p) for p in stored]
+    out = list(_in_presentation_order(iter(frames)))
+    assert [f for f, _ in out] == frames and [p for _, p in out] == sorted(stored)
+    plain = [*(SimpleNamespace(pts=p) for p in (0, 11, 17, 24, 31)), SimpleNamespace(pts=None)]
+    assert [p for _, p in _in_presentation_order(iter(plain))] == [0, 11, 17, 24, 31, None]

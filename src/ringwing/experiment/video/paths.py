@@ -35,6 +35,23 @@ bend it) and the deviation from that prediction measures the jerk.
   the larger candidates (area x contrast x colour, the follower's old rule), is taken and the
   choice is **reported** (:attr:`Choice.ambiguous`), never made silently.
 
+* **A flight, or nothing.**  Only a path that flies is chosen (:func:`flight_travel`): one
+  holding a run of detections in a row, each ``FLIGHT_WINDOW`` (6) in a row of which lie on a
+  parabola in time (constant acceleration, least squares in each coordinate) within the centroid
+  noise -- their residual sum of squares over both coordinates at most ``r^2`` times the
+  chi-square quantile of probability ``FLIGHT_PROBABILITY`` (0.999) with ``2 (FLIGHT_WINDOW - 3)``
+  degrees of freedom, so that a true flight fails it once in a thousand windows -- and keep their
+  size (each area within one outline of their median), along which the object travels at least
+  ``FLIGHT_TRAVEL`` (5) times its size: a thrown object moving its own size per frame over the
+  shortest such run, or, at a high frame rate, the same distance over more frames.  Six
+  detections are a parabola's three parameters per coordinate and as many again to test it.  A
+  blob jittering in place fits a parabola but does not travel; regions of a film, fragments of
+  walkers or leaves that travel jump off any parabola by pixels or change their size.  When no
+  path flies, the clip holds no thrown object (:attr:`Choice.refused` names the most plausible
+  path).  The linking searches for paths that fit, so a path of candidates strung together by
+  chance can pass the test where candidates are many; docs/video.md reports how often that
+  happened on footage without a thrown object.
+
 Nothing is invented: the chosen path's detections are the found frames, the frames it passes
 between them are bridged by the smoother (:mod:`.verdict`), and the frames before its first or
 after its last detection are missing.
@@ -44,6 +61,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cache
 
 import numpy as np
 
@@ -61,6 +79,16 @@ FAST_RATIO = 1.0
 SURE_GAIN = 0.9
 #: Two paths ranking within this of each other are equally plausible.
 AMBIGUITY_MARGIN = 1.0
+#: A flight: detections in a row on a parabola, its chi-square probability, and how many sizes it travels.
+FLIGHT_WINDOW, FLIGHT_PROBABILITY, FLIGHT_TRAVEL = 6, 0.999, 5.0
+
+
+@cache
+def flight_limit() -> float:
+    """The chi-square quantile that a window's residual sum of squares over ``r^2`` may reach."""
+    from scipy.stats import chi2
+
+    return float(chi2.ppf(FLIGHT_PROBABILITY, 2 * (FLIGHT_WINDOW - 3)))
 
 
 @dataclass(frozen=True)
@@ -123,6 +151,10 @@ class Path:
             self._plausibility = self.score * self.motion_term()
         return self._plausibility
 
+    def flies(self, r: float) -> bool:
+        """Whether it holds a flight (see the module docstring), with centroid noise ``r`` (px)."""
+        return flight_travel(self.detections, r) >= FLIGHT_TRAVEL
+
     def candidate_score(self) -> float:
         return float(np.mean([d.candidate.score for d in self.detections]))
 
@@ -141,12 +173,15 @@ class Choice:
         Another path, mostly disjoint from it, was as plausible (within ``AMBIGUITY_MARGIN``).
     rival : Path or None
         That other path (or the best disjoint one, for the record).
+    refused : Path or None
+        With no path chosen, the most plausible path, which does not fly (:meth:`Path.flies`).
     """
 
     path: Path | None
     ambiguous: bool = False
     rival: Path | None = None
     candidates: dict = field(default_factory=dict)
+    refused: Path | None = None
 
 
 class Linker:
@@ -244,10 +279,11 @@ class Linker:
         if hint is not None:
             pool = [p for p in pool
                     if math.dist(p.detections[0].xy, hint) <= self.settings.first_radius_px]
-        if not pool:
-            return Choice(None, candidates=self.frames)
-
         pool.sort(key=lambda p: p.plausibility, reverse=True)
+        flying = [p for p in pool if p.flies(self.settings.r)]
+        if not flying:
+            return Choice(None, candidates=self.frames, refused=pool[0] if pool else None)
+        pool = flying
         best = pool[0]
         keys = best.keys()
         rivals = [p for p in pool[1:] if len(p.keys() & keys) < 0.5 * len(keys)]
@@ -344,3 +380,50 @@ class Linker:
         reference = areas[middle] if len(areas) % 2 else 0.5 * (areas[middle - 1] + areas[middle])
         ratio = abs(math.log(max(detection.candidate.area, 1) / max(reference, 1)))
         return AREA_COST * min(1.0, ratio / math.log(4))
+
+
+def flight_travel(detections, r: float) -> float:
+    """The longest travel, in the object's sizes, of a run of detections in a row each
+    ``FLIGHT_WINDOW`` of which lie on a parabola within the centroid noise ``r`` (px) and keep
+    their size; 0 without one.
+
+    A window's parabola is the least-squares quadratic in time of each coordinate (times from the
+    window's middle, for the conditioning); its residual sum of squares over both coordinates is
+    compared with ``r^2`` times :func:`flight_limit`.  Its detections keep their size when each
+    area is within one outline of the window's median area (the outline of a disk of that area,
+    the shortest there is): the pixels along an object's outline may fall in or out of its
+    detection from frame to frame, a layer of them all round, but a thrown object does not grow
+    or shrink by more over six frames, as a region of a film, a fragment of a walker or two
+    candidates strung together do.  The size is the square root of the run's median area (at
+    least the smallest object's).
+    """
+    count = len(detections)
+    if count < FLIGHT_WINDOW:
+        return 0.0
+    t = np.array([d.t for d in detections])
+    xy = np.array([d.xy for d in detections])
+    areas = np.array([d.candidate.area for d in detections], dtype=float)
+    limit = r * r * flight_limit()
+    fits = []
+    for i in range(count - FLIGHT_WINDOW + 1):
+        span = slice(i, i + FLIGHT_WINDOW)
+        basis = np.vander(t[span] - t[span].mean(), 3)
+        _, residual, rank, _ = np.linalg.lstsq(basis, xy[span], rcond=None)
+        middle = float(np.median(areas[span]))
+        outline = 2.0 * math.sqrt(math.pi * middle)  # a disk's: the shortest outline of that area
+        fits.append(rank == 3 and float(residual.sum()) <= limit
+                    and bool(np.all(np.abs(areas[span] - middle) <= outline)))
+    best, i = 0.0, 0
+    while i < len(fits):
+        if not fits[i]:
+            i += 1
+            continue
+        j = i
+        while j + 1 < len(fits) and fits[j + 1]:
+            j += 1
+        first, last = i, j + FLIGHT_WINDOW - 1
+        size = max(float(np.median([math.sqrt(d.candidate.area) for d in detections[first:last + 1]])),
+                   math.sqrt(MIN_OBJECT_AREA))
+        best = max(best, math.dist(xy[first], xy[last]) / size)
+        i = j + 1
+    return best

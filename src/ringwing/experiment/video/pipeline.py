@@ -34,7 +34,8 @@ BATCH_COLUMNS = ["frame", "x_px", "y_px", "area_px", "contrast", "colour", "brig
 
 
 class NoObjectFound(ValueError):
-    """Nothing moving was found in the frames searched (a ``ValueError`` naming them)."""
+    """Nothing moving, or nothing moving as a thrown object does (:mod:`.paths`), was found in the
+    frames searched (a ``ValueError`` naming them)."""
 
 
 def frame_range(info, start_frame: int = 0, end_frame: int | None = None) -> tuple[int, int]:
@@ -205,14 +206,25 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
     }
     result = VideoTrack.from_rows(rows, info, recorded, candidates, windows)
     if not result.found.any():
-        raise NoObjectFound(
-            f"{info.path}: no moving object found in frames {start} to {end} inside "
-            f"x {roi_box.x0}..{roi_box.x1}, y {roi_box.y0}..{roi_box.y1} "
-            f"(detection threshold {thresholds.low:.3g} levels"
-            + (f", colour {colour}" if colour is not None else "")
-            + (f", near the hint {tuple(first)}" if first is not None else "") + ")"
-        )
+        where = (f"in frames {start} to {end} inside x {roi_box.x0}..{roi_box.x1}, "
+                 f"y {roi_box.y0}..{roi_box.y1} (detection threshold {thresholds.low:.3g} levels"
+                 + (f", colour {colour}" if colour is not None else "")
+                 + (f", near the hint {tuple(first)}" if first is not None else "") + ")")
+        if choice.refused is not None:
+            why = _refusal(choice.refused, settings)
+            raise NoObjectFound(f"{info.path}: no thrown object found {where}: {why}")
+        raise NoObjectFound(f"{info.path}: no moving object found {where}")
     return result
+
+
+def _refusal(path, settings) -> str:
+    """Why the most plausible path is not a flight (:meth:`~.paths.Path.flies`), in a clause."""
+    from .paths import FLIGHT_TRAVEL, FLIGHT_WINDOW
+
+    frames = [d.frame for d in path.detections]
+    return (f"the most plausible path (frames {frames[0]} to {frames[-1]}, {len(frames)} detections) "
+            f"does not fly: no {FLIGHT_WINDOW} or more detections in a row on parabolas within the centroid "
+            f"noise ({settings.r:g} px), keeping their size, travel {FLIGHT_TRAVEL:g} times it")
 
 
 def batch(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None, colour=None,

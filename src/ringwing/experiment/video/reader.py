@@ -5,7 +5,12 @@ numbers a video's frames.  Each frame carries its presentation time, ``time_s``:
 timestamp (PyAV ``frame.pts * stream.time_base``) from the file's first frame, so a phone's
 variable frame rate does not bend a track; with a rate given (a slow-motion clip stored at a
 playback rate) the times are scaled by the stream's rate over the given one.  A frame without a
-timestamp takes ``index / frame_rate_hz``.  Each frame is handed over as its 8-bit YUV
+timestamp takes ``index / frame_rate_hz``.  An AVI file with B-frames (MPEG-4 Part 2, DivX and
+Xvid) stores its timestamps in decoding order, so the decoder hands the frames over in
+presentation order with their times swapped in pairs (OpenCV's ``Megamind.avi``: 1, 2, 3, 5, 4,
+6, 8, 7, ...): times are assigned in increasing order over a look-ahead of ``REORDER_DEPTH``
+frames (the smallest timestamp not yet given), which leaves increasing timestamps as they are and
+puts such swapped ones back in order.  Each frame is handed over as its 8-bit YUV
 4:2:0 planes (luma at full resolution, the two chroma planes at half resolution), which is what
 H.264 and most camera video store: the tracker works on the luma and uses the chroma only for
 the colour, so no frame is ever converted to RGB.
@@ -180,31 +185,64 @@ class VideoReader:
             # times at a given capture rate: the stream's timestamps scaled by stream rate / given rate
             stretch = (self.stream_rate_hz / self.info.frame_rate_hz
                        if math.isfinite(self.stream_rate_hz) else 1.0)
-            decoded = container.decode(stream)
-            while True:
-                try:
-                    frame = next(decoded)
-                except StopIteration:
-                    return
-                except av.error.FFmpegError as error:
-                    raise ValueError(f"{self.path}: cannot decode frame {index + 1} ({error})") from None
+            for frame, pts in _in_presentation_order(self._decoded(av, container, stream)):
                 index += 1
-                if frame.pts is not None and first_pts is None:
-                    first_pts = frame.pts
+                if pts is not None and first_pts is None:
+                    first_pts = pts
                 if end is not None and index > end:
                     return
                 if index < start or (only is not None and index not in only):
                     continue
                 if frame.format.name not in PLANAR_420:
                     frame = frame.reformat(format="yuv420p")
-                if frame.pts is None or first_pts is None or stream.time_base is None:
+                if pts is None or first_pts is None or stream.time_base is None:
                     time_s = index / self.info.frame_rate_hz
                 else:
-                    time_s = float((frame.pts - first_pts) * stream.time_base) * stretch
+                    time_s = float((pts - first_pts) * stream.time_base) * stretch
                 planes = frame.planes
                 yield Frame(index, _plane(planes[0]), _plane(planes[1]), _plane(planes[2]), time_s)
         finally:
             container.close()
+
+    def _decoded(self, av, container, stream):
+        decoded, count = container.decode(stream), 0
+        while True:
+            try:
+                frame = next(decoded)
+            except StopIteration:
+                return
+            except av.error.FFmpegError as error:
+                raise ValueError(f"{self.path}: cannot decode frame {count} ({error})") from None
+            count += 1
+            yield frame
+
+
+#: Frames decoded ahead to put timestamps stored in decoding order back in order (see above).
+REORDER_DEPTH = 4
+
+
+def _in_presentation_order(frames, depth: int = REORDER_DEPTH):
+    """``(frame, pts)`` in the decoder's order, each with the smallest timestamp not yet given among
+    the frames decoded so far and ``depth`` more (``pts`` None where a frame has none)."""
+    import heapq
+    from collections import deque
+
+    held, pending = deque(), []
+    for frame in frames:
+        held.append(frame)
+        if frame.pts is not None:
+            heapq.heappush(pending, frame.pts)
+        if len(held) > depth:
+            yield _next_of(held, pending)
+    while held:
+        yield _next_of(held, pending)
+
+
+def _next_of(held, pending):
+    import heapq
+
+    frame = held.popleft()
+    return frame, (None if frame.pts is None or not pending else heapq.heappop(pending))
 
 
 def open_video(path, *, frame_rate_hz: float | None = None) -> VideoReader:
