@@ -194,3 +194,44 @@ def test_timestamps_stored_in_decoding_order_are_put_back():
     assert [f for f, _ in out] == frames and [p for _, p in out] == sorted(stored)
     plain = [*(SimpleNamespace(pts=p) for p in (0, 11, 17, 24, 31)), SimpleNamespace(pts=None)]
     assert [p for _, p in _in_presentation_order(iter(plain))] == [0, 11, 17, 24, 31, None]
+
+
+class _Flat:
+    """A background whose difference is a given image (luma only): what split() reads."""
+
+    binary = False
+
+    def __init__(self, d):
+        self.d = d
+
+    def difference(self, frame, window):
+        return self.d[window.y0:window.y1, window.x0:window.x1], np.zeros((window.height, window.width))
+
+
+def test_a_region_merged_from_two_disks_is_split_into_their_own_centroids():
+    """Two bright disks (radius 6 px, 60 levels over the background) 13.3 px apart, joined by a
+    faint bridge (12 levels) so that the low threshold (8) sees one region: split() gives two
+    parts whose centroids are within 0.05 px of each disk's centroid found alone by locate() (the
+    bridge's few pixels, at a fifth of the disks' weight, go to one side or the other)."""
+    from types import SimpleNamespace
+
+    from ringwing.experiment.video.locate import Thresholds, locate
+    from ringwing.experiment.video.split import merged, split
+
+    y, x = np.mgrid[0:80, 0:80] + 0.5
+    thresholds, whole = Thresholds(8.0, 18.0), Region(0, 0, 80, 80)
+
+    def frame_of(d):
+        luma = (100 + d).astype(np.uint8)
+        return SimpleNamespace(luma=luma, cb=np.full((40, 40), 128, np.uint8), cr=np.full((40, 40), 128, np.uint8))
+
+    disks = [((x - cx) ** 2 + (y - 40.2) ** 2 <= 36).astype(np.float32) * 60 for cx in (30.3, 43.6)]
+    alone = [locate(frame_of(d), _Flat(d), whole, thresholds, faint=False)[0] for d in disks]
+    d = disks[0] + disks[1]
+    d[(np.abs(y - 40.2) <= 1.5) & (x > 30) & (x < 44) & (d == 0)] = 12.0
+    (region,) = locate(frame_of(d), _Flat(d), whole, thresholds, faint=False)
+    assert merged([region], alone[0].x, alone[0].y, area=113.0) == [region]  # a disk of radius 6: 113 px
+    parts = sorted(split(frame_of(d), _Flat(d), region, thresholds, whole), key=lambda c: c.x)
+    assert len(parts) == 2 and math.hypot(region.x - alone[0].x, region.y - alone[0].y) > 6
+    for part, disk in zip(parts, alone, strict=True):
+        assert math.hypot(part.x - disk.x, part.y - disk.y) < 0.05, (part, disk)

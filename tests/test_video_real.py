@@ -40,15 +40,14 @@ def measure(name: str) -> dict:
 
 
 MISSED = {  # measured 2026-12-21 when written: on-ball fraction, RMS, frames on a distractor
-    "toss15": "10 of 11 in-flight frames (91 %), 0.21 px RMS: in frame 11 the ball's region is merged "
-              "with another (its centroid 6 px off), so the frame is bridged (0.2 px off), not found",
-    "toss15_heavy": "9 of 11 (82 %), 0.73 px RMS: merged regions in frames 3 (with the hand) and 11",
     "grey30": "12 of 12 but 0.73 px RMS: 0.1-0.6 px in frames 0-10, 2.3 px in frame 11 beside the walkers "
               "at the right edge",
     "shake30": "17 of 18 (94 %), 0.17 px RMS: frame 15 (after the exposure step) has no region on the "
                "ball and is bridged (0.6 px off)",
 }
-PASSING = ["tree_vfr", "fast15", "vfr30", "short10"]
+#: toss15 and toss15_heavy since merged regions are split (split.py): their frames where the ball's
+#: region merged with the hand or the rolling ball are found, 11 of 11 (0.22 and 0.74 px RMS)
+PASSING = ["tree_vfr", "fast15", "vfr30", "short10", "toss15", "toss15_heavy"]
 
 
 @pytest.mark.parametrize("name", [*PASSING, *(

@@ -41,6 +41,8 @@ def outcome(path: Path, start: int, end: int) -> tuple[bool, str]:
     except video.NoObjectFound as refusal:
         said = "no thrown object found" if "no thrown object" in str(refusal) else "no moving object found"
         return False, said
+    except ValueError as error:  # refused as input (track-video: the same line, exit 2)
+        return False, f"error: {error}"
     found = result.frame[result.found]
     return True, f"TRACK: {found.size} frames found, {found[0]} to {found[-1]}"
 
@@ -57,7 +59,8 @@ def main(argv=None) -> int:
         if not path.exists():
             print(f"{name}: not there, skipped")
             continue
-        count = video.VideoReader(path).info.frame_count
+        # the frames decoded (an AVI's header may count more: tree.avi says 444 and holds 68)
+        count = sum(1 for _ in video.VideoReader(path).frames())
         tracked = total = 0
         for start, end in ranges(count):
             hit, line = outcome(path, start, end)

@@ -41,7 +41,7 @@ bend it) and the deviation from that prediction measures the jerk.
   noise -- their residual sum of squares over both coordinates at most ``r^2`` times the
   chi-square quantile of probability ``FLIGHT_PROBABILITY`` (0.999) with ``2 (FLIGHT_WINDOW - 3)``
   degrees of freedom, so that a true flight fails it once in a thousand windows -- and keep their
-  size (each area within one outline of their median), along which the object travels at least
+  size (each area within ``FLIGHT_OUTLINES`` (1.5) outlines of their median), along which the object travels at least
   ``FLIGHT_TRAVEL`` (5) times its size: a thrown object moving its own size per frame over the
   shortest such run, or, at a high frame rate, the same distance over more frames.  Six
   detections are a parabola's three parameters per coordinate and as many again to test it.  A
@@ -79,8 +79,12 @@ FAST_RATIO = 1.0
 SURE_GAIN = 0.9
 #: Two paths ranking within this of each other are equally plausible.
 AMBIGUITY_MARGIN = 1.0
+#: Paths whose predictions may have a merged region split (:meth:`Linker.leading`).
+LEADING = 8
 #: A flight: detections in a row on a parabola, its chi-square probability, and how many sizes it travels.
 FLIGHT_WINDOW, FLIGHT_PROBABILITY, FLIGHT_TRAVEL = 6, 0.999, 5.0
+#: How far a flight's areas may stray from their median, in outlines of a disk of that area.
+FLIGHT_OUTLINES = 1.5
 
 
 @cache
@@ -114,6 +118,7 @@ class Path:
     score: float
     misses: int = 0
     _plausibility: float | None = field(default=None, repr=False, compare=False)
+    _flies: bool | None = field(default=None, repr=False, compare=False)
 
     @property
     def last(self) -> tuple:
@@ -152,8 +157,11 @@ class Path:
         return self._plausibility
 
     def flies(self, r: float) -> bool:
-        """Whether it holds a flight (see the module docstring), with centroid noise ``r`` (px)."""
-        return flight_travel(self.detections, r) >= FLIGHT_TRAVEL
+        """Whether it holds a flight (see the module docstring), with centroid noise ``r`` (px;
+        computed once)."""
+        if self._flies is None:
+            self._flies = flight_travel(self.detections, r) >= FLIGHT_TRAVEL
+        return self._flies
 
     def candidate_score(self) -> float:
         return float(np.mean([d.candidate.score for d in self.detections]))
@@ -258,6 +266,20 @@ class Linker:
         best = self.paths[0]
         return best if best.misses == 0 and len(best.detections) >= 2 else None
 
+    def leading(self, count: int = LEADING) -> list[Path]:
+        """The best ``count`` paths (by score) of at least three detections that end on the last
+        frame, one per last detection: those whose next detection a merged region may hide
+        (:mod:`.split`)."""
+        out, seen = [], set()
+        for path in self.paths:
+            last = path.detections[-1].key
+            if path.misses == 0 and len(path.detections) >= 3 and last not in seen:
+                out.append(path)
+                seen.add(last)
+                if len(out) == count:
+                    break
+        return out
+
     def last_points(self) -> list[tuple[float, float]]:
         """The positions of the last frame's candidates, but specks (under half the smallest
         object's area, counting a quarter or less in a path's score) that no window need hold."""
@@ -310,9 +332,12 @@ class Linker:
             self._prune()
 
     def _prune(self) -> None:
-        """Keep the best of each family of finished paths (those sharing half their detections)."""
+        """Keep the best of each family of finished paths (those sharing half their detections),
+        one that flies first."""
         kept: list[Path] = []
-        for path in sorted(self.finished, key=lambda p: p.plausibility, reverse=True):
+        # a family's flying member before its others, so that a detour does not hide its flight
+        r = self.settings.r
+        for path in sorted(self.finished, key=lambda p: (p.flies(r), p.plausibility), reverse=True):
             keys = path.keys()
             if all(len(keys & other.keys()) < 0.5 * min(len(keys), len(other.keys())) for other in kept):
                 kept.append(path)
@@ -390,11 +415,14 @@ def flight_travel(detections, r: float) -> float:
     A window's parabola is the least-squares quadratic in time of each coordinate (times from the
     window's middle, for the conditioning); its residual sum of squares over both coordinates is
     compared with ``r^2`` times :func:`flight_limit`.  Its detections keep their size when each
-    area is within one outline of the window's median area (the outline of a disk of that area,
-    the shortest there is): the pixels along an object's outline may fall in or out of its
-    detection from frame to frame, a layer of them all round, but a thrown object does not grow
-    or shrink by more over six frames, as a region of a film, a fragment of a walker or two
-    candidates strung together do.  The size is the square root of the run's median area (at
+    area is within ``FLIGHT_OUTLINES`` outlines of the window's median area (the outline of a
+    disk of that area, the shortest there is): the pixels along an object's outline fall in or out
+    of its detection from frame to frame (noise, its sub-pixel position, compression), but a
+    thrown object does not grow or shrink by layers of them over six frames, as a region of a
+    film, a fragment of a walker or two candidates strung together do.  One outline refused
+    frames of the real composites at crf 38 (areas 276-390 px about a median of 345, outline 66
+    px); half of one refused three composites; 1.5 leaves a margin and, on the film trailer of
+    docs/video.md, refuses what one outline refused.  The size is the square root of the run's median area (at
     least the smallest object's).
     """
     count = len(detections)
@@ -403,16 +431,19 @@ def flight_travel(detections, r: float) -> float:
     t = np.array([d.t for d in detections])
     xy = np.array([d.xy for d in detections])
     areas = np.array([d.candidate.area for d in detections], dtype=float)
-    limit = r * r * flight_limit()
-    fits = []
-    for i in range(count - FLIGHT_WINDOW + 1):
-        span = slice(i, i + FLIGHT_WINDOW)
-        basis = np.vander(t[span] - t[span].mean(), 3)
-        _, residual, rank, _ = np.linalg.lstsq(basis, xy[span], rcond=None)
-        middle = float(np.median(areas[span]))
-        outline = 2.0 * math.sqrt(math.pi * middle)  # a disk's: the shortest outline of that area
-        fits.append(rank == 3 and float(residual.sum()) <= limit
-                    and bool(np.all(np.abs(areas[span] - middle) <= outline)))
+    starts = np.arange(count - FLIGHT_WINDOW + 1)[:, None]
+    span = starts + np.arange(FLIGHT_WINDOW)  # each window's detections
+    times = t[span] - t[span].mean(axis=1, keepdims=True)
+    basis = np.stack([times * times, times, np.ones_like(times)], axis=2)
+    q, r_factor = np.linalg.qr(basis)  # every window at once
+    ok_rank = np.abs(np.diagonal(r_factor, axis1=1, axis2=2)).min(axis=1) > 1e-9
+    values = xy[span]  # windows x detections x 2
+    fitted = np.einsum("wdk,wdc->wkc", q, values)
+    residual = (values * values).sum(axis=(1, 2)) - (fitted * fitted).sum(axis=(1, 2))
+    middle = np.median(areas[span], axis=1)
+    outline = 2.0 * np.sqrt(np.pi * middle)  # a disk's: the shortest outline of that area
+    steady = (np.abs(areas[span] - middle[:, None]) <= FLIGHT_OUTLINES * outline[:, None]).all(axis=1)
+    fits = ok_rank & (residual <= r * r * flight_limit()) & steady
     best, i = 0.0, 0
     while i < len(fits):
         if not fits[i]:
@@ -422,8 +453,7 @@ def flight_travel(detections, r: float) -> float:
         while j + 1 < len(fits) and fits[j + 1]:
             j += 1
         first, last = i, j + FLIGHT_WINDOW - 1
-        size = max(float(np.median([math.sqrt(d.candidate.area) for d in detections[first:last + 1]])),
-                   math.sqrt(MIN_OBJECT_AREA))
+        size = max(float(np.median(np.sqrt(areas[first:last + 1]))), math.sqrt(MIN_OBJECT_AREA))
         best = max(best, math.dist(xy[first], xy[last]) / size)
         i = j + 1
     return best

@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from .background import MedianBackground, make_background
 from .coarse import CoarseBackground, locate_everywhere
 from .follow import FollowSettings
@@ -181,6 +183,8 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
                 # the window cut a candidate (the object moved further than predicted): look everywhere
                 window = region
                 candidates = locate_everywhere(frame, model, coarse, thresholds, **options)
+        if prior is None and coarse is not None:
+            candidates = _with_parts(candidates, linker, t, frame, model, thresholds, region, min_area)
         candidates = _inside(candidates, roi_box)
         linker.take(frame.index, t, candidates)
         seen.append((frame.index, t, t_s))
@@ -321,6 +325,22 @@ def _window(linker, t: float, region):
     if window.width <= 0 or window.height <= 0 or not all(window.contains(*p) for p in linker.last_points()):
         return region
     return window
+
+
+def _with_parts(candidates, linker, t: float, frame, model, thresholds, region, min_area):
+    """The candidates and, where a leading path's prediction falls on a region that has not kept
+    the path's size, that region's parts (:mod:`.split`), each region split once."""
+    from .split import merged, split
+
+    done, parts = set(), []
+    for path in linker.leading():
+        x, y, _ = linker.predict(path, t)
+        area = float(np.median([d.candidate.area for d in path.detections[-9:]]))
+        for c in merged(candidates, x, y, area):
+            if id(c) not in done:
+                done.add(id(c))
+                parts += split(frame, model, c, thresholds, region, min_area=min_area)
+    return candidates + parts if parts else candidates
 
 
 def _linking(choice) -> dict:
