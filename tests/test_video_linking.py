@@ -223,7 +223,8 @@ def test_a_region_merged_from_two_disks_is_split_into_their_own_centroids():
 
     def frame_of(d):
         luma = (100 + d).astype(np.uint8)
-        return SimpleNamespace(luma=luma, cb=np.full((40, 40), 128, np.uint8), cr=np.full((40, 40), 128, np.uint8))
+        grey = np.full((40, 40), 128, np.uint8)
+        return SimpleNamespace(luma=luma, cb=grey, cr=grey)
 
     disks = [((x - cx) ** 2 + (y - 40.2) ** 2 <= 36).astype(np.float32) * 60 for cx in (30.3, 43.6)]
     alone = [locate(frame_of(d), _Flat(d), whole, thresholds, faint=False)[0] for d in disks]

@@ -41,9 +41,10 @@ bend it) and the deviation from that prediction measures the jerk.
   noise -- their residual sum of squares over both coordinates at most ``r^2`` times the
   chi-square quantile of probability ``FLIGHT_PROBABILITY`` (0.999) with ``2 (FLIGHT_WINDOW - 3)``
   degrees of freedom, so that a true flight fails it once in a thousand windows -- and keep their
-  size (each area within ``FLIGHT_OUTLINES`` (1.5) outlines of their median), along which the object travels at least
-  ``FLIGHT_TRAVEL`` (5) times its size: a thrown object moving its own size per frame over the
-  shortest such run, or, at a high frame rate, the same distance over more frames.  Six
+  size (each area within ``FLIGHT_OUTLINES`` (1.5) outlines of their median), along which the
+  object travels at least ``FLIGHT_TRAVEL`` (5) times its size: a thrown object moving its own
+  size per frame over the shortest such run, or, at a high frame rate, the same distance over
+  more frames.  Six
   detections are a parabola's three parameters per coordinate and as many again to test it.  A
   blob jittering in place fits a parabola but does not travel; regions of a film, fragments of
   walkers or leaves that travel jump off any parabola by pixels or change their size.  When no
