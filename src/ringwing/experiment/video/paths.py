@@ -345,12 +345,13 @@ class Linker:
             self._prune()
 
     def _prune(self) -> None:
-        """Keep the best of each family of finished paths (those sharing half their detections),
-        one that flies first."""
+        """Keep the best of each family of finished paths (those sharing half their detections).
+
+        Not a family's flying member before its others: on a film trailer that brought out
+        flights of candidates strung together by chance inside families led by other paths.
+        """
         kept: list[Path] = []
-        # a family's flying member before its others, so that a detour does not hide its flight
-        r = self.settings.r
-        for path in sorted(self.finished, key=lambda p: (p.flies(r), p.plausibility), reverse=True):
+        for path in sorted(self.finished, key=lambda p: p.plausibility, reverse=True):
             keys = path.keys()
             if all(len(keys & other.keys()) < 0.5 * min(len(keys), len(other.keys())) for other in kept):
                 kept.append(path)
