@@ -236,3 +236,34 @@ def test_a_region_merged_from_two_disks_is_split_into_their_own_centroids():
     assert len(parts) == 2 and math.hypot(region.x - alone[0].x, region.y - alone[0].y) > 6
     for part, disk in zip(parts, alone, strict=True):
         assert math.hypot(part.x - disk.x, part.y - disk.y) < 0.05, (part, disk)
+
+
+def test_an_avi_with_a_variable_rate_counts_the_frames_it_holds(tmp_path):
+    """FFmpeg's AVI muxer (through PyAV) stores 6 frames three ticks apart with a header that
+    counts 16 (the ticks, as tree.avi's counts 444 for its 68 frames): the reader counts 6, and
+    their times are the ticks' (0, 3, 6, ... at 15 fps)."""
+    pytest.importorskip("av")
+    from fractions import Fraction
+
+    import av
+
+    from ringwing.experiment.video import VideoReader
+    from tests import _render as render
+
+    path, image = tmp_path / "vfr.avi", render.background_image(160, 96)
+    with av.open(str(path), "w", format="avi") as container:
+        stream = container.add_stream("mjpeg", rate=15)
+        stream.width, stream.height, stream.pix_fmt = 160, 96, "yuvj420p"
+        stream.time_base = Fraction(1, 15)
+        for i in range(6):
+            frame = av.VideoFrame.from_ndarray(image, format="rgb24")
+            frame.pts, frame.time_base = 3 * i, Fraction(1, 15)
+            for packet in stream.encode(frame):
+                container.mux(packet)
+        for packet in stream.encode():
+            container.mux(packet)
+    with av.open(str(path)) as container:
+        assert container.streams.video[0].frames == 16
+    reader = VideoReader(path)
+    assert reader.info.frame_count == 6
+    assert [round(f.time_s * 15, 6) for f in reader.frames()] == [0, 3, 6, 9, 12, 15]

@@ -8,9 +8,9 @@ whole, and cut into every 30-frame range (starting every 15 frames) and every 12
 count of ranges that gave a track.  The footage used (docs/video.md, 'No thrown object'): OpenCV's
 sample videos as Debian's ``opencv-doc`` 4.6.0+dfsg-12 ships them (``apt-get download opencv-doc``,
 ``dpkg -x``, ``usr/share/doc/opencv-doc/examples/data``): ``Megamind.avi`` and
-``Megamind_bugy.avi`` (a film trailer; not shipped here: it is a studio's trailer whose licence
-the package does not state), ``vtest.avi`` and ``tree.avi`` (Apache-2.0).  Files that are not
-there are skipped.
+``Megamind_bugy.avi`` (a studio's film trailer, not shipped here: Debian's copyright file
+has no notice of its own for it, only the project's ``Files: *``), ``vtest.avi`` and
+``tree.avi`` (Apache-2.0).  Files that are not there are skipped.
 
     python tests/data/real/evaluate_no_throw.py FOLDER [NAME ...]
 """

@@ -130,7 +130,9 @@ class VideoReader:
         try:
             stream = container.streams.video[0]
             count = int(stream.frames or 0)
-            if count <= 0:  # not in the header (some containers): count the packets, which is cheap
+            # not in the header (some containers), or an AVI's, which counts the ticks of a variable
+            # rate, not the frames stored (tree.avi: 444 for 68): count the packets, which is cheap
+            if count <= 0 or "avi" in container.format.name.split(","):
                 count = sum(1 for packet in container.demux(stream) if packet.size)
             rate = stream.average_rate or stream.guessed_rate
             self.stream_rate_hz = float(rate) if rate else math.nan
