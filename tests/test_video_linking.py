@@ -124,7 +124,7 @@ def test_a_known_sub_pixel_shift_and_gain_are_recovered(real_frame):
 def test_the_flight_test_limit_is_the_chi_square_quantile():
     """chi-square with 6 degrees of freedom exceeds 22.458 with probability 0.001 (Abramowitz &
     Stegun 1964, table 26.8): six detections fitted by a parabola in each coordinate."""
-    from ringwing.experiment.video.paths import FLIGHT_WINDOW, flight_limit
+    from ringwing.experiment.video.flight import FLIGHT_WINDOW, flight_limit
 
     assert FLIGHT_WINDOW == 6 and flight_limit() == pytest.approx(22.458, abs=1e-3)
 
@@ -144,7 +144,7 @@ def test_an_exact_parabola_travels_from_its_first_detection_to_its_last(steps, g
     """Uneven times (a phone's, or dropped frames), any gravity and speed: the detections lie on the
     parabola and keep their size, so the whole path is one run, and its travel is the distance from
     its first detection to its last over its size (6 px: an area of 36)."""
-    from ringwing.experiment.video.paths import flight_travel
+    from ringwing.experiment.video.flight import flight_travel
 
     times = np.cumsum([0.0, *steps])
     points = [(100 + vx * t, 300 + vy * t + 0.5 * g * t * t) for t in times]
@@ -158,7 +158,7 @@ def test_what_does_not_fly():
     detection is 36 and 144 px in turn (candidates of different things strung together: 54 px from
     their median, over the 34 px outline of a disk of that area) do not fly; the clean
     throw does."""
-    from ringwing.experiment.video.paths import FLIGHT_TRAVEL, flight_travel
+    from ringwing.experiment.video.flight import FLIGHT_TRAVEL, flight_travel
 
     throw = [_throw(i) for i in range(8)]
     assert flight_travel(_detections(throw), 0.5) >= FLIGHT_TRAVEL

@@ -223,7 +223,7 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
 
 def _refusal(path, settings) -> str:
     """Why the most plausible path is not a flight (:meth:`~.paths.Path.flies`), in a clause."""
-    from .paths import FLIGHT_TRAVEL, FLIGHT_WINDOW
+    from .flight import FLIGHT_TRAVEL, FLIGHT_WINDOW
 
     frames = [d.frame for d in path.detections]
     return (f"the most plausible path (frames {frames[0]} to {frames[-1]}, {len(frames)} detections) "

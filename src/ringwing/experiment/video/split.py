@@ -4,10 +4,10 @@ When a thrown ball passes a hand or a walker, their difference regions touch and
 :func:`~.locate.locate` finds one region, whose centroid is neither's: the linking then rightly
 passes the frame by (bridged), and the ball's own position in it is lost.  Where the followed
 path's prediction falls on a region that has not kept the path's size (larger by more than the
-outline of a disk of the path's area, the test of :func:`~.paths.flight_travel`), the region is
+outline of a disk of the path's area, the test of :func:`~.flight.flight_travel`), the region is
 split here: its difference ``d`` is thresholded at rising levels (from the low threshold, by
 ``LEVEL_STEP``) until it falls apart into pieces of at least ``MIN_OBJECT_AREA`` pixels (the smallest object
-tracked, :mod:`.paths`: smaller pieces are specks of noise or compression on one object); those pieces are
+tracked, :mod:`.flight`: smaller pieces are specks of noise or compression on one object); those pieces are
 the markers of a watershed on ``d`` inside the region (``scipy.ndimage.watershed_ift``, flooding
 from the pieces' peaks down to the low threshold: each pixel goes to the piece whose slope it
 lies on), and each part's centroid is computed as :func:`~.locate.locate` computes a region's
@@ -23,8 +23,8 @@ import math
 import numpy as np
 
 from ._deps import require
+from .flight import MIN_OBJECT_AREA
 from .locate import Candidate, _brightness, _coverage
-from .paths import MIN_OBJECT_AREA
 from .region import Region, even
 
 #: Each level of the ladder is this many times the one before.
