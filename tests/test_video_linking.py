@@ -119,3 +119,151 @@ def test_a_known_sub_pixel_shift_and_gain_are_recovered(real_frame):
     assert np.abs(seen @ back.T - original).max() < 0.05
     darker = np.clip(shaken.astype(float) * 0.85, 0, 255).astype(np.uint8)
     assert steadier.gain(steadier.warp_plane(darker, back)) == pytest.approx(0.85, rel=0.01)
+
+
+def test_the_flight_test_limit_is_the_chi_square_quantile():
+    """chi-square with 6 degrees of freedom exceeds 22.458 with probability 0.001 (Abramowitz &
+    Stegun 1964, table 26.8): six detections fitted by a parabola in each coordinate."""
+    from ringwing.experiment.video.flight import FLIGHT_WINDOW, flight_limit
+
+    assert FLIGHT_WINDOW == 6 and flight_limit() == pytest.approx(22.458, abs=1e-3)
+
+
+def _detections(points, times=None, size=6):
+    from ringwing.experiment.video.paths import Detection
+
+    times = range(len(points)) if times is None else times
+    pairs = zip(points, times, strict=True)
+    return [Detection(i, i, float(t), _ball(x, y, size)) for i, ((x, y), t) in enumerate(pairs)]
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.floats(0.4, 2.0), min_size=5, max_size=13), st.floats(-5.0, 5.0), st.floats(-60.0, 60.0),
+       st.floats(-40.0, 40.0))
+def test_an_exact_parabola_travels_from_its_first_detection_to_its_last(steps, g, vx, vy):
+    """Uneven times (a phone's, or dropped frames), any gravity and speed: the detections lie on the
+    parabola and keep their size, so the whole path is one run, and its travel is the distance from
+    its first detection to its last over its size (6 px: an area of 36)."""
+    from ringwing.experiment.video.flight import flight_travel
+
+    times = np.cumsum([0.0, *steps])
+    points = [(100 + vx * t, 300 + vy * t + 0.5 * g * t * t) for t in times]
+    travel = math.dist(points[0], points[-1]) / 6
+    assert flight_travel(_detections(points, times), 0.5) == pytest.approx(travel)
+
+
+def test_what_does_not_fly():
+    """A blob at rest (on a parabola, but travelling nothing), a throw jittered by 1.5 px (a
+    residual sum of squares of 12.3 px^2 in each window, over 0.25 x 22.458 = 5.6), and a throw whose
+    detection is 36 and 144 px in turn (candidates of different things strung together: 54 px from
+    their median, over the 34 px outline of a disk of that area) do not fly; the clean
+    throw does."""
+    from ringwing.experiment.video.flight import FLIGHT_TRAVEL, flight_travel
+
+    throw = [_throw(i) for i in range(8)]
+    assert flight_travel(_detections(throw), 0.5) >= FLIGHT_TRAVEL
+    assert flight_travel(_detections([(200.0, 200.0)] * 8), 0.5) == 0.0
+    jittered = [(x + 1.5 * (-1) ** i, y) for i, (x, y) in enumerate(throw)]
+    assert flight_travel(_detections(jittered), 0.5) == 0.0
+    from ringwing.experiment.video.paths import Detection
+
+    resized = [Detection(i, i, float(i), _ball(x, y, size=6 if i % 2 else 12))
+               for i, (x, y) in enumerate(throw)]
+    assert flight_travel(resized, 0.5) == 0.0
+
+
+def test_a_clip_without_a_thrown_object_gives_no_path_and_names_the_best():
+    """A blob wandering at random (a walker's limb, a leaf: 3 px steps every way) is linked, but
+    nothing flies: no path is chosen and the most plausible one is named for the message."""
+    rng = np.random.default_rng(5)
+    walk = np.cumsum(rng.normal(0.0, 3.0, (16, 2)), axis=0) + np.array([300.0, 200.0])
+    choice = _link([[_ball(x, y, size=8)] for x, y in walk])
+    assert choice.path is None and choice.refused is not None and len(choice.refused.detections) >= 3
+
+
+def test_timestamps_stored_in_decoding_order_are_put_back():
+    """OpenCV's Megamind.avi (MPEG-4 Part 2 with B-frames in AVI) hands its frames over with these
+    timestamps (read with PyAV); they come back increasing, and increasing ones are left as they are."""
+    from types import SimpleNamespace
+
+    from ringwing.experiment.video.reader import _in_presentation_order
+
+    stored = [1, 2, 3, 5, 4, 6, 8, 7, 9, 11, 10, 12, 14, 13]
+    frames = [SimpleNamespace(pts=p) for p in stored]
+    out = list(_in_presentation_order(iter(frames)))
+    assert [f for f, _ in out] == frames and [p for _, p in out] == sorted(stored)
+    plain = [*(SimpleNamespace(pts=p) for p in (0, 11, 17, 24, 31)), SimpleNamespace(pts=None)]
+    assert [p for _, p in _in_presentation_order(iter(plain))] == [0, 11, 17, 24, 31, None]
+
+
+class _Flat:
+    """A background whose difference is a given image (luma only): what split() reads."""
+
+    binary = False
+
+    def __init__(self, d):
+        self.d = d
+
+    def difference(self, frame, window):
+        return self.d[window.y0:window.y1, window.x0:window.x1], np.zeros((window.height, window.width))
+
+
+def test_a_region_merged_from_two_disks_is_split_into_their_own_centroids():
+    """Two bright disks (radius 6 px, 60 levels over the background) 13.3 px apart, joined by a
+    faint bridge (12 levels) so that the low threshold (8) sees one region: split() gives two
+    parts whose centroids are within 0.05 px of each disk's centroid found alone by locate() (the
+    bridge's few pixels, at a fifth of the disks' weight, go to one side or the other)."""
+    from types import SimpleNamespace
+
+    from ringwing.experiment.video.locate import Thresholds, locate
+    from ringwing.experiment.video.split import merged, split
+
+    y, x = np.mgrid[0:80, 0:80] + 0.5
+    thresholds, whole = Thresholds(8.0, 18.0), Region(0, 0, 80, 80)
+
+    def frame_of(d):
+        luma = (100 + d).astype(np.uint8)
+        grey = np.full((40, 40), 128, np.uint8)
+        return SimpleNamespace(luma=luma, cb=grey, cr=grey)
+
+    disks = [((x - cx) ** 2 + (y - 40.2) ** 2 <= 36).astype(np.float32) * 60 for cx in (30.3, 43.6)]
+    alone = [locate(frame_of(d), _Flat(d), whole, thresholds, faint=False)[0] for d in disks]
+    d = disks[0] + disks[1]
+    d[(np.abs(y - 40.2) <= 1.5) & (x > 30) & (x < 44) & (d == 0)] = 12.0
+    (region,) = locate(frame_of(d), _Flat(d), whole, thresholds, faint=False)
+    assert merged([region], alone[0].x, alone[0].y, area=113.0) == [region]  # a disk of radius 6: 113 px
+    parts = sorted(split(frame_of(d), _Flat(d), region, thresholds, whole), key=lambda c: c.x)
+    assert len(parts) == 2 and math.hypot(region.x - alone[0].x, region.y - alone[0].y) > 6
+    for part, disk in zip(parts, alone, strict=True):
+        assert math.hypot(part.x - disk.x, part.y - disk.y) < 0.05, (part, disk)
+
+
+def test_an_avi_with_a_variable_rate_counts_the_frames_it_holds(tmp_path):
+    """FFmpeg's AVI muxer (through PyAV) stores 6 frames three ticks apart with a header that
+    counts 16 (the ticks, as tree.avi's counts 444 for its 68 frames): the reader counts 6, and
+    their times are the ticks' (0, 3, 6, ... at 15 fps)."""
+    pytest.importorskip("av")
+    from fractions import Fraction
+
+    import av
+
+    from ringwing.experiment.video import VideoReader
+    from tests import _render as render
+
+    path, image = tmp_path / "vfr.avi", render.background_image(160, 96)
+    with av.open(str(path), "w", format="avi") as container:
+        stream = container.add_stream("mjpeg", rate=15)
+        stream.width, stream.height, stream.pix_fmt = 160, 96, "yuvj420p"
+        stream.time_base = Fraction(1, 15)
+        for i in range(6):
+            frame = av.VideoFrame.from_ndarray(image, format="rgb24")
+            frame.pts, frame.time_base = 3 * i, Fraction(1, 15)
+            for packet in stream.encode(frame):
+                container.mux(packet)
+        for packet in stream.encode():
+            container.mux(packet)
+    with av.open(str(path)) as container:
+        assert container.streams.video[0].frames == 16
+    reader = VideoReader(path)
+    assert reader.info.frame_count == 6
+    assert [round(f.time_s * 15, 6) for f in reader.frames()] == [0, 3, 6, 9, 12, 15]

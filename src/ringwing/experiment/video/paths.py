@@ -35,6 +35,24 @@ bend it) and the deviation from that prediction measures the jerk.
   the larger candidates (area x contrast x colour, the follower's old rule), is taken and the
   choice is **reported** (:attr:`Choice.ambiguous`), never made silently.
 
+* **A flight, or nothing.**  Only a path that flies is chosen (:func:`.flight.flight_travel`): one
+  holding a run of detections in a row, each ``FLIGHT_WINDOW`` (6) in a row of which lie on a
+  parabola in time (constant acceleration, least squares in each coordinate) within the centroid
+  noise -- their residual sum of squares over both coordinates at most ``r^2`` times the
+  chi-square quantile of probability ``FLIGHT_PROBABILITY`` (0.999) with ``2 (FLIGHT_WINDOW - 3)``
+  degrees of freedom, so that a true flight fails it once in a thousand windows -- and keep their
+  size (each area within ``FLIGHT_OUTLINES`` (1.5) outlines of their median), along which the
+  object travels at least ``FLIGHT_TRAVEL`` (5) times its size: a thrown object moving its own
+  size per frame over the shortest such run, or, at a high frame rate, the same distance over
+  more frames.  Six
+  detections are a parabola's three parameters per coordinate and as many again to test it.  A
+  blob jittering in place fits a parabola but does not travel; regions of a film, fragments of
+  walkers or leaves that travel jump off any parabola by pixels or change their size.  When no
+  path flies, the clip holds no thrown object (:attr:`Choice.refused` names the most plausible
+  path).  The linking searches for paths that fit, so a path of candidates strung together by
+  chance can pass the test where candidates are many; docs/video.md reports how often that
+  happened on footage without a thrown object.
+
 Nothing is invented: the chosen path's detections are the found frames, the frames it passes
 between them are bridged by the smoother (:mod:`.verdict`), and the frames before its first or
 after its last detection are missing.
@@ -47,22 +65,22 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .flight import FLIGHT_TRAVEL, MIN_OBJECT_AREA, flight_travel
+
 #: Candidates per frame that may start or continue a path (the largest scores).
 MAX_CANDIDATES = 48
 #: Paths kept per frame (at most ``PER_DETECTION`` through each detection), finished paths kept.
 BEAM, PER_DETECTION, KEPT = 480, 3, 48
 #: Score terms (see the module docstring).
 MISS_COST, AREA_COST = 0.5, 0.5
-#: The smallest object's area (px): a disk 5 px across, the smallest of issue 15's list.
-MIN_OBJECT_AREA = 20.0
 #: A path moving at least this many times its size per frame is a flying object.
 FAST_RATIO = 1.0
 #: A path whose only candidate in a frame gains this much is not also continued without it.
 SURE_GAIN = 0.9
 #: Two paths ranking within this of each other are equally plausible.
 AMBIGUITY_MARGIN = 1.0
-
-
+#: Paths whose predictions may have a merged region split (:meth:`Linker.leading`).
+LEADING = 8
 @dataclass(frozen=True)
 class Detection:
     """A candidate in its frame: frame number, time (frame units), and the candidate itself."""
@@ -86,6 +104,7 @@ class Path:
     score: float
     misses: int = 0
     _plausibility: float | None = field(default=None, repr=False, compare=False)
+    _flies: bool | None = field(default=None, repr=False, compare=False)
 
     @property
     def last(self) -> tuple:
@@ -123,6 +142,13 @@ class Path:
             self._plausibility = self.score * self.motion_term()
         return self._plausibility
 
+    def flies(self, r: float) -> bool:
+        """Whether it holds a flight (see the module docstring), with centroid noise ``r`` (px;
+        computed once)."""
+        if self._flies is None:
+            self._flies = flight_travel(self.detections, r, enough=FLIGHT_TRAVEL) >= FLIGHT_TRAVEL
+        return self._flies
+
     def candidate_score(self) -> float:
         return float(np.mean([d.candidate.score for d in self.detections]))
 
@@ -141,12 +167,15 @@ class Choice:
         Another path, mostly disjoint from it, was as plausible (within ``AMBIGUITY_MARGIN``).
     rival : Path or None
         That other path (or the best disjoint one, for the record).
+    refused : Path or None
+        With no path chosen, the most plausible path, which does not fly (:meth:`Path.flies`).
     """
 
     path: Path | None
     ambiguous: bool = False
     rival: Path | None = None
     candidates: dict = field(default_factory=dict)
+    refused: Path | None = None
 
 
 class Linker:
@@ -223,6 +252,20 @@ class Linker:
         best = self.paths[0]
         return best if best.misses == 0 and len(best.detections) >= 2 else None
 
+    def leading(self, count: int = LEADING) -> list[Path]:
+        """The best ``count`` paths (by score) of at least three detections that end on the last
+        frame, one per last detection: those whose next detection a merged region may hide
+        (:mod:`.split`)."""
+        out, seen = [], set()
+        for path in self.paths:
+            last = path.detections[-1].key
+            if path.misses == 0 and len(path.detections) >= 3 and last not in seen:
+                out.append(path)
+                seen.add(last)
+                if len(out) == count:
+                    break
+        return out
+
     def last_points(self) -> list[tuple[float, float]]:
         """The positions of the last frame's candidates, but specks (under half the smallest
         object's area, counting a quarter or less in a path's score) that no window need hold."""
@@ -244,10 +287,11 @@ class Linker:
         if hint is not None:
             pool = [p for p in pool
                     if math.dist(p.detections[0].xy, hint) <= self.settings.first_radius_px]
-        if not pool:
-            return Choice(None, candidates=self.frames)
-
         pool.sort(key=lambda p: p.plausibility, reverse=True)
+        flying = [p for p in pool if p.flies(self.settings.r)]
+        if not flying:
+            return Choice(None, candidates=self.frames, refused=pool[0] if pool else None)
+        pool = flying
         best = pool[0]
         keys = best.keys()
         rivals = [p for p in pool[1:] if len(p.keys() & keys) < 0.5 * len(keys)]
@@ -274,7 +318,11 @@ class Linker:
             self._prune()
 
     def _prune(self) -> None:
-        """Keep the best of each family of finished paths (those sharing half their detections)."""
+        """Keep the best of each family of finished paths (those sharing half their detections).
+
+        Not a family's flying member before its others: on a film trailer that brought out
+        flights of candidates strung together by chance inside families led by other paths.
+        """
         kept: list[Path] = []
         for path in sorted(self.finished, key=lambda p: p.plausibility, reverse=True):
             keys = path.keys()

@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from .background import MedianBackground, make_background
 from .coarse import CoarseBackground, locate_everywhere
 from .follow import FollowSettings
@@ -34,7 +36,8 @@ BATCH_COLUMNS = ["frame", "x_px", "y_px", "area_px", "contrast", "colour", "brig
 
 
 class NoObjectFound(ValueError):
-    """Nothing moving was found in the frames searched (a ``ValueError`` naming them)."""
+    """Nothing moving, or nothing moving as a thrown object does (:mod:`.paths`), was found in the
+    frames searched (a ``ValueError`` naming them)."""
 
 
 def frame_range(info, start_frame: int = 0, end_frame: int | None = None) -> tuple[int, int]:
@@ -180,6 +183,8 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
                 # the window cut a candidate (the object moved further than predicted): look everywhere
                 window = region
                 candidates = locate_everywhere(frame, model, coarse, thresholds, **options)
+        if prior is None and coarse is not None:
+            candidates = _with_parts(candidates, linker, t, frame, model, thresholds, region, min_area)
         candidates = _inside(candidates, roi_box)
         linker.take(frame.index, t, candidates)
         seen.append((frame.index, t, t_s))
@@ -205,14 +210,25 @@ def track(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None
     }
     result = VideoTrack.from_rows(rows, info, recorded, candidates, windows)
     if not result.found.any():
-        raise NoObjectFound(
-            f"{info.path}: no moving object found in frames {start} to {end} inside "
-            f"x {roi_box.x0}..{roi_box.x1}, y {roi_box.y0}..{roi_box.y1} "
-            f"(detection threshold {thresholds.low:.3g} levels"
-            + (f", colour {colour}" if colour is not None else "")
-            + (f", near the hint {tuple(first)}" if first is not None else "") + ")"
-        )
+        where = (f"in frames {start} to {end} inside x {roi_box.x0}..{roi_box.x1}, "
+                 f"y {roi_box.y0}..{roi_box.y1} (detection threshold {thresholds.low:.3g} levels"
+                 + (f", colour {colour}" if colour is not None else "")
+                 + (f", near the hint {tuple(first)}" if first is not None else "") + ")")
+        if choice.refused is not None:
+            why = _refusal(choice.refused, settings)
+            raise NoObjectFound(f"{info.path}: no thrown object found {where}: {why}")
+        raise NoObjectFound(f"{info.path}: no moving object found {where}")
     return result
+
+
+def _refusal(path, settings) -> str:
+    """Why the most plausible path is not a flight (:meth:`~.paths.Path.flies`), in a clause."""
+    from .flight import FLIGHT_TRAVEL, FLIGHT_WINDOW
+
+    frames = [d.frame for d in path.detections]
+    return (f"the most plausible path (frames {frames[0]} to {frames[-1]}, {len(frames)} detections) "
+            f"does not fly: no {FLIGHT_WINDOW} or more detections in a row on parabolas within the centroid "
+            f"noise ({settings.r:g} px), keeping their size, travel {FLIGHT_TRAVEL:g} times it")
 
 
 def batch(video, *, start_frame: int = 0, end_frame: int | None = None, roi=None, colour=None,
@@ -309,6 +325,22 @@ def _window(linker, t: float, region):
     if window.width <= 0 or window.height <= 0 or not all(window.contains(*p) for p in linker.last_points()):
         return region
     return window
+
+
+def _with_parts(candidates, linker, t: float, frame, model, thresholds, region, min_area):
+    """The candidates and, where a leading path's prediction falls on a region that has not kept
+    the path's size, that region's parts (:mod:`.split`), each region split once."""
+    from .split import merged, split
+
+    done, parts = set(), []
+    for path in linker.leading():
+        x, y, _ = linker.predict(path, t)
+        area = float(np.median([d.candidate.area for d in path.detections[-9:]]))
+        for c in merged(candidates, x, y, area):
+            if id(c) not in done:
+                done.add(id(c))
+                parts += split(frame, model, c, thresholds, region, min_area=min_area)
+    return candidates + parts if parts else candidates
 
 
 def _linking(choice) -> dict:
