@@ -20,7 +20,7 @@ import base64
 
 from . import compute, views
 from .fields import OBSERVATION_FIELDS, FieldError
-from .inputs import NO_COMPARISON, read_form, ring_texts, wind_fields_applying
+from .inputs import NO_COMPARISON, RING_ONLY, is_disc, read_form, ring_texts, wind_fields_applying
 from .observations import read_observations
 
 #: Leave the output as it is (:mod:`.wiring` turns it into ``dash.no_update``).
@@ -40,6 +40,12 @@ def preset_fields(preset: str | None) -> dict:
     if preset not in Ring.preset_names():
         return KEEP
     return ring_texts(preset)
+
+
+def ring_controls(preset: str | None) -> tuple[bool, ...]:
+    """Which of :data:`~.inputs.RING_ONLY` are disabled for the body chosen: all for a disc
+    (its own geometry and model: they would change nothing), none for a ring."""
+    return (is_disc({"preset": preset}),) * len(RING_ONLY)
 
 
 def step_fields(method: str | None) -> tuple[bool, bool]:
@@ -278,6 +284,7 @@ __all__ = [
     "draw",
     "draw_flight",
     "preset_fields",
+    "ring_controls",
     "run_study",
     "step_fields",
     "upload_observations",

@@ -4,8 +4,9 @@ Everything here calls the library (:func:`ringwing.simulate`,
 :func:`ringwing.analysis.corridor`, :func:`~ringwing.analysis.sweep`,
 :func:`~ringwing.analysis.optimize`); the explorer adds no physics.  Every flight (the
 nominal one, the corridor's, the second model's, the study's and its parabolas) flies in the
-spec's :func:`environment`, the wind of the form.  Results are memoized by the spec:
-redrawing with other axes, downloading or exporting the figure flies nothing again.
+spec's :func:`environment`, the wind of the form, with the spec's body: a ring, or a disc
+(:class:`ringwing.Disc`) flying its own model, as ``simulate(disc, launch)`` flies it.  Results
+are memoized by the spec: redrawing with other axes, downloading or exporting the figure flies nothing again.
 
 The library's refusals (a ring or launch it cannot fly, a step beyond its
 method's stability bound) come back as :class:`~.fields.FieldError` on the
@@ -92,12 +93,15 @@ def canonical(spec: dict) -> str:
 
 
 def objects(spec: dict):
-    """The :class:`~ringwing.Ring` and :class:`~ringwing.Launch` of a spec."""
+    """The body (a :class:`~ringwing.Ring` or :class:`~ringwing.Disc`) and the Launch of a spec."""
     from ..bodies import Ring
+    from ..disc import Disc
     from ..launch import Launch
 
     ring = spec["ring"]
-    if ring["name"] != "custom":
+    if spec.get("disc"):  # the only disc offered (inputs.DISCS)
+        body = Disc.ultrastar()
+    elif ring["name"] != "custom":
         body = Ring.preset(ring["name"])
     else:
         body = Ring(**{k: v for k, v in ring.items() if k != "name"}, name="custom")
@@ -142,13 +146,23 @@ def _library_calls(notices: list):
             notices.extend(dict.fromkeys(str(w.message) for w in caught))
 
 
-def _fly(spec: dict, aero: dict, notices: list):
+def _model(aero: dict | None, body, notices: list):
+    """The model a body flies: a disc its own, a ring the spec's ``aero`` fitted to it."""
+    from ..disc import Disc
+
+    if isinstance(body, Disc):
+        return body.aero
+    model, fit_notices = model_for(aero, body)
+    notices.extend(fit_notices)
+    return model
+
+
+def _fly(spec: dict, aero: dict | None, notices: list):
     from ..flight import simulate
 
     ring, launch = objects(spec)
     with _library_calls(notices):
-        model, fit_notices = model_for(aero, ring)
-        notices.extend(fit_notices)
+        model = _model(aero, ring, notices)
         flight = simulate(ring, launch, aero=model, env=environment(spec), **settings(spec))
         return flight, flight.summary(), model
 
@@ -203,7 +217,18 @@ def _compare(key: str, name: str):
 
 
 def compare(spec: dict, name: str):
-    """The nominal flight of ``spec`` with another aero model ``name``: ``(flight, summary, notices)``."""
+    """The nominal flight of ``spec`` with another aero model ``name``: ``(flight, summary, notices)``.
+
+    Raises
+    ------
+    FieldError
+        On the ``compare`` field for a disc: the models offered are a ring's, and a disc
+        flies its own.
+    """
+    if spec.get("disc"):
+        raise FieldError(
+            "compare", f"{name} is a ring's model; the disc flies its own, choose no second model"
+        )
     flying = {k: v for k, v in spec.items() if k not in ("aero", "uncertainties")}
     return _compare(canonical(flying), name)
 
@@ -221,8 +246,7 @@ def _study(key: str) -> Study:
     notices: list[str] = []
     uncertainties = {k: v for k, v in spec["uncertainties"].items() if k != "angle"}
     with _library_calls(notices):
-        model, fit_notices = model_for(spec["aero"], ring)
-        notices.extend(fit_notices)
+        model = _model(spec["aero"], ring, notices)
         swept = sweep(
             ring,
             launch,

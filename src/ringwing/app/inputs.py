@@ -48,6 +48,13 @@ CHOICES = {
 }
 #: The uncertainties of the ring, the air and the CFD that the paper gives, added when asked.
 PAPER_TERMS = ("mass", "com", "thickness", "gravity", "shear", "cl", "cd", "cop")
+#: The discs the body choice offers beside the ring's presets, as the command line's ``--disc``
+#: names them (:meth:`ringwing.Disc.ultrastar`: FrisPy's Ultrastar with Hummel's model).
+DISCS = ("ultrastar",)
+#: The controls that belong to a ring and change nothing for a disc (it has its own geometry and
+#: its own model): the ring's fields, the aero model with its uploaded table, and the paper's
+#: terms (the X-Zylo's ring and its CFD's).  The page greys them out; :func:`read_form` does not read them.
+RING_ONLY = (*(f.name for f in RING_FIELDS), "aero", "table-upload", "table-clamp", "paper_terms")
 
 #: Library names of values -> the field that holds them (messages start with the name).
 _LIBRARY_NAMES = {
@@ -74,6 +81,11 @@ def field_of(message: str) -> str | None:
         return fields[match.group(1)] + PLUS_MINUS if match.group(1) in fields else None
     match = _NAME.match(message)
     return _LIBRARY_NAMES.get(match.group(1)) if match else None
+
+
+def is_disc(form: dict) -> bool:
+    """True when the body chosen in ``form`` is a disc (:data:`DISCS`), not a ring."""
+    return form.get("preset") in DISCS
 
 
 def default_form() -> dict:
@@ -151,7 +163,7 @@ def _uncertainties(form: dict, aero: str | None, messages: dict) -> dict:
     wind = [f for f in WIND_UNCERTAINTY_FIELDS if f.name in applying]
     values = _read_numbers(form, (*UNCERTAINTY_FIELDS, *wind), messages)
     deltas = {UNCERTAIN_PARAMETERS[name.removesuffix(PLUS_MINUS)]: v for name, v in values.items() if v > 0}
-    if form.get("paper_terms"):
+    if form.get("paper_terms") and not is_disc(form):
         paper = paper_uncertainties(aero if isinstance(aero, str) else "k-omega-sst")
         deltas.update({k: paper[k] for k in PAPER_TERMS if k in paper})
     return deltas
@@ -292,7 +304,9 @@ def read_form(form: dict, table: dict | None = None) -> tuple[dict | None, dict]
     Returns
     -------
     spec : dict or None
-        ``ring``, ``launch``, ``wind`` (the keywords of :class:`ringwing.Wind`, with ``gusts``
+        ``ring`` (None for a disc), ``disc`` (only for a disc: ``{"name": "ultrastar"}``; it flies
+        its own model, so ``aero`` is None and the paper's terms are left out), ``launch``,
+        ``wind`` (the keywords of :class:`ringwing.Wind`, with ``gusts``
         those of :class:`ringwing.Gusts` or None; the whole entry None for still air),
         ``uncertainties``, ``aero``, ``method`` and ``dt`` or ``rtol``, as plain values; None
         when any field is wrong.
@@ -300,25 +314,32 @@ def read_form(form: dict, table: dict | None = None) -> tuple[dict | None, dict]
         Field name -> what is wrong with it (empty when ``spec`` is given).
     """
     messages: dict[str, str] = {}
-    ring = _ring(form, messages)
+    disc = is_disc(form)
+    # a disc reads none of the ring's controls (RING_ONLY): they change nothing for it
+    ring = None if disc else _ring(form, messages)
     launch = _launch(form, messages)
     wind = _wind(form, messages)
-    aero = _aero(form, table, messages)
+    aero = None if disc else _aero(form, table, messages)
     uncertainties = _uncertainties(form, (aero or {}).get("name"), messages)
     integration = _integration(form, messages)
     if messages:
         return None, messages
     spec = {"ring": ring, "launch": launch, "wind": wind, "aero": aero, "uncertainties": uncertainties}
+    if disc:
+        spec["disc"] = {"name": form["preset"]}
     return {**spec, **integration}, {}
 
 
 __all__ = [
     "CHOICES",
+    "DISCS",
     "NO_COMPARISON",
     "PAPER_TERMS",
+    "RING_ONLY",
     "UPLOADED_TABLE",
     "default_form",
     "field_of",
+    "is_disc",
     "read_form",
     "ring_texts",
     "wind_fields_applying",

@@ -27,6 +27,7 @@ from .fields import (
 from .figures import CONFIG, empty
 from .inputs import (
     CHOICES,
+    DISCS,
     NO_COMPARISON,
     PAPER_TERMS,
     UPLOADED_TABLE,
@@ -113,11 +114,22 @@ def _choice(name: str, label: str, options, value, *, row: str = "row", **extra)
     return html.Div([*parts, message(name)] if row == "row" else parts, className=row)
 
 
+def check_options(label: str, disabled: bool = False) -> list[dict]:
+    """The one option of a check box (:func:`_check`), greyed out when ``disabled``."""
+    return [{"label": f" {label}", "value": "on", "disabled": disabled}]
+
+
 def _check(id_: str, label: str, on: bool) -> dcc.Checklist:
     """A single check box (its value ``["on"]`` or ``[]``)."""
-    return dcc.Checklist(
-        id=id_, options=[{"label": f" {label}", "value": "on"}], value=["on"] if on else [], className="check"
-    )
+    return dcc.Checklist(id=id_, options=check_options(label), value=["on"] if on else [], className="check")
+
+
+#: The paper's terms, as the check box says them.
+PAPER_TERMS_LABEL = f"add the paper's ring, air and CFD uncertainties ({', '.join(PAPER_TERMS)})"
+#: The check boxes a disc greys out (:data:`~.inputs.RING_ONLY`) -> their labels.
+CHECK_BOXES = {"paper_terms": PAPER_TERMS_LABEL, "table-clamp": CLAMP_LABEL}
+#: What each disc is, in the body choice (the command line's ``--disc`` names).
+DISC_LABELS = {"ultrastar": "disc: ultrastar (FrisPy's Ultrastar, 175 g, Hummel's model)"}
 
 
 def _upload(id_: str, what: str, **extra) -> dcc.Upload:
@@ -129,12 +141,24 @@ def _upload(id_: str, what: str, **extra) -> dcc.Upload:
 def _ring_section():
     from ..bodies import Ring
 
-    presets = [*_options(Ring.preset_names()), {"label": "custom (edit the fields)", "value": "custom"}]
+    presets = [
+        *_options(Ring.preset_names()),
+        {"label": "custom ring (edit the fields)", "value": "custom"},
+        *[{"label": DISC_LABELS[name], "value": name} for name in DISCS],
+    ]
     return html.Fieldset(
         [
-            html.Legend("Ring"),
-            _choice("preset", "preset", presets, CHOICES["preset"]),
+            html.Legend("Body"),
+            _choice("preset", "body", presets, CHOICES["preset"]),
             *[_row(f) for f in RING_FIELDS],
+            html.P(
+                "A ring preset fills in the ring's fields; edit them for a custom ring. A disc flies "
+                "with its own geometry and its own model (docs/discs.md), as ringwing simulate --disc "
+                "flies it: the ring's fields, the aerodynamic model, the table and the paper's ring "
+                "and CFD uncertainties are greyed out and not read, and a second model (a ring's) "
+                "is not flown.",
+                className="hint",
+            ),
         ]
     )
 
@@ -145,13 +169,12 @@ def _launch_section():
         {"label": "clockwise seen from behind (cw)", "value": "cw"},
         {"label": "counter-clockwise (ccw)", "value": "ccw"},
     ]
-    terms = ", ".join(PAPER_TERMS)
     return html.Fieldset(
         [
             html.Legend("Launch (value \u00b1 one sigma)"),
             *[_launch_row(f, uncertainties[f.name]) for f in LAUNCH_FIELDS],
             _choice("spin_direction", "spin direction", directions, CHOICES["spin_direction"]),
-            _check("paper_terms", f"add the paper's ring, air and CFD uncertainties ({terms})", True),
+            _check("paper_terms", PAPER_TERMS_LABEL, True),
         ]
     )
 
@@ -394,4 +417,4 @@ def build() -> html.Div:
     )
 
 
-__all__ = ["MESSAGE_FIELDS", "build", "message", "number"]
+__all__ = ["CHECK_BOXES", "MESSAGE_FIELDS", "build", "check_options", "message", "number"]

@@ -18,8 +18,8 @@ from .fields import (
     WIND_FIELDS,
     WIND_UNCERTAINTY_FIELDS,
 )
-from .inputs import CHOICES
-from .layout import MESSAGE_FIELDS
+from .inputs import CHOICES, RING_ONLY
+from .layout import CHECK_BOXES, MESSAGE_FIELDS, check_options
 
 #: Number fields of the form, in the order the flight callback receives them.
 FORM_FIELDS = tuple(
@@ -66,6 +66,17 @@ def register(app) -> None:
     def _preset(preset):
         texts = cb.preset_fields(preset)
         return [no_update] * len(RING_FIELDS) if texts is cb.KEEP else [texts[f.name] for f in RING_FIELDS]
+
+    @app.callback(
+        [Output(name, "options" if name in CHECK_BOXES else "disabled") for name in RING_ONLY],
+        Input("preset", "value"),
+    )
+    def _ring_controls(preset):
+        # a check box has no disabled property of its own: its one option is disabled
+        return [
+            check_options(CHECK_BOXES[name], off) if name in CHECK_BOXES else off
+            for name, off in zip(RING_ONLY, cb.ring_controls(preset), strict=True)
+        ]
 
     @app.callback(Output("dt", "disabled"), Output("rtol", "disabled"), Input("method", "value"))
     def _steps(method):
