@@ -19,6 +19,8 @@ import pytest
 
 import ringwing as rw
 from ringwing.app import browser
+from ringwing.app.fields import RING_FIELDS
+from ringwing.app.layout import DISC_LABELS
 from ringwing.app.views import label
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -227,3 +229,23 @@ def test_a_wind_changes_the_summary_and_its_fields_apply_with_their_profile(page
     page.press("#roughness", "Enter")
     page.wait_for_function("document.getElementById('roughness-msg').textContent.includes('not allowed')")
     assert "> 0 m" in page.locator("#roughness-msg").text_content() and _distance(page) == shown
+
+
+def test_choosing_the_disc_flies_it_and_greys_the_ring_out(page):
+    """Issue 18, item 2: the Ultrastar in the body choice; the summary shows its flight and its
+    own model (Hummel's), the ring's controls are greyed out, and the ring flies again after."""
+    ring = _distance(page)
+    assert page.is_enabled("#thickness") and page.is_enabled("#paper_terms input")
+    _choose(page, "preset", DISC_LABELS["ultrastar"])
+    _summary_changes(page, ring)
+    disc = rw.Disc.ultrastar()
+    alone = rw.simulate(disc, rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4))
+    assert _distance(page) == f"{alone.summary()['distance_m']:.2f}"  # 23.39 m against 41.00 m
+    assert page.locator("#summary thead th").nth(1).text_content() == disc.aero.name
+    assert all(page.is_disabled(f"#{f.name}") for f in RING_FIELDS)
+    assert page.is_disabled("#paper_terms input")
+    _choose(page, "preset", "xzylo-painted")
+    page.wait_for_function("!document.getElementById('thickness').disabled")
+    page.wait_for_function(
+        f"document.querySelector('#summary tbody tr td:nth-child(2)').textContent === {ring!r}"
+    )
