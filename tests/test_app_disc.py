@@ -9,7 +9,9 @@ model and table, the paper's ring and CFD uncertainties) change nothing for a di
 greyed out and not read, so a wrong ring field blocks no disc flight.
 """
 
+import base64
 import json
+from pathlib import Path
 
 import numpy as np
 from hypothesis import HealthCheck, given, settings
@@ -20,8 +22,17 @@ from ringwing.analysis import corridor
 from ringwing.app import callbacks as cb
 from ringwing.app import compute
 from ringwing.app.fields import RING_FIELDS
-from ringwing.app.inputs import RING_ONLY, UPLOADED_TABLE, default_form, read_form
+from ringwing.app.inputs import (
+    DISC_FILE,
+    DISC_FILE_ONLY,
+    RING_ONLY,
+    UPLOADED_TABLE,
+    default_form,
+    read_form,
+)
 
+#: A disc file in shotshaper's format, written for the reader's tests (its header says how).
+PLATE = Path(__file__).parent / "data" / "discs" / "shotshaper_format.yaml"
 LAUNCH1 = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4)
 #: The launch uncertainties of the form's defaults (the paper's for launch 1), m/s, deg, Hz, m.
 LAUNCH_SIGMAS = {"speed": 0.21, "angle": 0.34, "spin": 0.4, "height": 0.01}
@@ -112,11 +123,16 @@ def test_any_ring_text_leaves_the_disc_s_spec_alone(texts):
     assert read_form(disc_form(**changes)) == read_form(disc_form())
 
 
-def test_the_page_greys_the_ring_s_controls_out_for_a_disc():
-    assert cb.ring_controls("ultrastar") == (True,) * len(RING_ONLY)
+def test_the_page_greys_out_what_the_body_does_not_have():
+    """A disc greys the ring's controls out; the file's upload and mass apply to a disc file only."""
+    ring, file = len(RING_ONLY), len(DISC_FILE_ONLY)
+    assert (*RING_ONLY, *DISC_FILE_ONLY) == cb.BODY_DEPENDENT
+    assert cb.body_controls("ultrastar") == (True,) * ring + (True,) * file
+    assert cb.body_controls(DISC_FILE) == (True,) * ring + (False,) * file
     for preset in ("xzylo", "xzylo-painted", "custom", None):
-        assert cb.ring_controls(preset) == (False,) * len(RING_ONLY)
-    assert cb.preset_fields("ultrastar") is cb.KEEP  # the ring's texts stay for the way back
+        assert cb.body_controls(preset) == (False,) * ring + (True,) * file
+    for preset in ("ultrastar", DISC_FILE):
+        assert cb.preset_fields(preset) is cb.KEEP  # the ring's texts stay for the way back
 
 
 def test_a_second_model_is_a_notice_for_a_disc_not_a_crash():
@@ -160,3 +176,42 @@ def test_disc_specs_are_plain_json_and_memoized():
     spec, _ = explored()
     assert json.loads(json.dumps(spec)) == spec
     assert compute.explore(spec) is compute.explore(json.loads(json.dumps(spec)))
+
+
+def _upload(name: str, text: str) -> tuple[str, str]:
+    return name, "data:application/x-yaml;base64," + base64.b64encode(text.encode()).decode()
+
+
+def test_an_uploaded_disc_file_flies_as_from_shotshaper_with_the_mass_field():
+    stored, message = cb.upload_disc(*_upload("plate.yaml", PLATE.read_text()))
+    assert message == "shotshaper:plate: diameter 211 mm"
+    spec, messages = cb.apply_inputs(disc_form(preset=DISC_FILE, disc_mass="0.2"), disc_file=stored)
+    assert messages == {}, messages
+    assert spec["disc"]["mass"] == 0.2 and spec["disc"]["filename"] == "plate.yaml"
+    exploration = compute.explore(spec)
+    alone = rw.simulate(rw.Disc.from_shotshaper(PLATE, mass=0.2), LAUNCH1)
+    assert exploration.summary["distance_m"] == alone.summary()["distance_m"]
+    assert exploration.summary["aero"] == "shotshaper:plate"
+    heavier = compute.explore(cb.apply_inputs(disc_form(preset=DISC_FILE), disc_file=stored)[0])
+    assert heavier.summary["distance_m"] != exploration.summary["distance_m"]  # 0.175 kg, not 0.2
+
+
+def test_a_disc_file_s_bad_input_is_a_message_on_its_field():
+    stored, _ = cb.upload_disc(*_upload("plate.yaml", PLATE.read_text()))
+    _, messages = cb.apply_inputs(disc_form(preset=DISC_FILE))
+    assert messages == {"preset": "upload a shotshaper disc file first (.yaml, as shotshaper writes it)"}
+    for mass, words in [("0", "0 kg is not allowed"), ("heavy", "'heavy' is not a number")]:
+        kept, messages = cb.apply_inputs(disc_form(preset=DISC_FILE, disc_mass=mass), disc_file=stored)
+        assert kept is cb.KEEP and words in messages["disc_mass"], messages
+    # the ultrastar is 175 g: the mass field is not read for it
+    assert cb.apply_inputs(disc_form(disc_mass="heavy"))[1] == {}
+    short = PLATE.read_text().replace("alpha: [-90", "alpha: [-80", 1)
+    for name, text, words in [
+        ("short.yaml", short, "short.yaml: the table covers -80 to 90 deg"),
+        ("keys.yaml", "diameter: 0.2\n", "keys.yaml: the key(s) J_xy"),
+        ("broken.yaml", "[: x", "broken.yaml: not a YAML disc file"),
+        ("plate.csv", PLATE.read_text(), "plate.csv: not a file this field reads; give one of .yaml, .yml"),
+    ]:
+        kept, message = cb.upload_disc(*_upload(name, text))
+        assert kept is cb.KEEP and message.startswith(words), message
+        assert "ringwing-upload" not in message  # the upload's name, not the temporary file's

@@ -20,7 +20,16 @@ import base64
 
 from . import compute, views
 from .fields import OBSERVATION_FIELDS, FieldError
-from .inputs import NO_COMPARISON, RING_ONLY, is_disc, read_form, ring_texts, wind_fields_applying
+from .inputs import (
+    DISC_FILE,
+    DISC_FILE_ONLY,
+    NO_COMPARISON,
+    RING_ONLY,
+    is_disc,
+    read_form,
+    ring_texts,
+    wind_fields_applying,
+)
 from .observations import read_observations
 
 #: Leave the output as it is (:mod:`.wiring` turns it into ``dash.no_update``).
@@ -42,10 +51,16 @@ def preset_fields(preset: str | None) -> dict:
     return ring_texts(preset)
 
 
-def ring_controls(preset: str | None) -> tuple[bool, ...]:
-    """Which of :data:`~.inputs.RING_ONLY` are disabled for the body chosen: all for a disc
-    (its own geometry and model: they would change nothing), none for a ring."""
-    return (is_disc({"preset": preset}),) * len(RING_ONLY)
+#: The controls that apply to some bodies only: a ring's, then a disc file's.
+BODY_DEPENDENT = (*RING_ONLY, *DISC_FILE_ONLY)
+
+
+def body_controls(preset: str | None) -> tuple[bool, ...]:
+    """Which of :data:`BODY_DEPENDENT` are disabled for the body chosen: a ring's controls for a
+    disc (its own geometry and model: they would change nothing), a disc file's upload and mass
+    for any other body (``--disc-mass`` applies to a ``--disc FILE``; the ultrastar is 175 g)."""
+    disc = is_disc({"preset": preset})
+    return (disc,) * len(RING_ONLY) + (preset != DISC_FILE,) * len(DISC_FILE_ONLY)
 
 
 def step_fields(method: str | None) -> tuple[bool, bool]:
@@ -80,7 +95,9 @@ FLOWN_FORM = compute.PAGE_STATE[0]
 _RETRIES = 3
 
 
-def apply_inputs(form: dict, table: dict | None = None, last: dict | None = None) -> tuple[object, dict]:
+def apply_inputs(
+    form: dict, table: dict | None = None, last: dict | None = None, disc_file: dict | None = None
+) -> tuple[object, dict]:
     """Read and fly the form; a bad value blocks only its own field.
 
     Parameters
@@ -89,6 +106,8 @@ def apply_inputs(form: dict, table: dict | None = None, last: dict | None = None
         Field name -> text, the choices and ``paper_terms`` (see :func:`~.inputs.read_form`).
     table : dict, optional
         The stored uploaded aero table.
+    disc_file : dict, optional
+        The stored uploaded shotshaper disc file.
     last : dict, optional
         The stored spec of the last flight that could be flown.  A field that is wrong (its
         text, or the library's refusal of its value) then flies with its last good value, so
@@ -106,7 +125,7 @@ def apply_inputs(form: dict, table: dict | None = None, last: dict | None = None
     messages: dict = {}
     flown = dict(form)
     for _ in range(_RETRIES):
-        spec, wrong = read_form(flown, table)
+        spec, wrong = read_form(flown, table, disc_file)
         if spec is not None:
             try:
                 compute.explore(spec)
@@ -208,6 +227,26 @@ def upload_table(filename: str | None, contents: str | None, clamp: bool = False
     return {"text": text, "filename": filename, "clamp": bool(clamp)}, f"{table.name}: {covers}"
 
 
+def upload_disc(filename: str | None, contents: str | None) -> tuple[object, str]:
+    """Check an uploaded shotshaper disc file: ``(disc file store, message)``; a bad one keeps the
+    stored (``KEEP``).  Read at the command line's default mass (the mass field's is read with the form)."""
+    from ..errors import InputError
+    from .fields import DISC_MASS_FIELD
+    from .models import disc_of
+    from .uploads import decode, text_of
+
+    try:
+        text = text_of("disc", filename, decode("disc", filename, contents, (".yaml", ".yml")))
+        disc = disc_of(
+            {"name": DISC_FILE, "text": text, "filename": filename, "mass": DISC_MASS_FIELD.default}
+        )
+    except FieldError as exc:
+        return KEEP, str(exc)
+    except InputError as exc:
+        return KEEP, exc.words("")
+    return {"text": text, "filename": filename}, f"{disc.aero.name}: diameter {disc.diameter * 1e3:g} mm"
+
+
 def upload_observations(filename, contents, camera, offset_text, length_unit) -> tuple[object, dict]:
     """Read uploaded observations: ``(store, messages by field)``; bad input keeps the stored ones."""
     (offset_field,) = OBSERVATION_FIELDS
@@ -276,17 +315,19 @@ def run_study(spec) -> tuple[object, str]:
 
 
 __all__ = [
+    "BODY_DEPENDENT",
     "GENERAL",
     "KEEP",
     "apply_inputs",
+    "body_controls",
     "download_csv",
     "download_png",
     "draw",
     "draw_flight",
     "preset_fields",
-    "ring_controls",
     "run_study",
     "step_fields",
+    "upload_disc",
     "upload_observations",
     "upload_table",
     "wind_fields",

@@ -95,12 +95,12 @@ def canonical(spec: dict) -> str:
 def objects(spec: dict):
     """The body (a :class:`~ringwing.Ring` or :class:`~ringwing.Disc`) and the Launch of a spec."""
     from ..bodies import Ring
-    from ..disc import Disc
     from ..launch import Launch
+    from .models import disc_of
 
     ring = spec["ring"]
-    if spec.get("disc"):  # the only disc offered (inputs.DISCS)
-        body = Disc.ultrastar()
+    if spec.get("disc"):
+        body = disc_of(spec["disc"])
     elif ring["name"] != "custom":
         body = Ring.preset(ring["name"])
     else:

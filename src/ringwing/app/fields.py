@@ -302,6 +302,10 @@ UNCERTAIN_PARAMETERS = {
     "wind_direction": "wind_direction",
 }
 
+#: The mass of an uploaded shotshaper disc file (its files give none), kg, as ``--disc-mass KG``
+#: (default 0.175, as the command line's and ``Disc.from_shotshaper``'s).
+DISC_MASS_FIELD = NumberField("disc_mass", "mass of the disc file", "kg", 0.175, low=0.0)
+
 #: The step of a fixed-step method and the tolerance of rk45 (the library's defaults).
 INTEGRATION_FIELDS = (
     NumberField("dt", "time step", "s", 1e-3, low=0.0),
@@ -319,6 +323,7 @@ NUMBER_FIELDS = {
         *UNCERTAINTY_FIELDS,
         *WIND_FIELDS,
         *WIND_UNCERTAINTY_FIELDS,
+        DISC_MASS_FIELD,
         *INTEGRATION_FIELDS,
         *OBSERVATION_FIELDS,
     )
@@ -326,6 +331,7 @@ NUMBER_FIELDS = {
 
 __all__ = [
     "DEFAULT_GUST_LENGTH",
+    "DISC_MASS_FIELD",
     "GUST_ATTRIBUTES",
     "GUST_FIELDS",
     "INTEGRATION_FIELDS",

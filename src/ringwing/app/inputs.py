@@ -14,6 +14,7 @@ import math
 import re
 
 from .fields import (
+    DISC_MASS_FIELD,
     GUST_ATTRIBUTES,
     GUST_FIELDS,
     INTEGRATION_FIELDS,
@@ -48,13 +49,18 @@ CHOICES = {
 }
 #: The uncertainties of the ring, the air and the CFD that the paper gives, added when asked.
 PAPER_TERMS = ("mass", "com", "thickness", "gravity", "shear", "cl", "cd", "cop")
+#: The body choice of an uploaded shotshaper disc file (``--disc FILE``).
+DISC_FILE = "disc file"
 #: The discs the body choice offers beside the ring's presets, as the command line's ``--disc``
-#: names them (:meth:`ringwing.Disc.ultrastar`: FrisPy's Ultrastar with Hummel's model).
-DISCS = ("ultrastar",)
+#: takes them: ``ultrastar`` (:meth:`ringwing.Disc.ultrastar`: FrisPy's Ultrastar with Hummel's
+#: model) or a file (:meth:`ringwing.Disc.from_shotshaper`).
+DISCS = ("ultrastar", DISC_FILE)
 #: The controls that belong to a ring and change nothing for a disc (it has its own geometry and
 #: its own model): the ring's fields, the aero model with its uploaded table, and the paper's
 #: terms (the X-Zylo's ring and its CFD's).  The page greys them out; :func:`read_form` does not read them.
 RING_ONLY = (*(f.name for f in RING_FIELDS), "aero", "table-upload", "table-clamp", "paper_terms")
+#: The controls of a disc file only (``--disc-mass`` applies to a ``--disc FILE``; the ultrastar is 175 g).
+DISC_FILE_ONLY = ("disc-upload", DISC_MASS_FIELD.name)
 
 #: Library names of values -> the field that holds them (messages start with the name).
 _LIBRARY_NAMES = {
@@ -68,6 +74,7 @@ _LIBRARY_NAMES = {
     "aoa": "aoa",
     "table": "aero",
     "aero": "aero",
+    "path": "preset",
 }
 _UNCERTAINTY_OF = re.compile(r"^uncertainty of (\w+)")
 _NAME = re.compile(r"^(\w+)(?:\[[^\]]*\])?:")
@@ -277,6 +284,34 @@ def _aero(form: dict, table: dict | None, messages: dict) -> dict | None:
     return {"name": name}
 
 
+def _disc(form: dict, disc_file: dict | None, messages: dict) -> dict | None:
+    """The disc as plain values: ``{"name": "ultrastar"}``, or an uploaded file with its mass.
+
+    A missing or refused file gets its message on the body choice (``preset``), the mass on its field.
+    """
+    from ..errors import InputError
+    from .models import disc_of
+
+    name = form["preset"]
+    if name != DISC_FILE:
+        return {"name": name}
+    values = _read_numbers(form, (DISC_MASS_FIELD,), messages)
+    if not disc_file:
+        messages["preset"] = "upload a shotshaper disc file first (.yaml, as shotshaper writes it)"
+        return None
+    if not values:
+        return None
+    disc = {"name": DISC_FILE, "text": disc_file["text"], "filename": disc_file["filename"]}
+    disc["mass"] = values[DISC_MASS_FIELD.name]
+    try:
+        disc_of(disc)
+    except InputError as exc:  # the file's (the upload's words) or the Disc's checks
+        on_mass = exc.field == "mass"
+        messages[DISC_MASS_FIELD.name if on_mass else "preset"] = exc.words("" if not on_mass else None)
+        return None
+    return disc
+
+
 def _integration(form: dict, messages: dict) -> dict:
     from ..core import layout as lay
 
@@ -288,7 +323,9 @@ def _integration(form: dict, messages: dict) -> dict:
     return {"method": method, **_read_numbers(form, used, messages)}
 
 
-def read_form(form: dict, table: dict | None = None) -> tuple[dict | None, dict]:
+def read_form(
+    form: dict, table: dict | None = None, disc_file: dict | None = None
+) -> tuple[dict | None, dict]:
     """Read the explorer's form.
 
     Parameters
@@ -300,12 +337,16 @@ def read_form(form: dict, table: dict | None = None) -> tuple[dict | None, dict]
     table : dict, optional
         The uploaded aero table (``text``, ``filename``, ``clamp``), for the
         aero choice :data:`UPLOADED_TABLE`.
+    disc_file : dict, optional
+        The uploaded shotshaper disc file (``text``, ``filename``), for the body choice
+        :data:`DISC_FILE`.
 
     Returns
     -------
     spec : dict or None
-        ``ring`` (None for a disc), ``disc`` (only for a disc: ``{"name": "ultrastar"}``; it flies
-        its own model, so ``aero`` is None and the paper's terms are left out), ``launch``,
+        ``ring`` (None for a disc), ``disc`` (only for a disc: ``{"name": "ultrastar"}``, or
+        ``name`` :data:`DISC_FILE` with the file's ``text``, ``filename`` and ``mass`` in kg; it
+        flies its own model, so ``aero`` is None and the paper's terms are left out), ``launch``,
         ``wind`` (the keywords of :class:`ringwing.Wind`, with ``gusts``
         those of :class:`ringwing.Gusts` or None; the whole entry None for still air),
         ``uncertainties``, ``aero``, ``method`` and ``dt`` or ``rtol``, as plain values; None
@@ -316,7 +357,7 @@ def read_form(form: dict, table: dict | None = None) -> tuple[dict | None, dict]
     messages: dict[str, str] = {}
     disc = is_disc(form)
     # a disc reads none of the ring's controls (RING_ONLY): they change nothing for it
-    ring = None if disc else _ring(form, messages)
+    ring = _disc(form, disc_file, messages) if disc else _ring(form, messages)
     launch = _launch(form, messages)
     wind = _wind(form, messages)
     aero = None if disc else _aero(form, table, messages)
@@ -326,13 +367,15 @@ def read_form(form: dict, table: dict | None = None) -> tuple[dict | None, dict]
         return None, messages
     spec = {"ring": ring, "launch": launch, "wind": wind, "aero": aero, "uncertainties": uncertainties}
     if disc:
-        spec["disc"] = {"name": form["preset"]}
+        spec.update(ring=None, disc=ring)
     return {**spec, **integration}, {}
 
 
 __all__ = [
     "CHOICES",
     "DISCS",
+    "DISC_FILE",
+    "DISC_FILE_ONLY",
     "NO_COMPARISON",
     "PAPER_TERMS",
     "RING_ONLY",

@@ -11,6 +11,7 @@ from __future__ import annotations
 from . import views
 from ._dash import dcc, html
 from .fields import (
+    DISC_MASS_FIELD,
     GUST_FIELDS,
     INTEGRATION_FIELDS,
     LAUNCH_FIELDS,
@@ -27,6 +28,7 @@ from .fields import (
 from .figures import CONFIG, empty
 from .inputs import (
     CHOICES,
+    DISC_FILE,
     DISCS,
     NO_COMPARISON,
     PAPER_TERMS,
@@ -42,6 +44,8 @@ from .observations import CAMERAS, LENGTH_UNITS
 MESSAGE_FIELDS = (
     *(f.name for f in (*RING_FIELDS, *LAUNCH_FIELDS, *UNCERTAINTY_FIELDS, *INTEGRATION_FIELDS)),
     *(f.name for f in (*WIND_FIELDS, *WIND_UNCERTAINTY_FIELDS)),
+    DISC_MASS_FIELD.name,
+    "preset",
     "aero",
     "method",
     "spin_direction",
@@ -129,7 +133,10 @@ PAPER_TERMS_LABEL = f"add the paper's ring, air and CFD uncertainties ({', '.joi
 #: The check boxes a disc greys out (:data:`~.inputs.RING_ONLY`) -> their labels.
 CHECK_BOXES = {"paper_terms": PAPER_TERMS_LABEL, "table-clamp": CLAMP_LABEL}
 #: What each disc is, in the body choice (the command line's ``--disc`` names).
-DISC_LABELS = {"ultrastar": "disc: ultrastar (FrisPy's Ultrastar, 175 g, Hummel's model)"}
+DISC_LABELS = {
+    "ultrastar": "disc: ultrastar (FrisPy's Ultrastar, 175 g, Hummel's model)",
+    DISC_FILE: "disc: a shotshaper disc file (upload below)",
+}
 
 
 def _upload(id_: str, what: str, **extra) -> dcc.Upload:
@@ -151,12 +158,16 @@ def _ring_section():
             html.Legend("Body"),
             _choice("preset", "body", presets, CHOICES["preset"]),
             *[_row(f) for f in RING_FIELDS],
+            _upload("disc-upload", "a shotshaper disc file (.yaml)", accept=".yaml,.yml", disabled=True),
+            html.Div(id="disc-upload-msg", className="field-msg"),
+            _row(DISC_MASS_FIELD, "a disc file", disabled=True),
             html.P(
                 "A ring preset fills in the ring's fields; edit them for a custom ring. A disc flies "
                 "with its own geometry and its own model (docs/discs.md), as ringwing simulate --disc "
                 "flies it: the ring's fields, the aerodynamic model, the table and the paper's ring "
                 "and CFD uncertainties are greyed out and not read, and a second model (a ring's) "
-                "is not flown.",
+                "is not flown. A shotshaper disc file gives no mass: the mass field applies to it "
+                "(--disc-mass; the ultrastar is 175 g).",
                 className="hint",
             ),
         ]
@@ -411,6 +422,7 @@ def build() -> html.Div:
             ),
             dcc.Store(id="spec"),
             dcc.Store(id="table"),
+            dcc.Store(id="disc-file"),
             dcc.Store(id="observed"),
         ],
         className="page",

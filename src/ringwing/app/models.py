@@ -18,7 +18,7 @@ import threading
 import warnings
 from pathlib import Path
 
-from ..errors import InputError
+from ..errors import InputError, spell
 from .fields import FieldError
 from .uploads import as_file, in_upload_words
 
@@ -65,6 +65,38 @@ def read_table(text: str, filename: str, clamp: bool = False):
     return table
 
 
+#: The library's remedies for a disc file, in the page's words.
+DISC_REMEDIES = {"extrapolate": "fly it from Python with DiscAero.from_samples(..., extrapolate='clamp')"}
+
+
+def disc_of(disc: dict):
+    """The :class:`~ringwing.Disc` of a spec's ``disc`` entry (``ultrastar``, or an uploaded file).
+
+    Raises
+    ------
+    InputError
+        For a file :meth:`ringwing.Disc.from_shotshaper` refuses (not YAML, a key missing, angles
+        unsorted or short of +-90 deg) or a mass its diameter cannot hold (``field`` ``"mass"``),
+        in words that name the upload, not the temporary file.
+    """
+    from ..disc import Disc
+
+    if disc["name"] == "ultrastar":
+        return Disc.ultrastar()
+    filename = disc["filename"]
+    with as_file(filename, disc["text"].encode("utf-8")) as path:
+        try:
+            return Disc.from_shotshaper(path, mass=disc["mass"])
+        except InputError as exc:
+            # the page cannot extend a file's table: the remedy is the library's, from Python
+            detail = spell(in_upload_words(exc.detail, path, filename), DISC_REMEDIES)
+            name = Path(filename).name
+            raise InputError(exc.field, detail if name in detail else f"{name}: {detail}") from None
+        except (ValueError, KeyError, TypeError, IndexError) as exc:  # values no reader could use
+            message = in_upload_words(str(exc) or type(exc).__name__, path, filename)
+            raise InputError("path", f"{Path(filename).name}: {message}") from None
+
+
 def _resolve(aero: dict, ring):
     from ..aero import get_model
     from ..flight import fit_to_ring
@@ -107,4 +139,4 @@ def model_for(aero: dict, ring) -> tuple[object, tuple[str, ...]]:
     return resolved
 
 
-__all__ = ["CACHE_SIZE", "model_for", "read_table", "table_key"]
+__all__ = ["CACHE_SIZE", "disc_of", "model_for", "read_table", "table_key"]

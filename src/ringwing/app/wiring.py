@@ -11,6 +11,7 @@ from __future__ import annotations
 from . import callbacks as cb
 from ._dash import Input, Output, State, html, no_update
 from .fields import (
+    DISC_MASS_FIELD,
     INTEGRATION_FIELDS,
     LAUNCH_FIELDS,
     RING_FIELDS,
@@ -18,7 +19,7 @@ from .fields import (
     WIND_FIELDS,
     WIND_UNCERTAINTY_FIELDS,
 )
-from .inputs import CHOICES, RING_ONLY
+from .inputs import CHOICES
 from .layout import CHECK_BOXES, MESSAGE_FIELDS, check_options
 
 #: Number fields of the form, in the order the flight callback receives them.
@@ -30,6 +31,7 @@ FORM_FIELDS = tuple(
         *UNCERTAINTY_FIELDS,
         *WIND_FIELDS,
         *WIND_UNCERTAINTY_FIELDS,
+        DISC_MASS_FIELD,
         *INTEGRATION_FIELDS,
     )
 )
@@ -68,14 +70,14 @@ def register(app) -> None:
         return [no_update] * len(RING_FIELDS) if texts is cb.KEEP else [texts[f.name] for f in RING_FIELDS]
 
     @app.callback(
-        [Output(name, "options" if name in CHECK_BOXES else "disabled") for name in RING_ONLY],
+        [Output(name, "options" if name in CHECK_BOXES else "disabled") for name in cb.BODY_DEPENDENT],
         Input("preset", "value"),
     )
-    def _ring_controls(preset):
+    def _body_controls(preset):
         # a check box has no disabled property of its own: its one option is disabled
         return [
             check_options(CHECK_BOXES[name], off) if name in CHECK_BOXES else off
-            for name, off in zip(RING_ONLY, cb.ring_controls(preset), strict=True)
+            for name, off in zip(cb.BODY_DEPENDENT, cb.body_controls(preset), strict=True)
         ]
 
     @app.callback(Output("dt", "disabled"), Output("rtol", "disabled"), Input("method", "value"))
@@ -99,17 +101,18 @@ def register(app) -> None:
         [Input(name, "value") for name in FORM_CHOICES],
         Input("paper_terms", "value"),
         Input("table", "data"),
+        Input("disc-file", "data"),
         State("spec", "data"),
     )
     def _inputs(*values):
         numbers, rest = values[: len(FORM_FIELDS)], values[len(FORM_FIELDS) :]
-        choices, (paper_terms, table, last) = rest[: len(FORM_CHOICES)], rest[len(FORM_CHOICES) :]
+        choices, (paper_terms, table, disc_file, last) = rest[: len(FORM_CHOICES)], rest[len(FORM_CHOICES) :]
         form = {
             **dict(zip(FORM_FIELDS, numbers, strict=True)),
             **dict(zip(FORM_CHOICES, choices, strict=True)),
         }
         form["paper_terms"] = _checked(paper_terms)
-        spec, messages = cb.apply_inputs(form, table, last)
+        spec, messages = cb.apply_inputs(form, table, last, disc_file)
         general = messages.get(cb.GENERAL, "")
         return (_out(spec), *[messages.get(name, "") for name in MESSAGE_FIELDS], general)
 
@@ -152,6 +155,19 @@ def register(app) -> None:
             return no_update, ""
         table, text = cb.upload_table(filename, contents, _checked(clamp))
         return _out(table), text
+
+    @app.callback(
+        Output("disc-file", "data"),
+        Output("disc-upload-msg", "children"),
+        Input("disc-upload", "contents"),
+        State("disc-upload", "filename"),
+        prevent_initial_call=True,
+    )
+    def _disc_file(contents, filename):
+        if contents is None:
+            return no_update, ""
+        disc_file, text = cb.upload_disc(filename, contents)
+        return _out(disc_file), text
 
     @app.callback(
         Output("observed", "data"),
