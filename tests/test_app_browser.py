@@ -20,6 +20,7 @@ import pytest
 import ringwing as rw
 from ringwing.app import browser
 from ringwing.app.fields import RING_FIELDS
+from ringwing.app.inputs import DISC_FILE
 from ringwing.app.layout import DISC_LABELS
 from ringwing.app.views import label
 
@@ -249,3 +250,30 @@ def test_choosing_the_disc_flies_it_and_greys_the_ring_out(page):
     page.wait_for_function(
         f"document.querySelector('#summary tbody tr td:nth-child(2)').textContent === {ring!r}"
     )
+
+
+def test_an_uploaded_disc_file_flies_with_its_mass(page):
+    """A shotshaper disc file: asked for when chosen, flown once uploaded, its mass field applies."""
+    plate = ROOT / "tests" / "data" / "discs" / "shotshaper_format.yaml"
+    assert page.is_disabled("#disc_mass")  # a ring: the disc file's mass changes nothing
+    _choose(page, "preset", DISC_LABELS[DISC_FILE])
+    page.wait_for_function(
+        "document.getElementById('preset-msg').textContent.includes('upload a shotshaper')"
+    )
+    assert page.is_enabled("#disc_mass") and page.is_disabled("#thickness")
+    ring = _distance(page)  # the last good flight stays until there is a disc to fly
+    page.set_input_files("#disc-upload input[type=file]", str(plate))
+    page.wait_for_function(
+        "document.getElementById('disc-upload-msg').textContent.includes('shotshaper:shotshaper_format')"
+    )
+    _summary_changes(page, ring)
+    assert page.locator("#summary thead th").nth(1).text_content() == "shotshaper:shotshaper_format"
+    light = _distance(page)
+    page.fill("#disc_mass", "0.2")
+    page.press("#disc_mass", "Enter")
+    _summary_changes(page, light)
+    alone = rw.simulate(
+        rw.Disc.from_shotshaper(plate, mass=0.2),
+        rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4),
+    )
+    assert _distance(page) == f"{alone.summary()['distance_m']:.2f}"

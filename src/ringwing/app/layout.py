@@ -338,7 +338,7 @@ def _study_tab():
             html.P(
                 "Distance against launch angle, 0 to 45 deg, each with its corridor, beside the "
                 "parabola, and the best angle with its uncertainty (the optimum's shifts under each "
-                "uncertainty, root-sum-square), for the ring, launch, model and uncertainties on the left."
+                "uncertainty, root-sum-square), for the body, launch, model and uncertainties on the left."
             ),
             html.Button("run the study", id="study-run", className="button"),
             dcc.Loading(
