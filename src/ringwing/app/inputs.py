@@ -306,8 +306,7 @@ def _disc(form: dict, disc_file: dict | None, messages: dict) -> dict | None:
     try:
         disc_of(disc)
     except InputError as exc:  # the file's (the upload's words) or the Disc's checks
-        on_mass = exc.field == "mass"
-        messages[DISC_MASS_FIELD.name if on_mass else "preset"] = exc.words("" if not on_mass else None)
+        messages[DISC_MASS_FIELD.name if exc.field == "mass" else "preset"] = exc.words("")
         return None
     return disc
 
@@ -357,7 +356,7 @@ def read_form(
     messages: dict[str, str] = {}
     disc = is_disc(form)
     # a disc reads none of the ring's controls (RING_ONLY): they change nothing for it
-    ring = _disc(form, disc_file, messages) if disc else _ring(form, messages)
+    body = _disc(form, disc_file, messages) if disc else _ring(form, messages)
     launch = _launch(form, messages)
     wind = _wind(form, messages)
     aero = None if disc else _aero(form, table, messages)
@@ -365,9 +364,10 @@ def read_form(
     integration = _integration(form, messages)
     if messages:
         return None, messages
-    spec = {"ring": ring, "launch": launch, "wind": wind, "aero": aero, "uncertainties": uncertainties}
+    spec = {"ring": None if disc else body, "launch": launch, "wind": wind, "aero": aero}
+    spec["uncertainties"] = uncertainties
     if disc:
-        spec.update(ring=None, disc=ring)
+        spec["disc"] = body
     return {**spec, **integration}, {}
 
 

@@ -76,7 +76,7 @@ def disc_of(disc: dict):
     ------
     InputError
         For a file :meth:`ringwing.Disc.from_shotshaper` refuses (not YAML, a key missing, angles
-        unsorted or short of +-90 deg) or a mass its diameter cannot hold (``field`` ``"mass"``),
+        unsorted or short of +-90 deg) or a mass the Disc refuses (``field`` ``"mass"``),
         in words that name the upload, not the temporary file.
     """
     from ..disc import Disc
