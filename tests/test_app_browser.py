@@ -19,6 +19,9 @@ import pytest
 
 import ringwing as rw
 from ringwing.app import browser
+from ringwing.app.fields import RING_FIELDS
+from ringwing.app.inputs import DISC_FILE
+from ringwing.app.layout import DISC_LABELS
 from ringwing.app.views import label
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -227,3 +230,50 @@ def test_a_wind_changes_the_summary_and_its_fields_apply_with_their_profile(page
     page.press("#roughness", "Enter")
     page.wait_for_function("document.getElementById('roughness-msg').textContent.includes('not allowed')")
     assert "> 0 m" in page.locator("#roughness-msg").text_content() and _distance(page) == shown
+
+
+def test_choosing_the_disc_flies_it_and_greys_the_ring_out(page):
+    """Issue 18, item 2: the Ultrastar in the body choice; the summary shows its flight and its
+    own model (Hummel's), the ring's controls are greyed out, and the ring flies again after."""
+    ring = _distance(page)
+    assert page.is_enabled("#thickness") and page.is_enabled("#paper_terms input")
+    _choose(page, "preset", DISC_LABELS["ultrastar"])
+    _summary_changes(page, ring)
+    disc = rw.Disc.ultrastar()
+    alone = rw.simulate(disc, rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4))
+    assert _distance(page) == f"{alone.summary()['distance_m']:.2f}"  # 23.39 m against 41.00 m
+    assert page.locator("#summary thead th").nth(1).text_content() == disc.aero.name
+    assert all(page.is_disabled(f"#{f.name}") for f in RING_FIELDS)
+    assert page.is_disabled("#paper_terms input")
+    _choose(page, "preset", "xzylo-painted")
+    page.wait_for_function("!document.getElementById('thickness').disabled")
+    page.wait_for_function(
+        f"document.querySelector('#summary tbody tr td:nth-child(2)').textContent === {ring!r}"
+    )
+
+
+def test_an_uploaded_disc_file_flies_with_its_mass(page):
+    """A shotshaper disc file: asked for when chosen, flown once uploaded, its mass field applies."""
+    plate = ROOT / "tests" / "data" / "discs" / "shotshaper_format.yaml"
+    assert page.is_disabled("#disc_mass")  # a ring: the disc file's mass changes nothing
+    _choose(page, "preset", DISC_LABELS[DISC_FILE])
+    page.wait_for_function(
+        "document.getElementById('preset-msg').textContent.includes('upload a shotshaper')"
+    )
+    assert page.is_enabled("#disc_mass") and page.is_disabled("#thickness")
+    ring = _distance(page)  # the last good flight stays until there is a disc to fly
+    page.set_input_files("#disc-upload input[type=file]", str(plate))
+    page.wait_for_function(
+        "document.getElementById('disc-upload-msg').textContent.includes('shotshaper:shotshaper_format')"
+    )
+    _summary_changes(page, ring)
+    assert page.locator("#summary thead th").nth(1).text_content() == "shotshaper:shotshaper_format"
+    light = _distance(page)
+    page.fill("#disc_mass", "0.2")
+    page.press("#disc_mass", "Enter")
+    _summary_changes(page, light)
+    alone = rw.simulate(
+        rw.Disc.from_shotshaper(plate, mass=0.2),
+        rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4),
+    )
+    assert _distance(page) == f"{alone.summary()['distance_m']:.2f}"
