@@ -93,3 +93,11 @@ def test_demo_disc_writes_its_files_and_the_flights_are_the_apis(tmp_path, capsy
     ).summary()
     assert windy["drift_m"] < still["drift_m"]  # blown to the thrower's right
     assert f"{windy['drift_m']:11.2f}" in text
+
+
+def test_a_disc_corridor_on_the_command_line(capsys):
+    """The CLI's default uncertainties for a disc are the launch's, its mass and g (not the X-Zylo's)."""
+    assert main(["corridor", "--disc", "ultrastar", *THROW, "--json"]) == 0
+    payload = json.loads(capsys.readouterr().out)
+    text = json.dumps(payload)
+    assert "thickness" not in text and '"com"' not in text

@@ -298,3 +298,15 @@ def test_a_disc_without_enough_spin_ends_as_not_gyroscopic(spin_hz):
         flight = rw.simulate(rw.Disc.ultrastar(), launch)
     assert flight.termination == "not_gyroscopic"
     assert rw.simulate(rw.Disc.ultrastar(), launch.with_changes(spin_hz=10.0)).termination == "landed"
+
+
+def test_a_disc_study_takes_the_launch_uncertainties_not_the_x_zylos():
+    """The paper's COM, wall, shear and CFD uncertainties are the X-Zylo's: a disc's default
+    corridor varies its launch, its mass and g (and a disc's COM, its centre, cannot move)."""
+    from ringwing.analysis import corridor
+
+    launch = rw.Launch(speed=14.0, angle_deg=5.0, spin_hz=10.0, height=1.0, aoa_deg=5.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        band = corridor(rw.Disc.ultrastar(), launch)
+    assert sorted(band.uncertainties) == ["angle", "gravity", "height", "mass", "speed", "spin"]

@@ -383,6 +383,23 @@ def paper_uncertainties(aero: str = "k-omega-sst") -> dict[str, float]:
     return {**PAPER_UNCERTAINTY, **cfd}
 
 
+#: The paper's uncertainties that belong to the X-Zylo (its COM, wall, wall shear and CFD tables),
+#: not to a flying disc: a disc's default study uncertainties are the launch's, its mass and g.
+RING_ONLY_UNCERTAINTY = ("com", "thickness", "shear", "cl", "cd", "cop")
+
+
+def default_uncertainties(body, aero="k-omega-sst") -> dict[str, float]:
+    """:func:`paper_uncertainties`, without the X-Zylo's own terms for a disc (a body with a rim).
+
+    ``body`` is what a study flies (a Ring, a Body, a Disc or a preset's name).
+    """
+    uncertainties = paper_uncertainties(aero)
+    # a Body with a rim, or a Disc (the domain layer above this one: known by its name here)
+    if getattr(body, "rim_radius", 0.0) > 0.0 or type(body).__name__ == "Disc":
+        return {k: v for k, v in uncertainties.items() if k not in RING_ONLY_UNCERTAINTY}
+    return uncertainties
+
+
 def nominal_values(ring, launch, env) -> dict[str, float]:
     """The value of every parameter for the nominal flight, in the units of :data:`PARAMETERS`.
 
@@ -414,10 +431,12 @@ __all__ = [
     "PAPER_UNCERTAINTY",
     "PARAMETERS",
     "RANGES",
+    "RING_ONLY_UNCERTAINTY",
     "SCALE_NAMES",
     "SPEED_OF_SOUND",
     "Parameter",
     "Range",
+    "default_uncertainties",
     "nominal_values",
     "paper_uncertainties",
     "parameter",

@@ -26,10 +26,11 @@ import numpy as np
 from ..core import summary as cs
 from ..errors import InputError
 from ..launch import Environment
+from ..parameters import default_uncertainties
 from ..scenario import study_arguments
 from .batch import MAX_FLIGHTS, MAX_GRID_POINTS, BatchResult, part_of, simulate_many
 from .outcome import FlightsDidNotLand
-from .parameters import PARAMETERS, SCALE_PARAMETERS, aero_parameters, nominal_values, paper_uncertainties
+from .parameters import PARAMETERS, SCALE_PARAMETERS, aero_parameters, nominal_values
 
 #: Uncertainty name that stands for every shape parameter of the aerodynamic
 #: model's family of tables (:class:`ringwing.aero.family.TableFamily`): its
@@ -104,7 +105,8 @@ def study_inputs(ring, launch, aero, env, uncertainties):
             f"uncertainties: {uncertainties!r} is not allowed; a dict of parameter name -> delta is "
             "required, e.g. {'speed': 0.21}"
         )
-    uncertainties = paper_uncertainties(aero) if uncertainties is None else dict(uncertainties)
+    # the paper's, without the X-Zylo's own terms for a disc
+    uncertainties = default_uncertainties(body, aero) if uncertainties is None else dict(uncertainties)
     if "thickness" in uncertainties and "thickness" not in nominal:
         uncertainties.pop("thickness")
     if TABLE_TERM in uncertainties:

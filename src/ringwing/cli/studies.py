@@ -78,14 +78,15 @@ def _check_outputs(args) -> None:
 
 def _common(args):
     """Check every flag and output of a study; return (flight, uncertainties, batch keywords)."""
-    from ..analysis.parameters import paper_uncertainties
+    from ..parameters import default_uncertainties
 
     check_flight_flags(args)
     _check_outputs(args)
     aero = aero_from(args)
     check_model(args.ring, aero)
     check_integration(args)
-    uncertainties = paper_uncertainties(aero if isinstance(aero, str) else "k-omega-sst")
+    disc = disc_from(args)
+    uncertainties = default_uncertainties(disc, aero if isinstance(aero, str) else "k-omega-sst")
     for name, value in args.uncertainty:
         uncertainties[name] = value
     if args.only:
@@ -101,7 +102,6 @@ def _common(args):
                     f"add --only {name}, or drop it"
                 )
         uncertainties = {n: uncertainties[n] for n in args.only}
-    disc = disc_from(args)
     flight = {
         "ring": disc or ring_with_terms(args, args.ring), "launch": launch_from(args),
         # a disc flies its own model unless --aero says otherwise (and the study file names it)

@@ -229,7 +229,7 @@ def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=
             # centroid of what it smooths; the per-pixel coverage is noise at a few levels)
             weights = np.where(member, np.maximum(smoothed[box] - thresholds.smooth_low, 0.0), 0.0)
         else:
-            weights = _coverage(luma[box], d_luma[box], d[box], member, core)
+            weights = region_coverage(luma[box], d_luma[box], d[box], member, core)
         total = float(weights.sum())
         if total <= 0:
             continue
@@ -242,14 +242,14 @@ def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=
             continue
         found.append(Candidate(
             x=cx, y=cy, area=area, contrast=float(d[box][member].max()) / thresholds.high,
-            colour=fraction, brightness=_brightness(luma[box], weights, core), width=w, height=h,
+            colour=fraction, brightness=region_brightness(luma[box], weights, core), width=w, height=h,
             box=Region(window.x0 + x, window.y0 + y, window.x0 + x + w, window.y0 + y + h),
         ))
     found.sort(key=lambda c: c.score, reverse=True)
     return found
 
 
-def _coverage(luma, d_luma, d, member, core) -> np.ndarray:
+def region_coverage(luma, d_luma, d, member, core) -> np.ndarray:
     """Per-pixel coverage weights of one candidate (zero outside it).
 
     With the object's luma P (the median over its core) and the background's B at each pixel, a
@@ -268,7 +268,7 @@ def _coverage(luma, d_luma, d, member, core) -> np.ndarray:
     return np.where(member, np.clip(ratio, 0.0, 1.0), 0.0)
 
 
-def _brightness(luma, weights, core) -> float:
+def region_brightness(luma, weights, core) -> float:
     """Mean luma of the pixels the object covers wholly (the core if none): edge pixels, part
     background, would make it jitter with the object's sub-pixel position."""
     inner = weights >= INNER_COVERAGE

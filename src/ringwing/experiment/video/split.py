@@ -24,7 +24,7 @@ import numpy as np
 
 from ._deps import require
 from .flight import MIN_OBJECT_AREA
-from .locate import Candidate, _brightness, _coverage
+from .locate import Candidate, region_brightness, region_coverage
 from .region import Region, even
 
 #: Each level of the ladder is this many times the one before.
@@ -92,7 +92,7 @@ def split(frame, background, candidate, thresholds, bounds: Region, *, min_area:
         core = member & high
         if member.sum() < min_area or not core.any():
             continue
-        weights = _coverage(luma, d_luma, d, member, core)
+        weights = region_coverage(luma, d_luma, d, member, core)
         total = float(weights.sum())
         if total <= 0:
             continue
@@ -103,7 +103,7 @@ def split(frame, background, candidate, thresholds, bounds: Region, *, min_area:
             x=window.x0 + float((wv * (cols + 0.5)).sum()) / total,
             y=window.y0 + float((wv * (rows + 0.5)).sum()) / total,
             area=int(member.sum()), contrast=float(d[member].max()) / thresholds.high, colour=1.0,
-            brightness=_brightness(luma, weights, core), width=int(x1 - x0), height=int(y1 - y0),
+            brightness=region_brightness(luma, weights, core), width=int(x1 - x0), height=int(y1 - y0),
             box=Region(window.x0 + int(x0), window.y0 + int(y0), window.x0 + int(x1), window.y0 + int(y1)),
         ))
     return out
