@@ -33,8 +33,9 @@ from ._inputs import DEFAULT_MAX_STEPS, DEFAULT_T_MAX, SCALE_NAMES, integration_
 from ._validation import show
 from .bodies import Body, Ring
 from .core.aerokernel import AeroKernel, gravity_only_kernel, kernel_options, make_kernel
+from .disc import Disc
 from .errors import InputError
-from .launch import Environment, Launch
+from .launch import Environment, Launch, disc_spin_sign
 from .validity import check_flights
 
 
@@ -51,8 +52,6 @@ def _body_of(ring: Ring) -> Body:
 
 def resolve_ring(ring) -> tuple[Ring | None, Body]:
     """Accept a :class:`Ring`, a preset name, a :class:`~ringwing.Disc` or a generic :class:`Body`."""
-    from .disc import Disc
-
     if isinstance(ring, str):
         ring = _preset(ring)
     if isinstance(ring, Ring | Disc):
@@ -67,8 +66,6 @@ def resolve_ring(ring) -> tuple[Ring | None, Body]:
 
 def own_model(ring, aero):
     """``aero``, or the body's own model when ``aero`` is left at its default and it has one (a Disc)."""
-    from .disc import Disc
-
     return ring.aero if isinstance(ring, Disc) and isinstance(aero, str) and aero == DEFAULT_AERO else aero
 
 
@@ -321,8 +318,6 @@ def _initial_state(launch: Launch, com_from_nose: float, spin_inertia: float, di
 
 def body_spin_sign(body: Body, spin_sign):
     """The core's spin sign of a launch's ``spin_sign`` for ``body``: a disc's spin is named from above."""
-    from .launch import disc_spin_sign
-
     return disc_spin_sign(spin_sign) if body.rim_radius > 0.0 else spin_sign
 
 
