@@ -101,3 +101,16 @@ def test_a_disc_corridor_on_the_command_line(capsys):
     payload = json.loads(capsys.readouterr().out)
     text = json.dumps(payload)
     assert "thickness" not in text and '"com"' not in text
+
+
+def test_extrapolate_clamp_takes_a_short_disc_file(tmp_path, capsys):
+    short = tmp_path / "short.yaml"
+    short.write_text(
+        "diameter: 0.211\nJ_xy: 3.755e-03\nJ_z: 7.465e-03\nalpha: [-60, 0, 60]\nCd: [1.58, 0.08, 1.58]\n"
+        "Cl: [-0.866, 0.0, 0.866]\nCm: [-0.0866, 0.0, 0.0866]\n"
+    )
+    assert main(["simulate", "--disc", str(short), *THROW]) == 2
+    assert "--disc: the table covers -60 to 60 deg" in capsys.readouterr().err
+    assert main(["simulate", "--disc", str(short), "--extrapolate", "clamp", *THROW, "--json"]) == 0
+    assert main(["simulate", "--disc", "ultrastar", "--extrapolate", "clamp"]) == 2
+    assert "--extrapolate: applies to --aero-table FILE only" in capsys.readouterr().err

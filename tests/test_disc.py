@@ -310,3 +310,18 @@ def test_a_disc_study_takes_the_launch_uncertainties_not_the_x_zylos():
         warnings.simplefilter("ignore")
         band = corridor(rw.Disc.ultrastar(), launch)
     assert sorted(band.uncertainties) == ["angle", "gravity", "height", "mass", "speed", "spin"]
+
+
+def test_a_shotshaper_file_short_of_90_deg_needs_clamp(tmp_path):
+    text = (DATA / "shotshaper_format.yaml").read_text()
+    short = tmp_path / "short.yaml"
+    # the same file without its +-90 deg rows
+    short.write_text(
+        "diameter: 0.211\nJ_xy: 3.755e-03\nJ_z: 7.465e-03\nalpha: [-60, 0, 60]\nCd: [1.58, 0.08, 1.58]\n"
+        "Cl: [-0.866, 0.0, 0.866]\nCm: [-0.0866, 0.0, 0.0866]\n"
+    )
+    assert "alpha" in text  # the layout the short file follows
+    with pytest.raises(InputError, match=r"^alpha_deg: the table covers -60 to 60 deg.*extrapolate='clamp'"):
+        rw.Disc.from_shotshaper(short)
+    clamped = rw.Disc.from_shotshaper(short, extrapolate="clamp")
+    assert clamped.aero.coefficients(80.0)["cl"] == pytest.approx(0.866)

@@ -156,12 +156,15 @@ class Disc:
         )
 
     @classmethod
-    def from_shotshaper(cls, path, mass: float = 0.175, rim_depth: float = 0.02) -> Disc:
+    def from_shotshaper(
+        cls, path, mass: float = 0.175, rim_depth: float = 0.02, extrapolate: str = "error"
+    ) -> Disc:
         """A disc from a shotshaper disc file, as ``shotshaper.projectile.DiscGolfDisc(name, mass)`` makes it.
 
         shotshaper keeps the inertias per unit mass (``J_xy``, ``J_z``, m^2) and multiplies them
         by ``mass``; its tables are interpolated linearly (:meth:`DiscAero.from_shotshaper`).
         Its files give no rim depth: ``rim_depth`` (default 20 mm, a disc-golf driver's).
+        ``extrapolate="clamp"`` takes a file whose angles stop short of +-90 deg.
         """
         from .aero.disc import DiscAero, read_shotshaper
 
@@ -173,7 +176,7 @@ class Disc:
             mass * float(data["J_z"]),
             mass * float(data["J_xy"]),
             rim_depth,
-            DiscAero.from_shotshaper(path),
+            DiscAero.from_shotshaper(path, extrapolate),
             name=Path(path).stem,
         )
 

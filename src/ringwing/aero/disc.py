@@ -215,8 +215,8 @@ class DiscAero(AeroModel):
                 raise InputError(
                     "alpha_deg",
                     f"the table covers {alpha[0]:g} to {alpha[-1]:g} deg, but a disc may meet the "
-                    "air at any angle from -90 to 90 deg; extend the table, or {remedy:extrapolate=clamp} "
-                    "(its end values beyond)",
+                    "air at any angle from -90 to 90 deg; extend the table, or pass extrapolate='clamp' "
+                    "(--extrapolate clamp on the command line: its end values beyond)",
                     value=float(alpha[0]),
                     allowed="-90 to 90 deg",
                 )
@@ -241,8 +241,12 @@ class DiscAero(AeroModel):
         )
 
     @classmethod
-    def from_shotshaper(cls, path) -> DiscAero:
-        """The tables of a shotshaper disc file (YAML), as shotshaper's ``DiscGolfDisc`` reads them."""
+    def from_shotshaper(cls, path, extrapolate: str = "error") -> DiscAero:
+        """The tables of a shotshaper disc file (YAML), as shotshaper's ``DiscGolfDisc`` reads them.
+
+        ``extrapolate="clamp"`` takes a file whose angles stop short of -90 or 90 deg (its end
+        values beyond); by default such a file is an error (:meth:`from_samples`).
+        """
         data = read_shotshaper(path)
         return cls.from_samples(
             data["alpha"],
@@ -252,6 +256,7 @@ class DiscAero(AeroModel):
             data["diameter"],
             name=f"shotshaper:{Path(path).stem}",
             source=f"shotshaper disc file {Path(path).name}, interpolated linearly as shotshaper does",
+            extrapolate=extrapolate,
         )
 
     # -- the model ----------------------------------------------------------------------

@@ -47,8 +47,8 @@ def add_flight_options(parser: argparse.ArgumentParser) -> None:
     )  # fmt: skip
     ring.add_argument(
         "--extrapolate", choices=("error", "clamp"), default=None,
-        help="only with --aero-table: a table not covering 0-90 deg is an error (error, the default) "
-        "or extended with its end values (clamp)",
+        help="only with --aero-table (or a --disc FILE): a table not covering 0-90 deg (a disc's -90 "
+        "to 90) is an error (error, the default) or extended with its end values (clamp)",
     )  # fmt: skip
     terms = parser.add_argument_group("the ring's missing terms (sec:OpenIssues v; default 0, off)")
     terms.add_argument(
@@ -280,7 +280,9 @@ def check_flight_flags(args) -> None:
                 )
     if args.aero_table is not None and args.aero is not None:
         raise UsageError("--aero and --aero-table: give one of them")
-    if args.extrapolate is not None and args.aero_table is None:
+    disc = getattr(args, "disc", None)
+    disc_file = disc is not None and disc.strip().lower() != "ultrastar"
+    if args.extrapolate is not None and args.aero_table is None and not disc_file:
         raise UsageError(
             "--extrapolate: applies to --aero-table FILE only (the shipped models cover 0-90 deg)"
         )
@@ -373,7 +375,8 @@ def disc_from(args):
     if not path.is_file():
         raise UsageError(f"--disc: {args.disc!r} is neither ultrastar nor a file; give ultrastar or a .yaml")
     try:
-        return Disc.from_shotshaper(path, mass=0.175 if args.disc_mass is None else args.disc_mass)
+        mass = 0.175 if args.disc_mass is None else args.disc_mass
+        return Disc.from_shotshaper(path, mass=mass, extrapolate=args.extrapolate or "error")
     except InputError as exc:
         raise UsageError(exc.words("--disc-mass" if exc.field == "mass" else "--disc")) from None
 
