@@ -13,23 +13,10 @@ with their steps and the ratio of each to the ring's, all measured in this proce
 
 from __future__ import annotations
 
-import statistics
-import time
 import warnings
 from pathlib import Path
 
-
-def per_flight(scenario, repeats: int = 15, inner: int = 40) -> float:
-    import ringwing as rw
-
-    rw.simulate(scenario).summary()  # compiles or loads the cached machine code
-    samples = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        for _ in range(inner):
-            rw.simulate(scenario).summary()
-        samples.append((time.perf_counter() - start) / inner)
-    return statistics.median(samples)
+from _timing import per_flight  # benchmarks/_timing.py, beside this script
 
 
 def main() -> None:

@@ -22,45 +22,31 @@ import os
 import statistics
 import subprocess
 import sys
-import time
 from pathlib import Path
 
-#: One still-air timing, printed as a single number (the child process of --reference).
+from _timing import per_flight  # benchmarks/_timing.py, beside this script
+
+#: One still-air timing, printed as two numbers (the child process of --reference; it imports
+#: the timing of benchmarks/_timing.py from the folder given as its first argument).
 _CHILD = """
-import statistics, time, warnings
+import statistics, sys
+sys.path.insert(0, sys.argv[1])
 import ringwing as rw
+from _timing import flight_samples
 launch = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4)
-scenario = rw.Scenario.resolve("xzylo-painted", launch)
-rw.simulate(scenario).summary()
-samples = []
-for _ in range(15):
-    start = time.perf_counter()
-    for _ in range(40):
-        rw.simulate(scenario).summary()
-    samples.append((time.perf_counter() - start) / 40)
+samples = flight_samples(rw.Scenario.resolve("xzylo-painted", launch))
 print(statistics.median(samples), min(samples))
 """
-
-
-def per_flight(scenario, repeats: int = 15, inner: int = 40) -> float:
-    """Median over ``repeats`` of the mean time of ``inner`` flights with their summary, s."""
-    import ringwing as rw
-
-    rw.simulate(scenario).summary()  # compiles or loads the cached machine code
-    samples = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        for _ in range(inner):
-            rw.simulate(scenario).summary()
-        samples.append((time.perf_counter() - start) / inner)
-    return statistics.median(samples)
 
 
 def child_time(src: str | None) -> tuple[float, float]:
     env = dict(os.environ)
     if src is not None:
         env["PYTHONPATH"] = src
-    out = subprocess.run([sys.executable, "-c", _CHILD], capture_output=True, text=True, env=env, check=True)
+    here = str(Path(__file__).resolve().parent)
+    out = subprocess.run(
+        [sys.executable, "-c", _CHILD, here], capture_output=True, text=True, env=env, check=True
+    )
     median, fastest = out.stdout.strip().splitlines()[-1].split()
     return float(median), float(fastest)
 

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field, fields, replace
 from . import _validation as check
 from ._validation import show
 from .errors import InputError
-from .parameters import RANGES
+from .parameters import MAGNUS_LIMIT, RANGES
 
 MM = 1e-3
 GRAM = 1e-3
@@ -36,13 +36,6 @@ def shell_wetted_area(outer_radius, inner_radius, chord):
     return 2 * math.pi * (outer_radius + inner_radius) * chord
 
 
-#: Largest |magnus_coef|: in potential flow a cylinder whose surface drags the air round with it
-#: has the lift coefficient 2 pi times its spin ratio (Kutta-Joukowski), and Prandtl's limit
-#: bounds a rotating cylinder's lift coefficient by 4 pi (W. M. Swanson, "The Magnus effect: a
-#: summary of investigations to date", J. Basic Eng. 83, 1961); real ones lie far below both.
-MAGNUS_LIMIT = 10.0
-
-
 def check_terms(body, radius: float) -> None:
     """Check (and store as floats) the missing terms of a Body or Ring: finite, and within range."""
     coef = check.finite("magnus_coef", body.magnus_coef)
@@ -55,14 +48,19 @@ def check_terms(body, radius: float) -> None:
     for name in ("cop_offset", "cop_offset_side"):
         offset = check.finite(name, getattr(body, name))
         if abs(offset) > radius:
-            raise InputError(
-                name,
-                f"{show(offset)} m puts the centre of pressure off the body, more than the radius "
-                f"{show(radius)} m from the axis",
-                value=offset,
-                allowed=f"[-{show(radius)}, {show(radius)}] m",
-            )
+            raise cop_off_body(name, offset, radius)
         object.__setattr__(body, name, offset)
+
+
+def cop_off_body(name: str, offset: float, radius: float) -> InputError:
+    """The error of a centre of pressure ``offset`` (m) off the axis of a body of ``radius`` (m)."""
+    return InputError(
+        name,
+        f"{show(offset)} m puts the centre of pressure off the body, more than the radius "
+        f"{show(radius)} m from the axis",
+        value=offset,
+        allowed=f"[-{show(radius)}, {show(radius)}] m",
+    )
 
 
 @dataclass(frozen=True)

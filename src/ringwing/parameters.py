@@ -100,6 +100,13 @@ class Range:
         )
 
 
+#: Largest |magnus_coef| (:class:`ringwing.Body`'s Magnus term): in potential flow a cylinder whose
+#: surface drags the air round with it has the lift coefficient 2 pi times its spin ratio
+#: (Kutta-Joukowski), and Prandtl's limit bounds a rotating cylinder's lift coefficient by 4 pi
+#: (W. M. Swanson, "The Magnus effect: a summary of investigations to date", J. Basic Eng. 83,
+#: 1961); real ones lie far below both.
+MAGNUS_LIMIT = 10.0
+
 #: One range per quantity (docs/validity.md, "Ring geometry and airspeed"), from the physics and
 #: the solver's validity:
 #:
@@ -325,8 +332,9 @@ PARAMETERS = {
         ),
         # the ring's missing terms (sec:OpenIssues, item v), 0 for every shipped body
         Parameter(
-            "magnus", "magnus_coef", "1", "Magnus side-force coefficient", -10.0, 10.0, closed_low=True,
-            closed_high=True, body_field="magnus_coef", search=(-1.0, 1.0), fit_bounds=(-10.0, 10.0),
+            "magnus", "magnus_coef", "1", "Magnus side-force coefficient", -MAGNUS_LIMIT, MAGNUS_LIMIT,
+            closed_low=True, closed_high=True, body_field="magnus_coef", search=(-1.0, 1.0),
+            fit_bounds=(-MAGNUS_LIMIT, MAGNUS_LIMIT),
             fit_step=0.05, flag="--magnus",
         ),
         Parameter(
@@ -391,11 +399,10 @@ RING_ONLY_UNCERTAINTY = ("com", "thickness", "shear", "cl", "cd", "cop")
 def default_uncertainties(body, aero="k-omega-sst") -> dict[str, float]:
     """:func:`paper_uncertainties`, without the X-Zylo's own terms for a disc (a body with a rim).
 
-    ``body`` is what a study flies (a Ring, a Body, a Disc or a preset's name).
+    ``body`` is the :class:`~ringwing.Body` a study flies (a Ring, or None, is no disc).
     """
     uncertainties = paper_uncertainties(aero)
-    # a Body with a rim, or a Disc (the domain layer above this one: known by its name here)
-    if getattr(body, "rim_radius", 0.0) > 0.0 or type(body).__name__ == "Disc":
+    if getattr(body, "rim_radius", 0.0) > 0.0:
         return {k: v for k, v in uncertainties.items() if k not in RING_ONLY_UNCERTAINTY}
     return uncertainties
 
@@ -427,6 +434,7 @@ def nominal_values(ring, launch, env) -> dict[str, float]:
 __all__ = [
     "LAUNCH_FIELDS",
     "MACH_LIMIT",
+    "MAGNUS_LIMIT",
     "PAPER_CFD_UNCERTAINTY",
     "PAPER_UNCERTAINTY",
     "PARAMETERS",

@@ -59,7 +59,7 @@ import numpy as np
 from .. import _validation as check
 from .._inputs import parameter_vectors
 from ..aero.base import FamilyParameter
-from ..bodies import Body, Ring, shell_spin_inertia, shell_wetted_area
+from ..bodies import Body, Ring, cop_off_body, shell_spin_inertia, shell_wetted_area
 from ..errors import InputError
 from ..launch import Environment, Launch, disc_spin_sign, initial_states
 
@@ -372,13 +372,10 @@ def batch_inputs(
         off = np.abs(v[name]) > flown["spin_radius"]
         if off.any():
             i = int(np.argmax(off))
-            raise InputError(
-                name,
-                f"{float(v[name][i])!r} m puts the centre of pressure off the body, more than the radius "
-                f"{float(flown['spin_radius'][i])!r} m from the axis",
-                value=float(v[name][i]),
-            )
+            raise cop_off_body(name, float(v[name][i]), float(flown["spin_radius"][i]))
     disc = isinstance(ring, Body) and ring.rim_radius > 0.0  # centred on its COM: com 0
+    # the core's spin sign: a disc's spin direction is named from above
+    spin_sign = disc_spin_sign(launch.spin_sign) if disc else launch.spin_sign
     outside = (flown["com"] != 0.0) if disc else (flown["com"] <= 0.0) | (flown["com"] >= flown["length"])
     if outside.any():
         i = int(np.argmax(outside))
@@ -405,7 +402,7 @@ def batch_inputs(
         rim_radius=ring.rim_radius if disc else 0.0,
         spin_damping=ring.spin_damping if disc else 0.0,
         disc_damping=ring.disc_damping if disc else (0.0, 0.0, 0.0),
-        spin_sign=disc_spin_sign(launch.spin_sign) if disc else launch.spin_sign,
+        spin_sign=spin_sign,
     )
     headings = np.radians(v["heading"])
     y0s = initial_states(
@@ -415,7 +412,7 @@ def batch_inputs(
         v["height"],
         np.radians(v["aoa"]),
         headings,
-        disc_spin_sign(launch.spin_sign) if disc else launch.spin_sign,
+        spin_sign,
         flown["com"],
         flown["spin_inertia"],
         np.radians(v["roll"]),

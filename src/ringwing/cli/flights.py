@@ -173,6 +173,13 @@ def _demo_files(out, names: list[str]) -> tuple[list, list]:
     return files, [p for p in files if p.exists()]
 
 
+def _demo_written(out, replaced: list, files: list) -> None:
+    """The demo's last lines: the files it replaced (on stderr) and the ones it wrote."""
+    if replaced:
+        print(f"ringwing: replaced {len(replaced)} existing files in {out}", file=sys.stderr)
+    print(f"wrote {', '.join(str(f) for f in files[:-1])} and {files[-1]}")
+
+
 def _demo_disc(out) -> int:
     from .._io import written_together
     from ..disc import Disc
@@ -207,9 +214,7 @@ def _demo_disc(out) -> int:
                 f"{label:26s}{summary['distance_m']:14.2f}{summary['time_aloft_s']:16.2f}{summary['drift_m']:11.2f}"
             )
         plot_trajectories(flights, png, title="A frisbee throw in still air and in a crosswind from the left")
-    if replaced:
-        print(f"ringwing: replaced {len(replaced)} existing files in {out}", file=sys.stderr)
-    print(f"wrote {still_csv}, {windy_csv} and {png}")
+    _demo_written(out, replaced, [still_csv, windy_csv, png])
     return 0
 
 
@@ -228,13 +233,9 @@ def cmd_demo(args) -> int:
     print("ringwing demo: the paper's launch 1, painted X-Zylo, 15.94 m/s, 11.77 deg, 18.5 Hz, tip at 1.40 m")
     print(f"{'':16s}{'distance [m]':>14s}{'time aloft [s]':>16s}{'drift [m]':>11s}{'torque flips':>14s}")
     print(f"{'measured':16s}{LAUNCH1_MEASURED['distance_m']:14.2f}{LAUNCH1_MEASURED['time_aloft_s']:16.2f}")
-    files = [out / f"launch1_{model}.csv" for model in TURBULENCE_MODELS]
-    png = out / "launch1.png"
-    if out.exists():  # before any flight: no file of the set is a folder or unwritable
-        for path in files:
-            check_file(str(path), "--out", (".csv",), replace=True)
-        check_file(str(png), "--out", (".png",), replace=True)
-    replaced = [p for p in (*files, png) if p.exists()]
+    (*files, png), replaced = _demo_files(
+        out, [*(f"launch1_{m}.csv" for m in TURBULENCE_MODELS), "launch1.png"]
+    )
     flights = {}
     # the demo's files as one set: all written, or none (an interrupt or a full disk keeps the old)
     with compile_notice(), written_together():
@@ -251,9 +252,7 @@ def cmd_demo(args) -> int:
         plot_trajectories(
             flights, png, measured=LAUNCH1_MEASURED, title="Launch 1 of the paper, both turbulence models"
         )
-    if replaced:
-        print(f"ringwing: replaced {len(replaced)} existing files in {out}", file=sys.stderr)
-    print(f"wrote {files[0]}, {files[1]} and {png}")
+    _demo_written(out, replaced, [*files, png])
     return 0
 
 

@@ -86,7 +86,9 @@ def _common(args):
     check_model(args.ring, aero)
     check_integration(args)
     disc = disc_from(args)
-    uncertainties = default_uncertainties(disc, aero if isinstance(aero, str) else "k-omega-sst")
+    uncertainties = default_uncertainties(
+        None if disc is None else disc.body(), aero if isinstance(aero, str) else "k-omega-sst"
+    )
     for name, value in args.uncertainty:
         uncertainties[name] = value
     if args.only:

@@ -105,14 +105,8 @@ def _conservation_limits(y0, p):
     The energy is the one in the air's frame, ``|v - w|^2/2 + g z`` (in still air the ground's).
     """
     gravity = p[lay.GRAVITY]
-    if p[lay.EXTRAS] == 0.0:  # still air: the ground's frame
-        speed2 = y0[lay.VX] ** 2 + y0[lay.VY] ** 2 + y0[lay.VZ] ** 2
-        energy = 0.5 * speed2 + gravity * y0[lay.Z]
-        scale = 0.5 * speed2 + gravity * (tip_height(y0, p) + p[lay.X_COM])
-        lmag = math.sqrt(y0[lay.LX] ** 2 + y0[lay.LY] ** 2 + y0[lay.LZ] ** 2)
-        return energy + ENERGY_TOLERANCE * scale, (1.0 + SPIN_TOLERANCE) * lmag
     # in a steady uniform wind the air's frame is inertial and the model's forces do no work in it
-    # (Galilean invariance)
+    # (Galilean invariance); in still air w = 0 and these are the ground-frame numbers, bit for bit
     ux = y0[lay.VX] - p[lay.WIND_X]
     uy = y0[lay.VY] - p[lay.WIND_Y]
     uz = y0[lay.VZ] - p[lay.WIND_Z]
@@ -131,13 +125,10 @@ def _unphysical(y, p, energy_max, lmag_max, t):
     with height or place (a profile, gusts) can feed a body energy (as the wind shear feeds an
     albatross in dynamic soaring), so only the spin is bounded then.
     """
-    if p[lay.EXTRAS] == 0.0:  # still air: the ground's frame
-        energy = 0.5 * (y[lay.VX] ** 2 + y[lay.VY] ** 2 + y[lay.VZ] ** 2) + p[lay.GRAVITY] * y[lay.Z]
-        lmag = math.sqrt(y[lay.LX] ** 2 + y[lay.LY] ** 2 + y[lay.LZ] ** 2)
-        return not (energy <= energy_max and lmag <= lmag_max)
     lmag = math.sqrt(y[lay.LX] ** 2 + y[lay.LY] ** 2 + y[lay.LZ] ** 2)
-    if not steady_uniform(p):
+    if p[lay.EXTRAS] != 0.0 and not steady_uniform(p):
         return not (lmag <= lmag_max)
+    # in still air w = 0: the ground-frame energy, bit for bit (v - 0 = v, z - 0 t = z)
     ux = y[lay.VX] - p[lay.WIND_X]
     uy = y[lay.VY] - p[lay.WIND_Y]
     uz = y[lay.VZ] - p[lay.WIND_Z]
