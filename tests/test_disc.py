@@ -80,9 +80,28 @@ def test_from_shotshaper_with_yaw_heads_where_shotshaper_throws():
     assert launch.heading_deg == pytest.approx(-yaw, abs=1e-12)  # shotshaper's yaw is to the right
 
 
-def test_a_release_off_the_origin_is_refused_by_name():
+def test_a_release_off_the_origin_flies_from_there():
+    """shotshaper's position=(x, y, z): the same flight moved by (x, y), measured from the release.
+
+    (Until the release point was a Launch's, this test asserted the refusal of x or y not 0.)
+    """
+    at_origin = rw.Launch.from_shotshaper(speed=20, omega=100, pitch=10, roll_angle=10, position=(0, 0, 1.5))
+    moved = rw.Launch.from_shotshaper(speed=20, omega=100, pitch=10, roll_angle=10, position=(1.0, -2.0, 1.5))
+    assert (moved.release_x, moved.release_y) == (1.0, -2.0)
+    disc = rw.Disc.ultrastar()
+    a, b = rw.simulate(disc, at_origin), rw.simulate(disc, moved)
+    # the release 1 m on and 2 m to the right; in still air the same flight (translation
+    # invariance), to the adaptive steps' tolerance (the offset changes their error scale)
+    assert np.array_equal(b.states[0] - a.states[0], [1.0, -2.0, 0, 0, 0, 0, 0, 0, 0])
+    sa, sb = a.summary(), b.summary()
+    assert sb["landing_x_m"] - 1.0 == pytest.approx(sa["landing_x_m"], abs=1e-5)
+    assert sb["landing_y_m"] + 2.0 == pytest.approx(sa["landing_y_m"], abs=1e-5)
+    for key in ("distance_m", "drift_m", "time_aloft_s", "max_drift_left_m", "max_drift_right_m"):
+        assert sb[key] == pytest.approx(sa[key], abs=1e-5)
+    with pytest.raises(InputError, match=r"position"):
+        rw.Launch.from_shotshaper(speed=20, omega=100, pitch=10, position=(float("nan"), 0.0, 1.5))
     with pytest.raises(InputError, match=r"^position: "):
-        rw.Launch.from_shotshaper(speed=20, omega=100, pitch=10, position=(1.0, 0.0, 1.5))
+        rw.Launch.from_shotshaper(speed=20, omega=100, pitch=10, position=(1.0, 1.5))
 
 
 @pytest.mark.parametrize("alpha_deg", [-60.0, -10.0, 0.0, 4.0, 12.5, 45.0, 90.0])

@@ -62,6 +62,8 @@ def parameter_vectors(
     rim_radius=0.0,
     spin_damping=0.0,
     disc_damping=(0.0, 0.0, 0.0),
+    transverse_inertia=0.0,
+    release=(0.0, 0.0),
 ) -> np.ndarray:
     """The per-flight parameter vectors of :mod:`ringwing.core.layout`, one row per flight.
 
@@ -106,6 +108,11 @@ def parameter_vectors(
         A disc's rim radius (m) and spin damping (m s) (:class:`ringwing.Body`); 0 for a ring.
     disc_damping : sequence of 3, optional
         A disc's roll damping, pitch damping and roll from the spin, m s (:class:`ringwing.Body`).
+    transverse_inertia : float or ndarray, optional
+        Moment of inertia about a diameter, kg m^2, for the full rigid body; 0 where unused.
+    release : sequence of 2, optional
+        The release point's ground position ``(x, y)``, m (:attr:`ringwing.Launch.release_x`),
+        from which the summary measures the distance and the drift.
 
     Returns
     -------
@@ -134,6 +141,9 @@ def parameter_vectors(
         lay.ROLL_DAMPING: disc_damping[0],
         lay.PITCH_DAMPING: disc_damping[1],
         lay.SPIN_ROLL: disc_damping[2],
+        lay.TRANSVERSE_INERTIA: transverse_inertia,
+        lay.RELEASE_X: release[0],
+        lay.RELEASE_Y: release[1],
     }
     if wind_shape is not None:
         columns[lay.WIND_PROFILE] = lay.WIND_PROFILES[wind_shape.profile]

@@ -31,6 +31,15 @@ def shell_spin_inertia(mass, outer_radius, inner_radius):
     return 0.5 * mass * (inner_radius**2 + outer_radius**2)
 
 
+def shell_transverse_inertia(mass, outer_radius, inner_radius, chord):
+    """Inertia of a uniform hollow cylinder about a diameter through its centre, kg m^2.
+
+    ``m ((r_a^2 + r_i^2)/4 + l^2/12)``: a thick-walled tube, the difference of two uniform solid
+    cylinders, each ``m (3 r^2 + l^2)/12`` about such a diameter.  Scalars or numpy arrays.
+    """
+    return mass * ((outer_radius**2 + inner_radius**2) / 4.0 + chord**2 / 12.0)
+
+
 def shell_wetted_area(outer_radius, inner_radius, chord):
     """Inner plus outer surface of a hollow cylinder, ``2 pi (r_a + r_i) l``, m^2 (scalars or arrays)."""
     return 2 * math.pi * (outer_radius + inner_radius) * chord
@@ -100,6 +109,10 @@ class Body:
     disc_damping : tuple of 3 floats
         A disc's roll damping, pitch damping and roll torque from the spin, m s (Hummel's
         coefficients times the diameter; :mod:`ringwing.core.dynamics`); zeros by default.
+    transverse_inertia : float, optional
+        Moment of inertia about a diameter through the centre of mass, kg m^2: the full rigid
+        body (``dynamics="rigid"``, :mod:`ringwing.core.rigid`) needs it, the gyroscopic model
+        never uses it.  None (the default) for a body that does not say.
     """
 
     mass: float
@@ -115,6 +128,7 @@ class Body:
     rim_radius: float = 0.0
     spin_damping: float = 0.0
     disc_damping: tuple = (0.0, 0.0, 0.0)
+    transverse_inertia: float | None = None
 
     def __post_init__(self):
         for name in ("mass", "spin_inertia", "length", "spin_radius", "wetted_area", "reference_area"):
@@ -126,6 +140,9 @@ class Body:
         if len(damping) != 3:
             raise InputError("disc_damping", f"{len(damping)} values; 3 are needed (roll, pitch, spin roll)")
         object.__setattr__(self, "disc_damping", damping)
+        if self.transverse_inertia is not None:
+            inertia = check.positive("transverse_inertia", self.transverse_inertia, " kg m^2")
+            object.__setattr__(self, "transverse_inertia", inertia)
         object.__setattr__(self, "com_from_nose", check.finite("com_from_nose", self.com_from_nose))
         if self.rim_radius > 0.0:  # a disc, centred on its COM: no tip ahead of it
             if self.com_from_nose != 0.0:
@@ -176,8 +193,13 @@ class Ring:
     (section 'Basic Mechanics'), assuming uniform mass distribution as the
     paper does; the reference area ``S = d l_mean`` (eq:liftRibnerPIVKO) and
     the wetted area (inner plus outer surface) ``2 pi (r_a + r_i) l_mean``.
-    The transverse inertia is not stored: the model keeps the angular
-    momentum on the axis (no nutation), so it would never be used.
+    The transverse inertia, about a diameter through the middle of the chord, is that of the
+    same uniform shell, ``I_t = m ((r_a^2 + r_i^2)/4 + l_mean^2/12)``
+    (:func:`shell_transverse_inertia`): only the full rigid body
+    (``dynamics="rigid"``) uses it, and the paper gives none.  The real X-Zylo is heavier at its
+    leading edge (its COM lies ahead of mid-chord), which a uniform shell ignores; the rigid
+    body's departure from the gyroscopic model depends on ``I_t`` through the nutation's
+    frequency ``I omega / I_t`` (docs/physics.md).
     """
 
     outer_diameter: float
@@ -275,6 +297,11 @@ class Ring:
         """I = m (r_i^2 + r_a^2) / 2, kg m^2."""
         return shell_spin_inertia(self.mass, self.outer_radius, self.inner_radius)
 
+    @property
+    def transverse_inertia(self) -> float:
+        """I_t = m ((r_a^2 + r_i^2)/4 + l_mean^2/12), kg m^2 (the class notes)."""
+        return shell_transverse_inertia(self.mass, self.outer_radius, self.inner_radius, self.chord_mean)
+
     def body(self) -> Body:
         """The :class:`Body` the flight core flies."""
         return Body(
@@ -288,6 +315,7 @@ class Ring:
             magnus_coef=self.magnus_coef,
             cop_offset=self.cop_offset,
             cop_offset_side=self.cop_offset_side,
+            transverse_inertia=self.transverse_inertia,
         )
 
     def with_changes(self, **changes) -> Ring:

@@ -131,6 +131,7 @@ class Disc:
             rim_radius=self.radius,
             spin_damping=self.aero.spin_damping,
             disc_damping=self.aero.disc_damping,
+            transverse_inertia=self.transverse_inertia,
         )
 
     def with_changes(self, **changes) -> Disc:
@@ -179,6 +180,50 @@ class Disc:
             DiscAero.from_shotshaper(path, extrapolate),
             name=Path(path).stem,
         )
+
+    @classmethod
+    def from_csv(cls, path, mass: float | None = None, extrapolate: str = "error", **inertias) -> Disc:
+        """A disc from ringwing's own disc table (:mod:`ringwing.aero.disc_table`).
+
+        The body's numbers come from the file's header (``mass_kg``, ``spin_inertia_kg_m2``,
+        ``transverse_inertia_kg_m2``, ``rim_depth_m``, 20 mm if absent), ``mass`` and
+        ``inertias`` (``spin_inertia=``, ``transverse_inertia=``, ``rim_depth=``) given here
+        taking their place; a number that neither gives is an error naming it.
+        """
+        from .aero.disc import DiscAero
+        from .aero.disc_table import read_disc_table
+
+        header = read_disc_table(path)["header"]
+        unknown = sorted(set(inertias) - {"spin_inertia", "transverse_inertia", "rim_depth"})
+        if unknown:
+            raise InputError(
+                unknown[0],
+                "is not a Disc.from_csv keyword; allowed: spin_inertia, transverse_inertia, rim_depth",
+            )
+        given = {"mass": mass, **inertias}
+        keys = {
+            "mass": "mass_kg",
+            "spin_inertia": "spin_inertia_kg_m2",
+            "transverse_inertia": "transverse_inertia_kg_m2",
+        }
+        values = {}
+        for field_name, key in keys.items():
+            value = given.get(field_name)
+            if value is None:
+                value = header.get(key)
+            if value is None:
+                raise InputError(
+                    field_name, f"is not in {Path(path).name} (# {key}: ...) and was not given",
+                    value=None, allowed="> 0",
+                )  # fmt: skip
+            values[field_name] = value
+        rim_depth = given.get("rim_depth")
+        if rim_depth is None:
+            rim_depth = header.get("rim_depth_m", 0.02)
+        return cls(
+            float(header["diameter_m"]), values["mass"], values["spin_inertia"], values["transverse_inertia"],
+            rim_depth, DiscAero.from_csv(path, extrapolate), name=header["name"],
+        )  # fmt: skip
 
 
 def shotshaper_state(speed, pitch, yaw, roll_angle, nose_angle) -> tuple[np.ndarray, np.ndarray]:

@@ -75,6 +75,7 @@ def simulate(
     t_max: float = DEFAULT_T_MAX,
     max_steps: int = DEFAULT_MAX_STEPS,
     scales: dict | None = None,
+    dynamics: str = "gyroscopic",
 ) -> Flight:
     """Fly one launch until the tip touches the ground.
 
@@ -112,6 +113,12 @@ def simulate(
     scales : dict, optional
         Multipliers of ``"cl"``, ``"cd"``, ``"cop"`` and ``"shear"`` (the
         wall shear stress), for uncertainty studies.
+    dynamics : str
+        ``"gyroscopic"`` (default): the paper's model, the angular momentum kept on the axis
+        ('Basic Mechanics').  ``"rigid"``: the full rigid body, its orientation a quaternion and
+        Euler's equations with the axisymmetric inertia tensor (:mod:`ringwing.core.rigid`); it
+        nutates, flies a launch's wobble (:attr:`ringwing.Launch.aoa_rate_deg_s`) and holds at
+        low spin.  Its states have 13 entries, the quaternion last.
 
     Returns
     -------
@@ -144,6 +151,7 @@ def simulate(
             "method": method != "rk45", "dt": dt is not None, "rtol": rtol is not None,
             "max_step": max_step is not None, "t_max": t_max != DEFAULT_T_MAX,
             "max_steps": max_steps != DEFAULT_MAX_STEPS, "scales": scales is not None,
+            "dynamics": dynamics != "gyroscopic",
         }  # fmt: skip
         extra = [name for name, is_given in given.items() if is_given]
         if extra:
@@ -154,7 +162,7 @@ def simulate(
     else:
         scenario = Scenario.resolve(
             ring, launch, aero, env, method, dt=dt, rtol=rtol, max_step=max_step, t_max=t_max,
-            max_steps=max_steps, scales=scales,
+            max_steps=max_steps, scales=scales, dynamics=dynamics,
         )  # fmt: skip
     # refusals and ValidityWarnings before any work: docs/validity.md
     scenario.check(stacklevel=2)
@@ -188,6 +196,7 @@ def simulate(
         kernel=kernel,
         settings=settings,
         diagnostics=diagnostics,
+        dynamics=scenario.dynamics,
     )
 
 
@@ -212,8 +221,11 @@ class Flight:
     ----------
     t : ndarray, shape (n,)
         Stored times, s (the integrator's steps; the last is the touchdown).
-    states, derivatives : ndarray, shape (n, 9)
-        ``(P_COM, v, L)`` and its time derivative at ``t``.
+    states, derivatives : ndarray, shape (n, 9) or (n, 13)
+        ``(P_COM, v, L)`` and its time derivative at ``t``; the full rigid body's have its
+        orientation quaternion ``(w, x, y, z)`` after them.
+    dynamics : str
+        ``"gyroscopic"`` or ``"rigid"`` (:func:`simulate`).
     termination : str
         ``"landed"`` or why the flight stopped early.
     """
@@ -234,6 +246,7 @@ class Flight:
         kernel,
         settings,
         diagnostics=None,
+        dynamics="gyroscopic",
     ):
         if diagnostics is not None:  # the integrator's own (see the property)
             self.__dict__["diagnostics"] = diagnostics
@@ -250,6 +263,7 @@ class Flight:
         self.params = params
         self.kernel = kernel
         self.settings = settings
+        self.dynamics = dynamics
 
     def __repr__(self) -> str:
         return (
@@ -261,6 +275,17 @@ class Flight:
     def aero_name(self) -> str:
         """Name of the aerodynamic model (``"none"`` for the parabola)."""
         return "none" if self.aero is None else self.aero.name
+
+    @property
+    def nutation_deg(self) -> np.ndarray:
+        """Angle between the angular momentum and the axis at ``t``, degrees (0 for the gyroscopic model)."""
+        if self.dynamics == "gyroscopic":
+            return np.zeros(len(self.t))
+        momentum = self.states[:, lay.LX : lay.LZ + 1]
+        axis = self.diagnostics[:, lay.D_AXIS_X : lay.D_AXIS_Z + 1]
+        along = np.abs(np.einsum("ij,ij->i", momentum, axis))
+        across = np.linalg.norm(np.cross(momentum, axis), axis=1)
+        return np.degrees(np.arctan2(across, along))
 
     @property
     def landed(self) -> bool:

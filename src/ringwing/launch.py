@@ -67,6 +67,16 @@ class Launch:
         launched with an angle of attack then meets the air in a tilted plane; a disc's right
         edge goes down (with heading 0: anhyzer for a right-handed backhand, hyzer for a
         forehand).
+    aoa_rate_deg_s : float
+        Rate at which the axis pitches at release, deg/s (positive: away from the velocity, the
+        angle of attack growing), about the axis' pitch axis (horizontal and normal to the
+        launch plane, rolled with ``roll_deg``): a hand throw's wobble.  Default 0.  Only the
+        full rigid body (``dynamics="rigid"``) can start so: the gyroscopic model's axis turns
+        with the torque alone.  Its size is at most the spin's, ``360 spin_hz`` deg/s.
+    release_x, release_y : float
+        Where the release point (a ring's tip, a disc's centre) stands on the ground, m; default
+        the origin.  The distance and the drift of the summary are measured from it, along and
+        across the heading.
 
     For a disc (:class:`~ringwing.Disc`) the axis is its upper normal: the velocity direction
     pitched up by ``90 deg + aoa_deg``, so ``aoa_deg`` is the angle between the velocity and
@@ -81,6 +91,9 @@ class Launch:
     heading_deg: float = 0.0
     spin_direction: str = DEFAULT_SPIN_DIRECTION
     roll_deg: float = 0.0
+    aoa_rate_deg_s: float = 0.0
+    release_x: float = 0.0
+    release_y: float = 0.0
 
     def __post_init__(self):
         checked = {
@@ -91,7 +104,17 @@ class Launch:
             "aoa_deg": check.open_interval("aoa_deg", self.aoa_deg, -90.0, 90.0, " deg"),
             "heading_deg": check.finite("heading_deg", self.heading_deg),
             "roll_deg": check.finite("roll_deg", self.roll_deg),
+            "aoa_rate_deg_s": check.finite("aoa_rate_deg_s", self.aoa_rate_deg_s),
+            "release_x": check.finite("release_x", self.release_x),
+            "release_y": check.finite("release_y", self.release_y),
         }
+        spin_deg_s = 360.0 * checked["spin_hz"]
+        if abs(checked["aoa_rate_deg_s"]) > spin_deg_s:
+            raise InputError(
+                "aoa_rate_deg_s", f"{show(self.aoa_rate_deg_s)} deg/s is faster than the spin, "
+                f"{show(spin_deg_s)} deg/s; a wobble of at most the spin's rate is allowed",
+                value=self.aoa_rate_deg_s, allowed=f"[-{show(spin_deg_s)}, {show(spin_deg_s)}] deg/s",
+            )  # fmt: skip
         if not -90.0 <= checked["roll_deg"] <= 90.0:
             raise InputError(
                 "roll_deg", f"{show(self.roll_deg)} deg is outside the allowed range [-90, 90] deg",
@@ -152,12 +175,30 @@ class Launch:
         """
         return launch_vectors(self.speed, self.angle, self.aoa, self.heading, self.roll, disc)[1]
 
-    def initial_state(self, com_from_nose: float, spin_inertia: float, disc: bool = False) -> np.ndarray:
-        """State vector at release for a body with the given COM and inertia (see :func:`initial_states`)."""
+    @property
+    def aoa_rate(self) -> float:
+        """Pitch rate of the axis at release, rad/s."""
+        return math.radians(self.aoa_rate_deg_s)
+
+    def initial_state(
+        self, com_from_nose: float, spin_inertia: float, disc: bool = False,
+        transverse_inertia: float | None = None,
+    ) -> np.ndarray:  # fmt: skip
+        """State vector at release for a body with the given COM and inertia (see :func:`initial_states`).
+
+        With ``transverse_inertia`` the full rigid body's state (13 entries, with the quaternion
+        and the wobble of :attr:`aoa_rate_deg_s`); without it the gyroscopic model's (9).
+        """
         sign = disc_spin_sign(self.spin_sign) if disc else self.spin_sign
-        return initial_states(
+        state = initial_states(
             self.speed, self.angle, self.spin, self.height, self.aoa, self.heading, sign,
-            com_from_nose, spin_inertia, self.roll, disc,
+            com_from_nose, spin_inertia, self.roll, disc, (self.release_x, self.release_y),
+        )  # fmt: skip
+        if transverse_inertia is None:
+            return state
+        return rigid_states(
+            state, self.speed, self.angle, self.aoa, self.heading, self.roll, disc, self.aoa_rate,
+            transverse_inertia,
         )  # fmt: skip
 
     @classmethod
@@ -171,7 +212,8 @@ class Launch:
         throw from ``speed`` (m/s), ``omega`` (the spin, rad/s; positive as a right-handed
         backhand spins, clockwise seen from above), ``pitch`` (the launch angle, deg), ``yaw``
         (deg, positive to the right), ``roll_angle`` and ``nose_angle`` (its Euler angles phi
-        and theta, deg) and ``position`` (m, z up).  Its ``initialize_shot`` makes the velocity
+        and theta, deg) and ``position`` (m, z up; x and y become :attr:`release_x` and
+        :attr:`release_y`).  Its ``initialize_shot`` makes the velocity
         ``U (cos pitch cos yaw, -cos pitch sin yaw, sin pitch)`` and the attitude ``(phi,
         theta, 0) + T_12(phi, theta, 0) (0, pitch, 0)``, whose disc normal in its Earth axes is
         the last row of ``T_12``: ``(-sin theta, sin phi cos theta, cos phi cos theta)``.  This
@@ -181,24 +223,28 @@ class Launch:
         Raises
         ------
         ValueError
-            For a release away from the vertical through the origin (``position`` x or y not 0:
-            ringwing releases at ``(0, 0, height)``), or values a Launch refuses.
+            For a ``position`` that is not three finite numbers, or values a Launch refuses.
         """
         from .disc import shotshaper_state
 
         velocity, normal = shotshaper_state(speed, pitch, yaw, roll_angle, nose_angle)
-        x, y, z = (float(v) for v in position)
-        if x != 0.0 or y != 0.0:
+        try:
+            x, y, z = (check.finite(f"position[{i}]", v) for i, v in enumerate(position))
+        except (TypeError, ValueError) as error:
+            if isinstance(error, InputError):
+                raise
             raise InputError(
-                "position", f"({show(x)}, {show(y)}, {show(z)}) m is not allowed; ringwing releases at "
-                "(0, 0, height): give (0, 0, z) and shift the flight by (x, y)", value=position,
-                allowed="(0, 0, z) m",
-            )  # fmt: skip
-        return cls.for_disc(velocity, normal, spin=omega, height=z)
+                "position", f"{show(position)} is not allowed; three numbers (x, y, z) in m are needed",
+                value=position, allowed="(x, y, z) m",
+            ) from None  # fmt: skip
+        return cls.for_disc(velocity, normal, spin=omega, height=z, release=(x, y))
 
     @classmethod
-    def for_disc(cls, velocity, normal, *, spin: float, height: float) -> Launch:
-        """The disc launch of a velocity (m/s), an upper normal and a spin (rad/s, > 0 cw from above)."""
+    def for_disc(cls, velocity, normal, *, spin: float, height: float, release=(0.0, 0.0)) -> Launch:
+        """The disc launch of a velocity (m/s), an upper normal and a spin (rad/s, > 0 cw from above).
+
+        ``release`` is the disc centre's ground position ``(x, y)``, m.
+        """
         v = np.asarray(velocity, dtype=float)
         n = np.asarray(normal, dtype=float) / np.linalg.norm(normal)
         speed = float(np.linalg.norm(v))
@@ -214,7 +260,7 @@ class Launch:
         return cls(
             speed=speed, angle_deg=math.degrees(angle), spin_hz=abs(spin) / (2 * math.pi), height=height,
             aoa_deg=math.degrees(aoa), heading_deg=math.degrees(heading), roll_deg=math.degrees(roll),
-            spin_direction="cw" if spin >= 0 else "ccw",
+            spin_direction="cw" if spin >= 0 else "ccw", release_x=release[0], release_y=release[1],
         )  # fmt: skip
 
     def with_changes(self, **changes) -> Launch:
@@ -260,11 +306,12 @@ def launch_vectors(speed, angle, aoa, heading, roll=0.0, disc: bool = False):
 
 def initial_states(
     speed, angle, spin, height, aoa, heading, spin_sign, com_from_nose, spin_inertia, roll=0.0,
-    disc: bool = False,
+    disc: bool = False, release=(0.0, 0.0),
 ):  # fmt: skip
     """State vectors at release, for scalars or arrays of launches (SI, radians, rad/s).
 
-    The tip starts at ``(0, 0, height)`` and the COM lies ``com_from_nose``
+    The tip starts at ``(x0, y0, height)`` (``release``, default the origin) and the COM lies
+    ``com_from_nose``
     behind it on the axis (the equation after eq:RingAxisInitial);
     ``L = sign * I * omega * R_axis``.  A disc (``disc``) has its centre at ``(0, 0, height)``
     (``com_from_nose = 0``) and its normal as the axis; its ``spin_sign`` is the one of
@@ -278,6 +325,8 @@ def initial_states(
     shape = velocity.shape[:-1]
     state = np.empty((*shape, lay.N_STATE))
     tip = np.zeros((*shape, 3))
+    tip[..., 0] = release[0]
+    tip[..., 1] = release[1]
     tip[..., 2] = height
     state[..., lay.X : lay.Z + 1] = tip - np.asarray(com_from_nose, dtype=float)[..., None] * axis
     state[..., lay.VX : lay.VZ + 1] = velocity
@@ -288,6 +337,50 @@ def initial_states(
     )
     state[..., lay.LX : lay.LZ + 1] = momentum[..., None] * axis
     return state
+
+
+def pitch_axes(speed, angle, heading, roll=0.0):
+    """Unit axes about which a positive :attr:`Launch.aoa_rate_deg_s` turns the axis, (..., 3).
+
+    The horizontal right, ``(sin psi, -cos psi, 0)``, normal to the launch plane (a right-handed
+    turn about it lifts the axis out of the velocity, as the initial angle of attack does), turned
+    about the velocity by ``roll`` as the axis is (:func:`launch_vectors`).
+    """
+    speed, angle, heading, roll = np.broadcast_arrays(
+        *(np.asarray(v, dtype=float) for v in (speed, angle, heading, roll))
+    )
+    right = np.stack([np.sin(heading), -np.cos(heading), np.zeros_like(heading)], axis=-1)
+    velocity = launch_vectors(speed, angle, 0.0, heading)[0]
+    v_hat = velocity / np.linalg.norm(velocity, axis=-1, keepdims=True)
+    c, s = np.cos(roll)[..., None], np.sin(roll)[..., None]
+    # right is normal to the velocity: Rodrigues' rotation without its component along v
+    return right * c + np.cross(v_hat, right) * s
+
+
+def rigid_states(
+    states, speed, angle, aoa, heading, roll, disc, aoa_rate, transverse_inertia
+):  # fmt: skip
+    """The full rigid body's release states from the gyroscopic model's ones (:func:`initial_states`).
+
+    The orientation is the quaternion that turns the body's third axis into the launch's axis
+    (:func:`ringwing.core.rigid.quaternion_to_axis`); the angular momentum is the spin's,
+    ``sign I omega n``, plus ``I_t`` times the wobble's angular velocity ``aoa_rate`` (rad/s)
+    about :func:`pitch_axes`.
+
+    Returns
+    -------
+    ndarray, shape (..., 13)
+    """
+    from .core.rigid import quaternion_to_axis
+
+    states = np.asarray(states, dtype=float)
+    _, axis = launch_vectors(speed, angle, aoa, heading, roll, disc)
+    out = np.empty((*states.shape[:-1], lay.N_STATE_RIGID))
+    out[..., : lay.N_STATE] = states
+    wobble = np.asarray(aoa_rate, dtype=float) * np.asarray(transverse_inertia, dtype=float)
+    out[..., lay.LX : lay.LZ + 1] += wobble[..., None] * pitch_axes(speed, angle, heading, roll)
+    out[..., lay.QW :] = quaternion_to_axis(axis)
+    return out
 
 
 def disc_spin_sign(spin_direction_sign):

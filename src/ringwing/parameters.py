@@ -291,6 +291,13 @@ PARAMETERS = {
             -90.0, 90.0, closed_low=True, closed_high=True, launch_field="roll_deg", search=(-45.0, 45.0),
             fit_bounds=(-90.0, 90.0), fit_step=1.0, flag="--roll", field="roll",
         ),
+        # a hand throw's wobble: only the full rigid body (dynamics="rigid") flies one; at most
+        # the spin's rate (ringwing.Launch.aoa_rate_deg_s)
+        Parameter(
+            "aoa_rate", "aoa_rate_deg_s", "deg/s", "pitch rate of the axis at release (a wobble)",
+            -_INF, _INF, launch_field="aoa_rate_deg_s", search=(-500.0, 500.0),
+            fit_bounds=(-3600.0, 3600.0), fit_step=10.0, flag="--aoa-rate",
+        ),
         Parameter(
             "mass", "mass_kg", "kg", "ring mass", 0.0, _INF, body_field="mass", uncertainty=0.16e-3,
             fit_step=1e-3,

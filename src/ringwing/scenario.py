@@ -32,6 +32,7 @@ from . import _validation as check
 from ._inputs import DEFAULT_MAX_STEPS, DEFAULT_T_MAX, SCALE_NAMES, integration_settings, parameter_vectors
 from ._validation import show
 from .bodies import Body, Ring
+from .core import layout as lay
 from .core.aerokernel import AeroKernel, gravity_only_kernel, kernel_options, make_kernel
 from .disc import Disc
 from .errors import InputError
@@ -168,7 +169,8 @@ def flight_parameters(
     body: Body, launch: Launch, env: Environment, *, aero_on: bool, scales: dict | None = None
 ) -> np.ndarray:
     """The per-flight parameter vector of :mod:`ringwing.core.layout`."""
-    return _parameter_vector(body, env, launch.spin_sign, aero_on, _checked_scales(scales))
+    release = (launch.release_x, launch.release_y)
+    return _parameter_vector(body, env, launch.spin_sign, aero_on, _checked_scales(scales), release)
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -195,6 +197,11 @@ class Scenario:
         The integration settings (:func:`ringwing._inputs.integration_settings`).
     scales : dict
         Multipliers of ``"cl"``, ``"cd"``, ``"cop"``, ``"shear"`` (the others are 1).
+    aero_name : str or None
+        The model's name or path as given to :meth:`resolve` (studies record it), else None.
+    dynamics : str
+        ``"gyroscopic"`` (the paper's model: the angular momentum on the axis) or ``"rigid"``
+        (the full rigid body, :mod:`ringwing.core.rigid`).
     """
 
     ring: Ring | None
@@ -204,8 +211,8 @@ class Scenario:
     aero: object | None
     settings: Mapping
     scales: Mapping
-    #: The model's name or path as given to :meth:`resolve` (studies record it), else None.
     aero_name: str | None = None
+    dynamics: str = "gyroscopic"
 
     @classmethod
     def resolve(
@@ -222,6 +229,7 @@ class Scenario:
         t_max: float = DEFAULT_T_MAX,
         max_steps: int = DEFAULT_MAX_STEPS,
         scales: dict | None = None,
+        dynamics: str = "gyroscopic",
     ) -> Scenario:
         """Resolve and check the inputs of one flight (the parameters of :func:`ringwing.simulate`).
 
@@ -246,13 +254,21 @@ class Scenario:
         ring_obj, body = resolve_ring(ring)
         model = resolve_aero(aero, ring_obj)
         name = aero if isinstance(aero, str) else None
-        return cls(ring_obj, body, launch, env, model, settings, _checked_scales(scales), name)
+        check_dynamics(dynamics, body, launch)
+        scenario = cls(ring_obj, body, launch, env, model, settings, _checked_scales(scales), name, dynamics)
+        if dynamics == "rigid":
+            check_rigid_steps(settings, scenario.y0[None, :], scenario.params[None, :])
+        return scenario
 
     def with_launch(self, launch: Launch) -> Scenario:
         """The same scenario with another launch (everything else stays resolved)."""
         if not isinstance(launch, Launch):
             raise ValueError(f"launch: {launch!r} is not a Launch")
-        return dataclasses.replace(self, launch=launch)
+        check_dynamics(self.dynamics, self.body, launch)
+        scenario = dataclasses.replace(self, launch=launch)
+        if self.dynamics == "rigid":
+            check_rigid_steps(self.settings, scenario.y0[None, :], scenario.params[None, :])
+        return scenario
 
     @property
     def method(self) -> str:
@@ -269,14 +285,23 @@ class Scenario:
         """The per-flight parameter vector (:mod:`ringwing.core.layout`)."""
         return _parameter_vector(
             self.body, self.env, body_spin_sign(self.body, self.launch.spin_sign), self.aero is not None,
-            self.scales,
+            self.scales, (self.launch.release_x, self.launch.release_y),
         )  # fmt: skip
 
     @cached_property
     def y0(self) -> np.ndarray:
-        """The state at release (:meth:`ringwing.Launch.initial_state`)."""
-        disc = self.body.rim_radius > 0.0
-        return _initial_state(self.launch, self.body.com_from_nose, self.body.spin_inertia, disc).copy()
+        """The state at release (:meth:`ringwing.Launch.initial_state`): 9 entries, or 13 for ``"rigid"``."""
+        rigid = self.body.transverse_inertia if self.dynamics == "rigid" else None
+        return _initial_state(
+            self.launch, self.body.com_from_nose, self.body.spin_inertia, self.body.rim_radius > 0.0, rigid
+        ).copy()
+
+    @cached_property
+    def launch_state(self) -> np.ndarray:
+        """The gyroscopic model's state at release, whose launch the validity checks judge."""
+        return self.y0[: lay.N_STATE] if self.dynamics == "gyroscopic" else _initial_state(
+            self.launch, self.body.com_from_nose, self.body.spin_inertia, self.body.rim_radius > 0.0, None
+        ).copy()  # fmt: skip
 
     def check(self, stacklevel: int = 2) -> None:
         """Refuse or warn about a flight outside the model's validity (:mod:`ringwing.validity`).
@@ -289,7 +314,7 @@ class Scenario:
                 warnings.simplefilter("always")
                 try:
                     check_flights(
-                        self.y0, self.params, self.kernel, self.aero, self.settings,
+                        self.launch_state, self.params, self.kernel, self.aero, self.settings,
                         body_length=self.body.length,
                     )  # fmt: skip
                     refusal = None
@@ -311,9 +336,76 @@ def _default_environment() -> Environment:
 
 
 @functools.lru_cache(maxsize=1024)
-def _initial_state(launch: Launch, com_from_nose: float, spin_inertia: float, disc: bool) -> np.ndarray:
+def _initial_state(
+    launch: Launch, com_from_nose: float, spin_inertia: float, disc: bool, transverse_inertia: float | None
+) -> np.ndarray:
     # a copy is flown: the cached state is shared by every flight of this launch and body
-    return launch.initial_state(com_from_nose, spin_inertia, disc)
+    return launch.initial_state(com_from_nose, spin_inertia, disc, transverse_inertia)
+
+
+#: The flight models of :func:`ringwing.simulate`'s ``dynamics``.
+DYNAMICS = ("gyroscopic", "rigid")
+
+
+def check_dynamics(dynamics, body: Body, launch: Launch) -> None:
+    """Refuse a ``dynamics`` not in :data:`DYNAMICS`, and what the chosen one cannot fly.
+
+    The full rigid body needs the body's transverse inertia; the gyroscopic model cannot start
+    with a wobble (its axis turns with the torque alone).
+    """
+    check.choice("dynamics", dynamics, DYNAMICS)
+    if dynamics == "rigid" and body.transverse_inertia is None:
+        raise InputError(
+            "transverse_inertia", "None: dynamics='rigid' needs the body's moment of inertia about a "
+            "diameter (Body(transverse_inertia=...), in kg m^2); a Ring or a Disc has its own",
+            value=None, allowed="> 0 kg m^2",
+        )  # fmt: skip
+    if dynamics == "gyroscopic" and launch.aoa_rate_deg_s != 0.0:
+        raise InputError(
+            "aoa_rate_deg_s", f"{show(launch.aoa_rate_deg_s)} deg/s needs dynamics='rigid': the "
+            "gyroscopic model's axis turns with the torque alone and cannot start with a wobble",
+            value=launch.aoa_rate_deg_s, allowed="0 deg/s with dynamics='gyroscopic'",
+        )  # fmt: skip
+
+
+#: Largest ``h |lambda|`` of a fixed-step method on the imaginary axis, where the rigid body's
+#: nutation puts an eigenvalue ``i |L| / I_t`` (the axis' precession about L): the stability
+#: regions of Hairer & Wanner, *Solving ODEs II*, sec. IV.2 and V.1 (computed here from the
+#: methods' stability polynomials: RK4 ``2 sqrt 2``, AB3 0.7236).  Euler and AB2 have none: their
+#: steps make any nutation grow.
+IMAGINARY_STABILITY = {"ab3": 0.7236, "rk4": 2.0 * math.sqrt(2.0)}
+
+
+def check_rigid_steps(settings, y0s, params) -> None:
+    """Refuse a fixed step under which the rigid body's nutation would grow (``rk45`` chooses its own).
+
+    The nutation turns the axis about L at ``|L| / I_t`` (:mod:`ringwing.core.rigid`); a fixed
+    step must keep ``dt |L| / I_t`` within half of :data:`IMAGINARY_STABILITY` (the safety of
+    :data:`ringwing.validity.STEP_SAFETY`: the spin changes in flight).
+
+    Raises
+    ------
+    InputError
+        Naming ``method`` (Euler, AB2) or ``dt`` (too long), and what is allowed.
+    """
+    method = settings["method"]
+    if method == "rk45":
+        return
+    if method not in IMAGINARY_STABILITY:
+        raise InputError(
+            "method", f"{method!r} makes the rigid body's nutation grow at every step (no stability on "
+            "the imaginary axis); with dynamics='rigid' use rk45, rk4 or ab3",
+            value=method, allowed="rk45, rk4, ab3",
+        )  # fmt: skip
+    momentum = np.linalg.norm(np.asarray(y0s)[:, lay.LX : lay.LZ + 1], axis=1)
+    rate = float(np.max(momentum / np.asarray(params)[:, lay.TRANSVERSE_INERTIA]))
+    limit = 0.5 * IMAGINARY_STABILITY[method] / rate
+    if settings["dt"] > limit:
+        raise InputError(
+            "dt", f"{show(settings['dt'])} s is too long for the rigid body's nutation at "
+            f"{rate:.4g} rad/s with {method}; at most {limit:.3g} s",
+            value=settings["dt"], allowed=f"(0, {limit:.3g}] s",
+        )  # fmt: skip
 
 
 def body_spin_sign(body: Body, spin_sign):
@@ -352,6 +444,8 @@ def study_arguments(ring, launch, aero, env, method, options: dict) -> tuple:
     settings_names = _ADAPTIVE_SETTINGS if scenario.method == "rk45" else _FIXED_SETTINGS
     settings_given = ("dt", "rtol", "max_step", "t_max", "max_steps")
     extra += [name for name in settings_given if options.get(name) is not None]
+    if options.get("dynamics", "gyroscopic") != "gyroscopic":
+        extra.append("dynamics")
     if extra:
         raise InputError(
             extra[0],
@@ -364,6 +458,8 @@ def study_arguments(ring, launch, aero, env, method, options: dict) -> tuple:
             "values={'cl': ...} instead",
         )
     settings = {name: scenario.settings[name] for name in settings_names}
+    if scenario.dynamics != "gyroscopic":  # (a gyroscopic study's arguments stay as they were)
+        settings["dynamics"] = scenario.dynamics
     aero = scenario.aero_name if scenario.aero_name is not None else (scenario.aero or "none")
     ring = scenario.ring if scenario.ring is not None else scenario.body
     return ring, scenario.launch, aero, scenario.env, scenario.method, {**options, **settings}
@@ -385,7 +481,9 @@ def _checked_scales(scales) -> dict:
 
 
 @functools.lru_cache(maxsize=256)
-def _parameter_row(body: Body, env: Environment, spin_sign: float, aero_on: bool, scales: tuple):
+def _parameter_row(
+    body: Body, env: Environment, spin_sign: float, aero_on: bool, scales: tuple, release: tuple
+):
     row = parameter_vectors(
         mass=body.mass,
         spin_inertia=body.spin_inertia,
@@ -407,11 +505,14 @@ def _parameter_row(body: Body, env: Environment, spin_sign: float, aero_on: bool
         rim_radius=body.rim_radius,
         spin_damping=body.spin_damping,
         disc_damping=body.disc_damping,
+        transverse_inertia=0.0 if body.transverse_inertia is None else body.transverse_inertia,
+        release=release,
     )[0]
     return row
 
 
-def _parameter_vector(body, env, spin_sign, aero_on, scales) -> np.ndarray:
+def _parameter_vector(body, env, spin_sign, aero_on, scales, release=(0.0, 0.0)) -> np.ndarray:
     # a copy: the cached row is shared by every flight with these inputs
     key = tuple(sorted(scales.items()))
-    return _parameter_row(body, env, float(spin_sign), bool(aero_on), key).copy()
+    release = (float(release[0]), float(release[1]))
+    return _parameter_row(body, env, float(spin_sign), bool(aero_on), key, release).copy()

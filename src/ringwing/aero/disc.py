@@ -259,6 +259,29 @@ class DiscAero(AeroModel):
             extrapolate=extrapolate,
         )
 
+    @classmethod
+    def from_csv(cls, path, extrapolate: str = "error") -> DiscAero:
+        """The tables of ringwing's own disc table (:mod:`ringwing.aero.disc_table`), as the file says.
+
+        Interpolated linearly, or by PCHIP where the file's ``interpolation`` says so;
+        ``extrapolate="clamp"`` takes a file whose angles stop short of -90 or 90 deg.
+        """
+        from .disc_table import read_disc_table
+
+        data = read_disc_table(path)
+        header = data["header"]
+        return cls.from_samples(
+            data["alpha_deg"],
+            data["cl"],
+            data["cd"],
+            data["cm"],
+            header["diameter_m"],
+            name=header["name"],
+            interpolation=header.get("interpolation", "linear"),
+            source=f"disc table {Path(path).name}: {header['provenance']}",
+            extrapolate=extrapolate,
+        )
+
     # -- the model ----------------------------------------------------------------------
     def coefficients(self, alpha_deg) -> dict[str, np.ndarray]:
         """``CL``, ``CD``, ``CM`` at the disc's angles of attack ``alpha_deg`` (deg, -90 to 90)."""

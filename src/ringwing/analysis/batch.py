@@ -36,10 +36,11 @@ from .._version import __version__
 from ..core import layout as lay
 from ..core import summary as cs
 from ..core.members import StackedKernel, check_members, check_stacked, single
+from ..core.rigid import gyroscopic_part
 from ..errors import InputError
 from ..flight import resolve_aero, resolve_ring
 from ..launch import Environment, Launch
-from ..scenario import study_arguments
+from ..scenario import DYNAMICS, check_rigid_steps, study_arguments
 from ..validity import check_batch
 
 # The result and the budget live in modules of their own; their names stay importable from here,
@@ -194,6 +195,7 @@ def simulate_many(
     checkpoint=None,
     progress: bool | None = None,
     body: str | None = None,
+    dynamics: str = "gyroscopic",
 ) -> BatchResult:
     """Fly many launches in one call.
 
@@ -251,6 +253,9 @@ def simulate_many(
         :data:`~ringwing.analysis.parameters.BODY_RULES`): ``"scaled"``
         (default) the same material and wall, ``"fixed"`` the ring's own
         body.  An error for a model whose family has no geometry.
+    dynamics : {"gyroscopic", "rigid"}
+        The flight model, as for :func:`ringwing.simulate`; ``"rigid"`` also flies a varied
+        wobble (``values={"aoa_rate": ...}``, deg/s).
 
     Returns
     -------
@@ -261,7 +266,9 @@ def simulate_many(
         options["t_max"] = t_max
     if max_steps != DEFAULT_MAX_STEPS:
         options["max_steps"] = max_steps
+    options["dynamics"] = dynamics
     ring, launch, aero, env, method, options = study_arguments(ring, launch, aero, env, method, options)
+    dynamics = options["dynamics"]
     dt, rtol, max_step = options["dt"], options["rtol"], options["max_step"]
     t_max = DEFAULT_T_MAX if options["t_max"] is None else options["t_max"]
     max_steps = DEFAULT_MAX_STEPS if options["max_steps"] is None else options["max_steps"]
@@ -283,6 +290,7 @@ def simulate_many(
     ring_obj, nominal_body = resolve_ring(ring)
     model = resolve_aero(aero, ring_obj)
     rule = _body_rule(body, model)
+    check.choice("dynamics", dynamics, DYNAMICS)
     values = study_values(values)
     sizes = [np.size(v) for v in values.values()]
     if sizes and max(sizes) > MAX_FLIGHTS:
@@ -294,20 +302,24 @@ def simulate_many(
         model, values, built_twice=checkpoint is not None, local=client is None and scheduler is None
     )
     if invalid == "nan":
-        refused = _refusals(ring_obj or nominal_body, launch, env, model, settings, values, rule)
+        refused = _refusals(ring_obj or nominal_body, launch, env, model, settings, values, rule, dynamics)
         if refused:
             return _without_refused(
                 refused, values, t_grid, time_offset,
                 dict(ring=ring, launch=launch, aero=aero, env=env, method=method, trajectories=trajectories,
                      output_dt=output_dt, dt=dt, rtol=rtol, max_step=max_step, t_max=t_max,
                      max_steps=max_steps, chunk_size=chunk_size, client=client, scheduler=scheduler,
-                     checkpoint=checkpoint, progress=progress, body=body),
+                     checkpoint=checkpoint, progress=progress, body=body, dynamics=dynamics),
             )  # fmt: skip
     aero_values, family_parameters, n, geometry, (y0s, params, headings, flown) = _flight_inputs(
-        ring_obj or nominal_body, launch, env, model, values, rule
+        ring_obj or nominal_body, launch, env, model, values, rule, dynamics=dynamics
     )
-    # refusals and ValidityWarnings before any flight (docs/validity.md)
-    check_batch(y0s, params, model, settings, body_length=flown["length"], values=values)
+    # refusals and ValidityWarnings before any flight (docs/validity.md), of the launch as the
+    # gyroscopic model has it (a rigid body's wobble aside)
+    launches = gyroscopic_part(y0s)
+    check_batch(launches, params, model, settings, body_length=flown["length"], values=values)
+    if dynamics == "rigid":
+        check_rigid_steps(settings, y0s, params)
     grid_t, codes = sampling(trajectories, output_dt, t_grid, t_max, n)
     offsets = time_offsets(time_offset, n)
     # the rows the compiled sampler takes: one common row, or each flight's own times since release
@@ -364,6 +376,8 @@ def simulate_many(
         "settings": {k: v for k, v in settings.items() if k != "method"},
         # only for a family of geometries, so that other studies keep their checkpoint keys
         **({"body": rule} if _has_geometry(model) else {}),
+        # only for the rigid body, so that gyroscopic studies keep their checkpoint keys
+        **({"dynamics": dynamics} if dynamics != "gyroscopic" else {}),
         # the values themselves are in the result table and in the digest below
         "values": {
             k: {"n": int(np.size(v)), "min": float(np.min(v)), "max": float(np.max(v))}
@@ -458,7 +472,7 @@ def _body_rule(body, model) -> str:
     return body
 
 
-def _flight_inputs(ring, launch, env, model, values, rule, n=None):
+def _flight_inputs(ring, launch, env, model, values, rule, n=None, dynamics="gyroscopic"):
     """Split ``values`` and make the batch's arrays, the body following the family's geometry.
 
     Returns ``(aero_values, family_parameters, n, geometry, batch_inputs(...))``;
@@ -467,8 +481,9 @@ def _flight_inputs(ring, launch, env, model, values, rule, n=None):
     flight, aero_values, family_parameters, n = value_arrays(values, model, n=n)
     geometry = model.family.body_geometry(aero_values) if aero_values and _has_geometry(model) else None
     arrays = batch_inputs(
-        ring, launch, env, flight, aero_on=model is not None, n=n, geometry=geometry, body=rule
-    )
+        ring, launch, env, flight, aero_on=model is not None, n=n, geometry=geometry, body=rule,
+        dynamics=dynamics,
+    )  # fmt: skip
     return aero_values, family_parameters, n, geometry, arrays
 
 
@@ -479,7 +494,7 @@ def _body_table(flown: dict, geometry) -> dict:
     return {column: np.array(flown[key], dtype=float) for column, key in BODY_COLUMNS.items()}
 
 
-def _refusals(ring, launch, env, model, settings, values, rule) -> dict:
+def _refusals(ring, launch, env, model, settings, values, rule, dynamics="gyroscopic") -> dict:
     """Flight index -> the refusal of that flight, for ``invalid="nan"`` (empty if every flight is valid).
 
     First each value outside its parameter's domain (taking the parameter's nominal value in its
@@ -519,10 +534,14 @@ def _refusals(ring, launch, env, model, settings, values, rule) -> dict:
     def first_refusal(rows):
         subset = {k: (v[rows] if np.size(v) == n and np.ndim(v) else v) for k, v in clean.items()}
         try:
-            *_, (y0s, params, _, flown) = _flight_inputs(ring, launch, env, model, subset, rule, len(rows))
+            *_, (y0s, params, _, flown) = _flight_inputs(
+                ring, launch, env, model, subset, rule, len(rows), dynamics
+            )
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", ValidityWarning)  # the flown flights warn once, later
-                check_batch(y0s, params, model, settings, body_length=flown["length"], values=subset)
+                check_batch(
+                    gyroscopic_part(y0s), params, model, settings, body_length=flown["length"], values=subset
+                )
         except ValueError as exc:
             return str(exc)
         return None

@@ -59,9 +59,16 @@ import numpy as np
 from .. import _validation as check
 from .._inputs import parameter_vectors
 from ..aero.base import FamilyParameter
-from ..bodies import Body, Ring, cop_off_body, shell_spin_inertia, shell_wetted_area
+from ..bodies import (
+    Body,
+    Ring,
+    cop_off_body,
+    shell_spin_inertia,
+    shell_transverse_inertia,
+    shell_wetted_area,
+)
 from ..errors import InputError
-from ..launch import Environment, Launch, disc_spin_sign, initial_states
+from ..launch import Environment, Launch, disc_spin_sign, initial_states, rigid_states
 
 # The registry of every flight parameter lives below this module (ringwing.parameters); its
 # names stay importable from here, where studies have always found them.
@@ -285,6 +292,7 @@ def _ring_body(ring: Ring, v: dict, geometry: dict, rule: str, n: int) -> dict:
         "mass": np.asarray(mass, dtype=float),
         "com": np.asarray(com, dtype=float),
         "spin_inertia": shell_spin_inertia(mass, outer, inner),
+        "transverse_inertia": np.asarray(shell_transverse_inertia(mass, outer, inner, chord), dtype=float),
         "wetted_area": shell_wetted_area(outer, inner, chord),
         "spin_radius": np.asarray(outer, dtype=float),
         # chord_max, moved by the change of the mean chord and of the trailing edge's half height
@@ -302,6 +310,7 @@ def batch_inputs(
     n=None,
     geometry: dict | None = None,
     body: str = "scaled",
+    dynamics: str = "gyroscopic",
 ):
     """Arrays for :func:`ringwing.core.batch.fly_batch` from nominal objects and varied values.
 
@@ -328,17 +337,20 @@ def batch_inputs(
         How the body follows ``geometry`` (:data:`BODY_RULES`).  With
         ``"scaled"``, a ``mass`` or ``com`` among ``values`` is the ring's at
         its own geometry and is scaled like the nominal one.
+    dynamics : {"gyroscopic", "rigid"}
+        The flight model (:func:`ringwing.simulate`): the full rigid body's states have 13
+        entries and its flights may start with a wobble (``aoa_rate``).
 
     Returns
     -------
-    y0s : ndarray, shape (n, 9)
+    y0s : ndarray, shape (n, 9) or (n, 13)
     params : ndarray, shape (n, N_PARAMS)
     headings : ndarray, shape (n,)
         Launch headings, rad.
     bodies : dict
         Per flight (arrays of length ``n``): ``mass`` (kg), ``com`` (m),
-        ``spin_inertia`` (kg m^2), ``wetted_area`` (m^2), ``spin_radius`` and
-        ``length`` (m) of the body flown.
+        ``spin_inertia`` and ``transverse_inertia`` (kg m^2; NaN for a Body without one),
+        ``wetted_area`` (m^2), ``spin_radius`` and ``length`` (m) of the body flown.
     """
     check.choice("body", body, BODY_RULES)
     arrays, _, _, n = value_arrays(values, n=n)
@@ -359,6 +371,9 @@ def batch_inputs(
             "mass": v["mass"],
             "com": v["com"],
             "spin_inertia": ring.spin_inertia * v["mass"] / ring.mass,
+            "transverse_inertia": np.nan * v["mass"]
+            if ring.transverse_inertia is None
+            else ring.transverse_inertia * v["mass"] / ring.mass,
             "wetted_area": np.full(n, ring.wetted_area),
             "spin_radius": np.full(n, ring.spin_radius),
             "length": np.full(n, ring.length),
@@ -403,6 +418,8 @@ def batch_inputs(
         spin_damping=ring.spin_damping if disc else 0.0,
         disc_damping=ring.disc_damping if disc else (0.0, 0.0, 0.0),
         spin_sign=spin_sign,
+        transverse_inertia=np.nan_to_num(flown["transverse_inertia"], nan=0.0),
+        release=(launch.release_x, launch.release_y),
     )
     headings = np.radians(v["heading"])
     y0s = initial_states(
@@ -417,8 +434,37 @@ def batch_inputs(
         flown["spin_inertia"],
         np.radians(v["roll"]),
         disc,
+        (launch.release_x, launch.release_y),
     )
+    _check_wobble(v["aoa_rate"], v["spin"], dynamics, flown["transverse_inertia"])
+    if dynamics == "rigid":
+        y0s = rigid_states(
+            y0s, v["speed"], np.radians(v["angle"]), np.radians(v["aoa"]), headings, np.radians(v["roll"]),
+            disc, np.radians(v["aoa_rate"]), flown["transverse_inertia"],
+        )  # fmt: skip
     return np.ascontiguousarray(y0s), params, np.ascontiguousarray(headings), flown
+
+
+def _check_wobble(aoa_rate, spin_hz, dynamics: str, transverse_inertia) -> None:
+    """What a Launch and a Scenario refuse of a wobble and of the rigid body, flight by flight."""
+    if dynamics == "rigid" and np.isnan(transverse_inertia).any():
+        raise InputError(
+            "transverse_inertia", "None: dynamics='rigid' needs the body's moment of inertia about a "
+            "diameter (Body(transverse_inertia=...), in kg m^2)", value=None, allowed="> 0 kg m^2",
+        )  # fmt: skip
+    if dynamics == "gyroscopic" and np.any(aoa_rate != 0.0):
+        first = float(aoa_rate[np.argmax(aoa_rate != 0.0)])
+        raise InputError(
+            "aoa_rate", f"{first!r} deg/s needs dynamics='rigid': the gyroscopic model's axis turns "
+            "with the torque alone", value=first, allowed="0 deg/s with dynamics='gyroscopic'",
+        )  # fmt: skip
+    fast = np.abs(aoa_rate) > 360.0 * spin_hz
+    if fast.any():
+        i = int(np.argmax(fast))
+        raise InputError(
+            "aoa_rate", f"{float(aoa_rate[i])!r} deg/s is faster than the spin, {360.0 * spin_hz[i]!r} "
+            "deg/s", value=float(aoa_rate[i]), allowed="at most the spin's rate, 360 spin_hz deg/s",
+        )  # fmt: skip
 
 
 def _gust_rows(gusts, intensity: np.ndarray, seed: np.ndarray, varied: dict):

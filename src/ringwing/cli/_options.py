@@ -66,12 +66,14 @@ def add_flight_options(parser: argparse.ArgumentParser) -> None:
     )  # fmt: skip
     ring.add_argument(
         "--disc", metavar="NAME|FILE", default=None,
-        help="fly a flying disc instead of the ring: ultrastar (FrisPy's frisbee, Hummel's model) or a "
-        "shotshaper disc file (.yaml); it flies its own model unless --aero says otherwise (docs/discs.md)",
+        help="fly a flying disc instead of the ring: ultrastar (FrisPy's frisbee, Hummel's model), a "
+        "shotshaper disc file (.yaml) or a ringwing disc table (.csv); it flies its own model unless --aero "
+        "says otherwise (docs/discs.md)",
     )  # fmt: skip
     ring.add_argument(
         "--disc-mass", type=number("kg"), default=None, metavar="KG",
-        help="the mass of a --disc FILE (shotshaper's files give none; default: 0.175)",
+        help="the mass of a --disc FILE (shotshaper's files give none; default: 0.175, or a .csv table's "
+        "mass_kg)",
     )  # fmt: skip
     launch = parser.add_argument_group("launch (default: the paper's launch 1)")
     launch.add_argument(
@@ -104,6 +106,11 @@ def add_flight_options(parser: argparse.ArgumentParser) -> None:
         "direction (a disc's right edge down; default: 0)",
     )  # fmt: skip
     launch.add_argument(
+        "--aoa-rate", type=number("deg/s"), default=0.0, metavar="DEG/S",
+        help="pitch rate of the axis at release, deg/s, at most the spin's: a hand throw's wobble; "
+        "needs --dynamics rigid (default: 0)",
+    )  # fmt: skip
+    launch.add_argument(
         "--spin-direction", default=None, choices=("cw", "ccw"),
         help=f"spin direction as seen from behind (default: {DEFAULT_SPIN_DIRECTION})",
     )  # fmt: skip
@@ -131,6 +138,11 @@ def add_flight_options(parser: argparse.ArgumentParser) -> None:
     run.add_argument(
         "--t-max", type=number("s"), default=None, metavar="S",
         help=f"stop a flight still in the air after this time, s (default: {DEFAULT_T_MAX:g})",
+    )  # fmt: skip
+    run.add_argument(
+        "--dynamics", default="gyroscopic", choices=("gyroscopic", "rigid"),
+        help="flight model: gyroscopic (the paper's, the angular momentum on the axis; the default) "
+        "or rigid (the full rigid body: orientation quaternion, Euler's equations; docs/physics.md)",
     )  # fmt: skip
 
 
@@ -373,8 +385,13 @@ def disc_from(args):
         return Disc.ultrastar()
     path = Path(args.disc)
     if not path.is_file():
-        raise UsageError(f"--disc: {args.disc!r} is neither ultrastar nor a file; give ultrastar or a .yaml")
+        raise UsageError(
+            f"--disc: {args.disc!r} is neither ultrastar nor a file; give ultrastar, a shotshaper .yaml or "
+            "a ringwing disc table .csv"
+        )
     try:
+        if path.suffix.lower() == ".csv":  # ringwing's own disc table (docs/discs.md)
+            return Disc.from_csv(path, mass=args.disc_mass, extrapolate=args.extrapolate or "error")
         mass = 0.175 if args.disc_mass is None else args.disc_mass
         return Disc.from_shotshaper(path, mass=mass, extrapolate=args.extrapolate or "error")
     except InputError as exc:
@@ -412,6 +429,8 @@ def integration(args) -> dict:
     settings = {"dt": args.dt, "rtol": args.rtol, "max_step": args.max_step}
     if args.t_max is not None:
         settings["t_max"] = args.t_max
+    if args.dynamics != "gyroscopic":  # (the gyroscopic model's calls stay as they were)
+        settings["dynamics"] = args.dynamics
     return settings
 
 
@@ -419,7 +438,9 @@ def check_integration(args) -> None:
     """Check the integration settings as a flight would, before any flight."""
     from .._inputs import integration_settings
 
-    integration_settings(args.method, **integration(args))
+    settings = integration(args)
+    settings.pop("dynamics", None)  # not an integration setting: checked with the launch
+    integration_settings(args.method, **settings)
 
 
 def launch_from(args):
@@ -435,6 +456,7 @@ def launch_from(args):
         heading_deg=args.heading,
         spin_direction=args.spin_direction or DEFAULT_SPIN_DIRECTION,
         roll_deg=args.roll,
+        aoa_rate_deg_s=args.aoa_rate,
     )
 
 

@@ -29,7 +29,7 @@ TABLE_IGNORED = (
     "--ring", "--speed", "--angle", "--spin", "--height", "--aoa", "--heading", "--spin-direction",
     "--method", "--dt", "--rtol", "--max-step", "--t-max", "--roll", "--disc", "--disc-mass", "--magnus",
     "--cop-offset", "--cop-offset-side", "--wind", "--wind-direction", "--wind-profile", "--wind-height",
-    "--roughness", "--wind-exponent", "--gusts", "--gust-length", "--gust-seed",
+    "--roughness", "--wind-exponent", "--gusts", "--gust-length", "--gust-seed", "--dynamics", "--aoa-rate",
 )  # fmt: skip
 
 

@@ -51,6 +51,7 @@ import math
 
 from . import aerokernel as ak
 from . import layout as lay
+from . import rigid
 from ._cache import njit
 from .wind import wind_velocity
 
@@ -88,8 +89,11 @@ def tip_height(y, p):
     """Height of the point that touches down first, m: a ring's tip, or a disc's lowest rim point.
 
     The tip is the leading-edge point on the axis; a disc (``p[RIM_RADIUS] > 0``) centred on its
-    COM has its lowest rim point ``R sqrt(1 - n_z^2)`` below the centre, ``n`` its axis.
+    COM has its lowest rim point ``R sqrt(1 - n_z^2)`` below the centre, ``n`` its axis (the
+    rigid body's from its quaternion, :mod:`ringwing.core.rigid`).
     """
+    if y.shape[0] == lay.N_STATE_RIGID:
+        return rigid.tip_height(y[lay.Z], rigid.symmetry_axis(y)[2], p)
     lmag = math.sqrt(y[lay.LX] ** 2 + y[lay.LY] ** 2 + y[lay.LZ] ** 2)
     rim = p[lay.RIM_RADIUS]
     if rim > 0.0:
@@ -164,13 +168,14 @@ def rhs(y, p, kernel, dydt, diag):
 
     Parameters
     ----------
-    y : ndarray, shape (9,)
-        State ``(P_COM, v, L)``, see :mod:`ringwing.core.layout`.
+    y : ndarray, shape (9,) or (13,)
+        State ``(P_COM, v, L)`` of the gyroscopic model, or ``(P_COM, v, L, q)`` of the full
+        rigid body (:func:`rigid_rhs`), see :mod:`ringwing.core.layout`.
     p : ndarray, shape (N_PARAMS,)
         Per-flight parameters.
     kernel : AeroKernel
         Compiled aerodynamic model.
-    dydt : ndarray, shape (9,)
+    dydt : ndarray, shape of ``y``
         Output: the derivative.
     diag : ndarray, shape (N_DIAG,)
         Output: diagnostic quantities.
@@ -181,13 +186,8 @@ def rhs(y, p, kernel, dydt, diag):
         ``layout.OK``, or a termination code (angle of attack outside the
         model, vanished spin, non-finite state).
     """
-    breaks = kernel.breaks
-    cl_coef = kernel.cl_coef
-    cd_coef = kernel.cd_coef
-    cop_coef = kernel.cop_coef
-    spin_poly = kernel.spin_poly
-    scalars = kernel.scalars
-    cm_coef = kernel.cm_coef
+    if y.shape[0] == lay.N_STATE_RIGID:
+        return rigid_rhs(y, p, kernel, dydt, diag)
     # the ground velocity moves the body; the air velocity (ground velocity minus the wind at the
     # centre of mass, core.wind) makes the aerodynamic forces, torques and the spin decay (in
     # still air the same numbers: v - 0 = v)
@@ -195,20 +195,11 @@ def rhs(y, p, kernel, dydt, diag):
     gy = y[lay.VY]
     gz = y[lay.VZ]
     extras = p[lay.EXTRAS] != 0.0  # a wind, the missing terms or a disc (layout.EXTRAS)
-    if extras:
-        wx, wy, wz = wind_velocity(y[lay.X], y[lay.Y], y[lay.Z], p)
-    else:
-        wx = 0.0
-        wy = 0.0
-        wz = 0.0
-    vx = gx - wx
-    vy = gy - wy
-    vz = gz - wz
+    vx, vy, vz = _air_velocity(y[lay.X], y[lay.Y], y[lay.Z], gx, gy, gz, p, extras)
     lx = y[lay.LX]
     ly = y[lay.LY]
     lz = y[lay.LZ]
     lmag = math.sqrt(lx * lx + ly * ly + lz * lz)
-    ground_speed = math.sqrt(gx * gx + gy * gy + gz * gz)
     speed = math.sqrt(vx * vx + vy * vy + vz * vz)  # the airspeed
     if not (math.isfinite(lmag) and math.isfinite(speed) and math.isfinite(y[lay.Z])):
         return lay.NON_FINITE
@@ -219,6 +210,98 @@ def rhs(y, p, kernel, dydt, diag):
     axy = sign * ly / lmag
     axz = sign * lz / lmag
     omega = lmag / p[lay.SPIN_INERTIA]
+    tip = tip_height(y, p)
+    return _loads(
+        gx, gy, gz, vx, vy, vz, speed, lx, ly, lz, lmag, axx, axy, axz, omega, tip, extras, True,
+        p, kernel, dydt, diag,
+    )  # fmt: skip
+
+
+@njit(cache=True, inline="always")
+def _air_velocity(x, y, z, gx, gy, gz, p, extras):
+    """The air's velocity against the body: the ground velocity less the wind at the COM."""
+    if extras:
+        wx, wy, wz = wind_velocity(x, y, z, p)
+    else:
+        wx = 0.0
+        wy = 0.0
+        wz = 0.0
+    return gx - wx, gy - wy, gz - wz
+
+
+@njit(cache=True)
+def rigid_rhs(y, p, kernel, dydt, diag):
+    """:func:`rhs` of the full rigid body, state ``(P_COM, v, L, q)``.
+
+    Euler's equations in the ground's frame: ``dL/dt = M`` (the same torques as the gyroscopic
+    model's, :func:`_loads`), the angular velocity ``omega = I^-1 L`` of the axisymmetric inertia
+    tensor ``diag(I_t, I_t, I)`` (:func:`ringwing.core.rigid.angular_velocity`), and the
+    orientation ``dq/dt = (0, omega) q / 2`` (:func:`ringwing.core.rigid.quaternion_rate`).  The
+    aerodynamics see the body's symmetry axis ``n = R(q) e_z`` and its spin ``omega_3 = <L, n> / I``
+    about it; a disc's damping acts on the axis' true roll and pitch rates (the components of
+    ``omega`` normal to ``n``), where the gyroscopic model solves for them from the torque.
+    """
+    gx = y[lay.VX]
+    gy = y[lay.VY]
+    gz = y[lay.VZ]
+    extras = p[lay.EXTRAS] != 0.0
+    vx, vy, vz = _air_velocity(y[lay.X], y[lay.Y], y[lay.Z], gx, gy, gz, p, extras)
+    speed = math.sqrt(vx * vx + vy * vy + vz * vz)
+    axx, axy, axz = rigid.symmetry_axis(y)
+    lx = y[lay.LX]
+    ly = y[lay.LY]
+    lz = y[lay.LZ]
+    finite = math.isfinite(speed) and math.isfinite(axx + axy + axz + lx + ly + lz)
+    if not (finite and math.isfinite(y[lay.Z])):
+        return lay.NON_FINITE
+    wx, wy, wz, spin = rigid.angular_velocity(lx, ly, lz, axx, axy, axz, p)
+    # the spin's part of L, I omega_3 n: what the gyroscopic model's L is (its Magnus force and
+    # spin decay act on it); a body without spin has no spin direction, and no spin decay
+    axial = spin * p[lay.SPIN_INERTIA]
+    spin_mag = abs(axial)
+    tip = rigid.tip_height(y[lay.Z], axz, p)
+    direction_scale = spin_mag if spin_mag > 0.0 else 1.0
+    status = _loads(
+        gx, gy, gz, vx, vy, vz, speed, axial * axx, axial * axy, axial * axz, direction_scale,
+        axx, axy, axz, spin_mag / p[lay.SPIN_INERTIA], tip, extras, False, p, kernel, dydt, diag,
+    )  # fmt: skip
+    if status != lay.OK:
+        return status
+    if extras and (p[lay.ROLL_DAMPING] != 0.0 or p[lay.PITCH_DAMPING] != 0.0 or p[lay.SPIN_ROLL] != 0.0):
+        mx, my, mz = rigid.disc_rate_damping(axx, axy, axz, vx, vy, vz, speed, wx, wy, wz, spin, p, kernel)
+        dydt[lay.LX] += mx
+        dydt[lay.LY] += my
+        dydt[lay.LZ] += mz
+        diag[lay.D_TORQUE_X] += mx
+        diag[lay.D_TORQUE_Y] += my
+        diag[lay.D_TORQUE_Z] += mz
+        tx, ty, tz = diag[lay.D_TORQUE_X], diag[lay.D_TORQUE_Y], diag[lay.D_TORQUE_Z]
+        diag[lay.D_TORQUE] = math.sqrt(tx * tx + ty * ty + tz * tz)
+    rigid.quaternion_rate(y, wx, wy, wz, dydt)
+    return lay.OK
+
+
+@njit(cache=True, inline="always")
+def _loads(
+    gx, gy, gz, vx, vy, vz, speed, lx, ly, lz, lmag, axx, axy, axz, omega, tip, extras, gyroscopic,
+    p, kernel, dydt, diag,
+):  # fmt: skip
+    """Forces, torques and diagnostics of a body with axis ``ax`` and spin ``omega`` (rad/s).
+
+    ``g`` is the ground velocity, ``v`` the airspeed (``speed`` its size), ``l`` the spin's
+    angular momentum (``lmag`` its size; the Magnus force and the spin decay act on it) and
+    ``tip`` the height of the point that touches down first.  Fills ``dydt[:9]`` (``dL/dt`` is
+    the torque) and ``diag``.  ``gyroscopic`` takes a disc's rate damping in the gyroscopic
+    model's closed form (:func:`_disc_damping`); the rigid body takes it from its own rates.
+    """
+    breaks = kernel.breaks
+    cl_coef = kernel.cl_coef
+    cd_coef = kernel.cd_coef
+    cop_coef = kernel.cop_coef
+    spin_poly = kernel.spin_poly
+    scalars = kernel.scalars
+    cm_coef = kernel.cm_coef
+    ground_speed = math.sqrt(gx * gx + gy * gy + gz * gz)
     mass = p[lay.MASS]
     gravity = p[lay.GRAVITY]
 
@@ -231,7 +314,7 @@ def rhs(y, p, kernel, dydt, diag):
     diag[lay.D_AXIS_X] = axx
     diag[lay.D_AXIS_Y] = axy
     diag[lay.D_AXIS_Z] = axz
-    diag[lay.D_TIP_Z] = tip_height(y, p)
+    diag[lay.D_TIP_Z] = tip
 
     # eq:angleOfAttack, alpha = arccos(<R_axis, v> / |v|), evaluated as
     # atan2(|R_axis - v <R_axis, v>/|v|^2|, <R_axis, v>/|v|): the same angle,
@@ -328,7 +411,7 @@ def rhs(y, p, kernel, dydt, diag):
         mz += scale * (vx * ey - vy * ex)
 
     # a disc's damping of its axis' rotation and roll from its spin (zero for a ring)
-    damped = extras and (
+    damped = gyroscopic and extras and (
         p[lay.ROLL_DAMPING] != 0.0 or p[lay.PITCH_DAMPING] != 0.0 or p[lay.SPIN_ROLL] != 0.0
     )
     if damped and enorm > 1e-14:

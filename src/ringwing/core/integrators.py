@@ -54,6 +54,7 @@ from . import layout as lay
 from ._cache import njit
 from .dynamics import rhs, tip_height
 from .interpolation import ROOT_TIP_HEIGHT, hermite, locate_root
+from .rigid import axial_spin, symmetry_axis
 
 # the explicit Runge-Kutta methods are data: one step function (rk_step) for all of them
 from .tableaux import DORMAND_PRINCE, RK4
@@ -86,8 +87,8 @@ def _grow(t, y, f, d, n):
         return t, y, f, d
     size = 2 * t.shape[0]
     t2 = np.empty(size)
-    y2 = np.empty((size, lay.N_STATE))
-    f2 = np.empty((size, lay.N_STATE))
+    y2 = np.empty((size, y.shape[1]))
+    f2 = np.empty((size, y.shape[1]))
     t2[:n] = t[:n]
     y2[:n] = y[:n]
     f2[:n] = f[:n]
@@ -113,8 +114,19 @@ def _conservation_limits(y0, p):
     speed2 = ux**2 + uy**2 + uz**2
     energy = 0.5 * speed2 + gravity * y0[lay.Z]
     scale = 0.5 * speed2 + gravity * (tip_height(y0, p) + p[lay.X_COM])
-    lmag = math.sqrt(y0[lay.LX] ** 2 + y0[lay.LY] ** 2 + y0[lay.LZ] ** 2)
-    return energy + ENERGY_TOLERANCE * scale, (1.0 + SPIN_TOLERANCE) * lmag
+    return energy + ENERGY_TOLERANCE * scale, (1.0 + SPIN_TOLERANCE) * _spin_momentum(y0, p)
+
+
+@njit(cache=True)
+def _spin_momentum(y, p):
+    """What no torque of the model raises: ``|L|``, or the rigid body's spin part ``|<L, n>|``.
+
+    A rigid body's torques can feed its nutation (``<L, M>`` is not 0 when ``L`` is off the axis),
+    but only the torque along the axis changes its spin (:mod:`ringwing.core.rigid`).
+    """
+    if y.shape[0] == lay.N_STATE_RIGID:
+        return axial_spin(y, p)
+    return math.sqrt(y[lay.LX] ** 2 + y[lay.LY] ** 2 + y[lay.LZ] ** 2)
 
 
 @njit(cache=True)
@@ -125,7 +137,7 @@ def _unphysical(y, p, energy_max, lmag_max, t):
     with height or place (a profile, gusts) can feed a body energy (as the wind shear feeds an
     albatross in dynamic soaring), so only the spin is bounded then.
     """
-    lmag = math.sqrt(y[lay.LX] ** 2 + y[lay.LY] ** 2 + y[lay.LZ] ** 2)
+    lmag = _spin_momentum(y, p)
     if p[lay.EXTRAS] != 0.0 and not steady_uniform(p):
         return not (lmag <= lmag_max)
     # in still air w = 0: the ground-frame energy, bit for bit (v - 0 = v, z - 0 t = z)
@@ -138,8 +150,11 @@ def _unphysical(y, p, energy_max, lmag_max, t):
 
 @njit(cache=True)
 def _disc_end(y, p, diag):
-    """A disc's own ends (``layout.OK`` for a ring): its axis turning faster than the spin allows."""
-    if p[lay.RIM_RADIUS] <= 0.0:
+    """A disc's own ends (``layout.OK`` for a ring): its axis turning faster than the spin allows.
+
+    The full rigid body holds at any spin: it has no such end.
+    """
+    if p[lay.RIM_RADIUS] <= 0.0 or y.shape[0] == lay.N_STATE_RIGID:
         return lay.OK
     lmag = math.sqrt(y[lay.LX] ** 2 + y[lay.LY] ** 2 + y[lay.LZ] ** 2)
     omega = lmag / p[lay.SPIN_INERTIA]
@@ -152,7 +167,13 @@ def _disc_end(y, p, diag):
 @njit(cache=True)
 def _touchdown_status(y, p):
     """``LANDED``, or ``LANDED_INVERTED`` for a disc whose upper normal points down."""
-    if p[lay.RIM_RADIUS] > 0.0 and p[lay.SPIN_SIGN] * y[lay.LZ] < 0.0:
+    if p[lay.RIM_RADIUS] <= 0.0:
+        return lay.LANDED
+    if y.shape[0] == lay.N_STATE_RIGID:
+        upside_down = symmetry_axis(y)[2] < 0.0
+    else:
+        upside_down = p[lay.SPIN_SIGN] * y[lay.LZ] < 0.0
+    if upside_down:
         return lay.LANDED_INVERTED
     return lay.LANDED
 
@@ -164,14 +185,24 @@ def _land(t0, y0, f0, y1, f1, h, p, kernel, g0, g1, y_out, f_out, diag):
     hermite(y0, f0, y1, f1, h, theta, y_out)
     if rhs(y_out, p, kernel, f_out, diag) != lay.OK:
         # the model is not defined at the touchdown state: keep the slope of the step
-        for i in range(lay.N_STATE):
+        for i in range(y0.shape[0]):
             f_out[i] = (y1[i] - y0[i]) / h
     return t0 + theta * h
 
 
 @njit(cache=True)
 def _euler_step(y, f, h, diag, out):
-    """The paper's Euler update; ``diag`` holds the torques at ``y``."""
+    """The paper's Euler update; ``diag`` holds the torques at ``y``.
+
+    The rigid body's state steps as it is, its quaternion brought back to unit length.
+    """
+    if y.shape[0] == lay.N_STATE_RIGID:
+        for i in range(lay.N_STATE_RIGID):
+            out[i] = y[i] + h * f[i]
+        norm = math.sqrt(out[lay.QW] ** 2 + out[lay.QX] ** 2 + out[lay.QY] ** 2 + out[lay.QZ] ** 2)
+        for i in range(lay.QW, lay.N_STATE_RIGID):
+            out[i] /= norm
+        return lay.OK
     for i in range(lay.LX):
         out[i] = y[i] + h * f[i]
     lmag = math.sqrt(y[lay.LX] ** 2 + y[lay.LY] ** 2 + y[lay.LZ] ** 2)
@@ -191,10 +222,11 @@ def _euler_step(y, f, h, diag, out):
 @njit(cache=True)
 def _error_norm(y, y_new, err, atol, rtol):
     total = 0.0
-    for i in range(lay.N_STATE):
+    n_state = y.shape[0]
+    for i in range(n_state):
         scale = atol[i] + rtol * max(abs(y[i]), abs(y_new[i]))
         total += (err[i] / scale) ** 2
-    return math.sqrt(total / lay.N_STATE)
+    return math.sqrt(total / n_state)
 
 
 @njit(cache=True, inline="always")
@@ -205,20 +237,21 @@ def _weighted_sum(weights, k, count, out):
     adds them; the loop over ``i`` inside has no branch.
     """
     first = True
+    n_state = out.shape[0]
     for j in range(count):
         w = weights[j]
         if w == 0.0:
             continue
         kj = k[j]
         if first:
-            for i in range(lay.N_STATE):
+            for i in range(n_state):
                 out[i] = w * kj[i]
             first = False
         else:
-            for i in range(lay.N_STATE):
+            for i in range(n_state):
                 out[i] += w * kj[i]
     if first:
-        for i in range(lay.N_STATE):
+        for i in range(n_state):
             out[i] = 0.0
 
 
@@ -230,7 +263,7 @@ def rk_step(a, scale, b, divisor, y, h, p, kernel, k, tmp, out, diag):
     ``out`` (``tmp`` is work space).  Returns ``layout.OK`` or the termination code of a stage
     whose state the model does not cover.
     """
-    n_state = lay.N_STATE
+    n_state = y.shape[0]
     stages = b.shape[0]
     for st in range(1, stages):
         hs = h * scale[st]
@@ -250,7 +283,7 @@ def rk_step(a, scale, b, divisor, y, h, p, kernel, k, tmp, out, diag):
 @njit(cache=True)
 def _adams_bashforth(order, y, f, f_prev, f_prev2, h, out):
     """Adams-Bashforth of order 2 or 3 from the derivatives at the last steps."""
-    for i in range(lay.N_STATE):
+    for i in range(y.shape[0]):
         if order == 2:
             out[i] = y[i] + h * (1.5 * f[i] - 0.5 * f_prev[i])
         else:
@@ -310,7 +343,7 @@ def _integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps, keep
         A termination code of :mod:`ringwing.core.layout`; ``MAX_STEPS`` once ``max_steps``
         steps are taken without landing.
     """
-    n_state = lay.N_STATE
+    n_state = y0.shape[0]  # the gyroscopic model's 9, or the rigid body's 13 (layout)
     adaptive = method == lay.RK45
     # rk45's tableau, or rk4's (rk4 itself, and the start of the Adams-Bashforth methods)
     capacity = 512 if adaptive else min(int(t_max / dt) + 3, 1 << 14)
@@ -334,7 +367,8 @@ def _integrate(method, y0, p, kernel, dt, rtol, max_step, t_max, max_steps, keep
     atol = np.empty(n_state)
     l0 = math.sqrt(y0[lay.LX] ** 2 + y0[lay.LY] ** 2 + y0[lay.LZ] ** 2)
     for i in range(n_state):
-        atol[i] = rtol * (l0 if i >= lay.LX else 1.0)
+        # the quaternion's components are of order 1, as positions in m and velocities in m/s
+        atol[i] = rtol * (l0 if lay.LX <= i <= lay.LZ else 1.0)
 
     y[0] = y0
     t[0] = 0.0

@@ -73,8 +73,8 @@ def locate_root(kind, y0, f0, y1, f1, h, p, kernel, g0, g1):
     """
     if g1 == 0.0:
         return 1.0
-    work = np.empty(lay.N_STATE)
-    dwork = np.empty(lay.N_STATE)
+    work = np.empty(y0.shape[0])
+    dwork = np.empty(y0.shape[0])
     diag = np.empty(lay.N_DIAG)
     a, ga, b, gb = 0.0, g0, 1.0, g1
     c = 1.0
@@ -119,7 +119,7 @@ def diagnostics(y, p, kernel):
     """Diagnostic vector (see :mod:`ringwing.core.layout`) at every stored state."""
     n = y.shape[0]
     out = np.full((n, lay.N_DIAG), math.nan)
-    dydt = np.empty(lay.N_STATE)
+    dydt = np.empty(y.shape[1])
     for i in range(n):
         rhs(y[i], p, kernel, dydt, out[i])
     return out

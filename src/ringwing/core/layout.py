@@ -7,6 +7,10 @@ momentum vector.  The model assumes, as the paper does, that the angular
 momentum is parallel to the symmetry axis (no nutation), so the axis is
 ``spin_sign * L / |L|`` and the spin rate is ``|L| / I``.
 
+The full rigid body (``dynamics="rigid"``, :mod:`ringwing.core.rigid`) drops that assumption:
+its state carries the orientation as a unit quaternion after ``(P_COM, v, L)``, and the axis
+turns with the angular velocity ``I^-1 L`` of Euler's equations.
+
 All values are SI: m, m/s, kg m^2/s, kg, kg m^2, N, N m, rad.
 """
 
@@ -15,6 +19,11 @@ X, Y, Z = 0, 1, 2  #: centre-of-mass position (m); x downrange, y to the left, z
 VX, VY, VZ = 3, 4, 5  #: centre-of-mass velocity (m/s)
 LX, LY, LZ = 6, 7, 8  #: angular momentum (kg m^2/s)
 N_STATE = 9
+#: The rigid body's orientation, a unit quaternion ``(w, x, y, z)`` that turns the body's axes
+#: into the ground's (Hamilton's convention); the body's third axis is the symmetry axis
+#: (towards a ring's tip, along a disc's normal)
+QW, QX, QY, QZ = 9, 10, 11, 12
+N_STATE_RIGID = 13
 
 # --- per-flight parameters ----------------------------------------------------
 MASS = 0  #: kg
@@ -68,7 +77,14 @@ SPIN_ROLL = 28
 EXTRAS = 29
 #: The entries EXTRAS sums up.
 EXTRA_SLOTS = tuple(range(14, 29))
-N_PARAMS = 30
+#: Moment of inertia about a diameter through the COM, kg m^2: the transverse axes of the
+#: axisymmetric inertia tensor ``diag(I_t, I_t, I)``, read by the rigid body alone (the gyroscopic
+#: model keeps L on the axis, where it never enters)
+TRANSVERSE_INERTIA = 30
+#: Where the release point (a ring's tip, a disc's centre) stands on the ground, m: the summary's
+#: distance and drift are measured from it (0, 0 unless a Launch says otherwise)
+RELEASE_X, RELEASE_Y = 31, 32
+N_PARAMS = 33
 WIND_UNIFORM, WIND_LOG, WIND_POWER = 0, 1, 2
 WIND_PROFILES = {"uniform": WIND_UNIFORM, "log": WIND_LOG, "power": WIND_POWER}
 #: Gusts (:func:`ringwing.core.wind.gust_modes`) follow the N_PARAMS entries of a row: each

@@ -91,7 +91,7 @@ def _apex(t, y, f, p, kernel):
     best = y[0, lay.Z]
     for i in range(y.shape[0]):
         best = max(best, y[i, lay.Z])
-    state = np.empty(lay.N_STATE)
+    state = np.empty(y.shape[1])
     for i in range(y.shape[0] - 1):
         a, b = y[i, lay.VZ], y[i + 1, lay.VZ]
         if a > 0.0 and b <= 0.0:
@@ -145,13 +145,16 @@ def _cubic_range(v0, d0, v1, d1, low, high):
 
 
 @njit(cache=True)
-def _drift_range(t, y, f, heading):
-    """Smallest and largest lateral offset (left positive), exact on the Hermite interpolant."""
-    low = high = lateral(y[0, lay.X], y[0, lay.Y], heading)
+def _drift_range(t, y, f, heading, x0, y0):
+    """Smallest and largest lateral offset (left positive) from the launch line through ``(x0, y0)``.
+
+    Exact on the Hermite interpolant.
+    """
+    low = high = lateral(y[0, lay.X] - x0, y[0, lay.Y] - y0, heading)
     for i in range(t.shape[0] - 1):
         h = t[i + 1] - t[i]
-        v0 = lateral(y[i, lay.X], y[i, lay.Y], heading)
-        v1 = lateral(y[i + 1, lay.X], y[i + 1, lay.Y], heading)
+        v0 = lateral(y[i, lay.X] - x0, y[i, lay.Y] - y0, heading)
+        v1 = lateral(y[i + 1, lay.X] - x0, y[i + 1, lay.Y] - y0, heading)
         d0 = h * lateral(f[i, lay.X], f[i, lay.Y], heading)
         d1 = h * lateral(f[i + 1, lay.X], f[i + 1, lay.Y], heading)
         low, high = _cubic_range(v0, d0, v1, d1, low, high)
@@ -175,14 +178,14 @@ def torque_flips(t, y, f, p, kernel, diag):
         if arm[i] * arm[i + 1] < 0.0 or (arm[i] != 0.0 and arm[i + 1] == 0.0):
             count += 1
     out = np.empty((count, 6))
-    state = np.empty(lay.N_STATE)
+    state = np.empty(y.shape[1])
     k = 0
     for i in range(n - 1):
         if arm[i] * arm[i + 1] < 0.0 or (arm[i] != 0.0 and arm[i + 1] == 0.0):
             h = t[i + 1] - t[i]
             theta = locate_root(lay.D_ARM, y[i], f[i], y[i + 1], f[i + 1], h, p, kernel, arm[i], arm[i + 1])
             hermite(y[i], f[i], y[i + 1], f[i + 1], h, theta, state)
-            at = diagnostics(state.reshape((1, lay.N_STATE)), p, kernel)
+            at = diagnostics(state.reshape((1, state.shape[0])), p, kernel)
             out[k, 0] = t[i] + theta * h
             out[k, 1] = state[lay.X]
             out[k, 2] = state[lay.Y]
@@ -272,12 +275,15 @@ def summarize(t, y, f, diag, status, p, kernel, heading, out):
     out[S_END_Y] = last[lay.Y]
     out[S_END_Z] = last[lay.Z]
     landed = status == lay.LANDED
-    out[S_DISTANCE] = math.hypot(last[lay.X], last[lay.Y]) if landed else math.nan
-    out[S_DRIFT] = lateral(last[lay.X], last[lay.Y], heading) if landed else math.nan
+    # from the release point on the ground (the origin unless the launch stands elsewhere)
+    x0 = p[lay.RELEASE_X]
+    y0 = p[lay.RELEASE_Y]
+    out[S_DISTANCE] = math.hypot(last[lay.X] - x0, last[lay.Y] - y0) if landed else math.nan
+    out[S_DRIFT] = lateral(last[lay.X] - x0, last[lay.Y] - y0, heading) if landed else math.nan
     out[S_MAX_HEIGHT] = _apex(t, y, f, p, kernel)
     # the two sides separately (the release lies on the launch line, so neither is negative):
     # one signed extreme flips its sign from flight to flight and means nothing in statistics
-    right, left = _drift_range(t, y, f, heading)
+    right, left = _drift_range(t, y, f, heading, x0, y0)
     out[S_MAX_DRIFT_LEFT] = max(left, 0.0)
     out[S_MAX_DRIFT_RIGHT] = max(-right, 0.0)
     out[S_MAX_ABS_DRIFT] = max(left, -right, 0.0)

@@ -257,11 +257,13 @@ def fit_throws(
 
     from ..analysis.batch import simulate_many
     from ..flight import resolve_aero, resolve_ring
+    from ..scenario import own_model
     from .fit import MAX_NFEV
 
     throws = [throws] if isinstance(throws, Throw) else list(throws)
     if not throws or not all(isinstance(t, Throw) for t in throws):
         raise ValueError("throws: one or more Throw are required (ringwing.experiment.throws)")
+    aero = own_model(ring, aero)  # a disc flies its own model unless aero= says otherwise
     ring_obj, _ = resolve_ring(ring)
     model = resolve_aero(aero, ring_obj)
     problem = TrajectoryProblem(throws, parameter_specs(parameters), model)
