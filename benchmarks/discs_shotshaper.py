@@ -14,8 +14,12 @@ Prints, per throw, the measured end of the track and its horizontal length, and 
   the same values, in still air and in the wind (a logarithmic profile through 4.8 m/s at 1.5 m
   over z0 = 0.1 m, shotshaper's ``environment.wind_abl`` numbers; its law is ``ln((z + z0)/z0)``
   where ours is ``ln(z/z0)``);
-* shotshaper itself (imported from ``DIR``), with the same values and its wind,
-and the errors of both against the measured end.  No number here saw a choice of ringwing's:
+* shotshaper itself (imported from ``DIR``), with the same values and its wind;
+* with ``--frispy``, FrisPy 2.0.2 (importable, e.g. on ``PYTHONPATH``) and ringwing beside it with
+  the same inputs: FrisPy's one model, Hummel's linear coefficients
+  (:meth:`ringwing.aero.DiscAero.hummel`), on the dd2's diameter and inertias, from the same
+  velocity, disc normal and spin, in still air (FrisPy has no wind, and cannot fly a table);
+and the errors of each against the measured end.  No number here saw a choice of ringwing's:
 the launch values and the disc are shotshaper's, and nothing was fitted (all three throws are
 held out).
 """
@@ -44,21 +48,24 @@ def measured(path: Path) -> np.ndarray:
     return np.loadtxt(path, skiprows=2)
 
 
-def ringwing_landing(disc, values, wind_speed: float):
+def throw_launch(values):
+    """The Launch of shotshaper's launch values (its example's yaw as the heading, below)."""
     import ringwing as rw
 
     pitch, roll, nose, speed, omega, yaw, _ = values
     launch = rw.Launch.from_shotshaper(
-        speed=speed,
-        omega=omega,
-        pitch=pitch,
-        roll_angle=roll,
-        nose_angle=nose,
+        speed=speed, omega=omega, pitch=pitch, roll_angle=roll, nose_angle=nose,
         position=(0, 0, RELEASE_HEIGHT),
-    )
+    )  # fmt: skip
     # shotshaper flies at yaw 0 and turns the track by the yaw afterwards (positive to the left
     # in its rotz): the same as a heading of yaw here; its wind blows along x in the turned frame
-    launch = launch.with_changes(heading_deg=yaw)
+    return launch.with_changes(heading_deg=yaw)
+
+
+def ringwing_landing(disc, values, wind_speed: float):
+    import ringwing as rw
+
+    launch = throw_launch(values)
     wind = rw.Wind.log_profile(wind_speed, RELEASE_HEIGHT, 0.1, 0.0) if wind_speed else rw.Wind()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
@@ -88,9 +95,64 @@ def shotshaper_landing(directory: Path, values, wind_speed: float):
     return np.array([c * x - s * y, s * x + c * y])
 
 
+def hummel_disc(disc):
+    """The dd2's diameter, mass and inertias with Hummel's model: what FrisPy can be given."""
+    from ringwing.aero.disc import DiscAero
+
+    return disc.with_changes(aero=DiscAero.hummel(disc.diameter), name="dd2-hummel")
+
+
+def frispy_landing(disc, values):
+    """FrisPy's landing (disc centre at z = 0) from the launch's velocity, normal and spin, or a reason."""
+    try:
+        from frispy.disc import Disc as FrisPyDisc
+    except ImportError as exc:
+        return f"not run ({exc})"
+    launch = throw_launch(values)
+    velocity, normal = launch.velocity(), launch.axis(disc=True)
+    # FrisPy's disc normal is the last row of its rotation matrix, (sin th, -sin ph cos th, cos ph cos th)
+    theta = math.asin(max(-1.0, min(1.0, float(normal[0]))))
+    phi = math.atan2(-float(normal[1]), float(normal[2]))
+    omega = values[4]  # > 0: clockwise from above (a right-handed backhand), about -normal
+
+    def ground(t, y):
+        return y[2]
+
+    ground.terminal = True
+    ground.direction = -1
+    frisbee = FrisPyDisc(
+        x=0.0, y=0.0, z=RELEASE_HEIGHT, vx=float(velocity[0]), vy=float(velocity[1]), vz=float(velocity[2]),
+        phi=phi, theta=theta, dgamma=-omega, area=math.pi * disc.diameter**2 / 4,
+        I_xx=disc.transverse_inertia, I_zz=disc.spin_inertia, mass=disc.mass, air_density=1.204,
+    )  # fmt: skip
+    result = frisbee.compute_trajectory(flight_time=20.0, events=[ground], rtol=1e-8, atol=1e-10)[1]
+    if not result.t_events[0].size:
+        return "not run (no touchdown in 20 s)"
+    return np.array(result.y_events[0][0][:2])
+
+
+def ringwing_hummel_landing(disc, values):
+    import ringwing as rw
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        flight = rw.simulate(disc, throw_launch(values))
+    if flight.termination != "landed":
+        return f"{flight.termination} at ({flight.states[-1, 0]:.1f}, {flight.states[-1, 1]:.1f}) m"
+    summary = flight.summary()
+    return np.array([summary["landing_x_m"], summary["landing_y_m"]])
+
+
+def _shown(label: str, landing, end) -> str:
+    if isinstance(landing, str):
+        return f"{label} {landing}"
+    return f"{label} ({landing[0]:6.1f}, {landing[1]:6.1f}) m, error {np.hypot(*(landing - end)):5.1f} m"
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--shotshaper", required=True, type=Path, help="a checkout of shotshaper")
+    parser.add_argument("--frispy", action="store_true", help="also FrisPy and ringwing with Hummel's model")
     args = parser.parse_args()
     import ringwing as rw
 
@@ -114,6 +176,14 @@ def main() -> None:
                 error = np.hypot(*(theirs - end))
                 line += f"; shotshaper ({theirs[0]:6.1f}, {theirs[1]:6.1f}) m, error {error:5.1f} m"
             print(line)
+        if args.frispy:
+            hummel = hummel_disc(disc)
+            print(
+                "  Hummel's model, still air: "
+                + _shown("ringwing", ringwing_hummel_landing(hummel, values), end)
+                + "; "
+                + _shown("FrisPy", frispy_landing(hummel, values), end)
+            )
 
 
 if __name__ == "__main__":
