@@ -98,7 +98,8 @@ def test_the_shipped_model_is_this_calibration_with_its_provenance(result):
     assert record["base_model"] == "k-omega-sst@2" and record["name"] == NAME
     assert record["fitted_on"]["launches"] == list(cal.TRAIN)
     assert record["base_table_digest"] == get_model("k-omega-sst@2").data_digest()
-    assert record["fitted_on"]["launches_file_sha256"] == cal.launches_digest()
+    assert record["fitted_on"]["training_rows_sha256"] == cal.training_digest()
+    assert not set(cal.VALIDATION_KEYS) & set(record["calibration"])  # tests/test_no_hidden_choice.py
     # rerunning gives the shipped numbers: to 1e-7 of the scale (about 1e-6 of its one-sigma
     # uncertainty); another machine's scipy and BLAS move the least-squares optimum by about 1e-9
     for name, (value, sigma) in result["fitted"].items():

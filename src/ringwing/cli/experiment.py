@@ -15,13 +15,16 @@ import sys
 from pathlib import Path
 
 from .._io import json_text
+from . import predict
 from ._parser import UsageError
 
 DESCRIPTIONS = {
     "tracks": "print the tracks of a Tracker .trk/.trz, a Tracker table or a track CSV",
     "combine": "combine one launch value measured by several cameras (VALUE,STAT,SYS each)",
     "compare": "observed flights against the model: RMSE, deviations, corridors, landing, torque flips",
-    "calibrate": "fit the table's lift and drag scales on L1-L4 and validate them on launches 1-4",
+    "calibrate": "fit the table's lift and drag scales on L1-L4 and validate them on launches 1-4; "
+    "--cross-validate: leave one launch out",
+    "predict": predict.DESCRIPTION,
 }
 #: Flight flags that ``compare`` without files would ignore: it flies the measured launches with
 #: their own values and ring, at the default integration settings.
@@ -107,6 +110,13 @@ def build(sub) -> None:
         "--aero k-omega-sst@2-calibrated.",
     )
     calibrate.add_argument("--json", action="store_true", help="print the calibration as one JSON object")
+    calibrate.add_argument(
+        "--cross-validate", action="store_true",
+        help="instead: leave-one-launch-out cross-validation over the 8 flights, every choice (which scales, "
+        "effective and discrepancy sigmas) made again in each fold; predictive coverage (docs/experiment.md)",
+    )  # fmt: skip
+    predict.add_base_model(calibrate)
+    predict.build(sub)
 
 
 def add_reader_options(parser) -> None:
@@ -452,6 +462,13 @@ def cmd_calibrate(args) -> int:
     from ..experiment.calibration import BASE_MODEL, CALIBRATED_NAME, DATA_FILE, calibrate
     from ._notice import compile_notice
 
+    if args.cross_validate:
+        return predict.cmd_cross_validate(args)
+    if args.base_model is not None:
+        raise UsageError(
+            f"--base-model: {args.base_model!r} is not allowed without --cross-validate; the shipped "
+            f"calibration is of {BASE_MODEL}"
+        )
     with compile_notice():
         result = calibrate()
     if args.json:
@@ -493,6 +510,12 @@ def cmd_calibrate(args) -> int:
     return 0 if fit["converged"] else 1
 
 
-COMMANDS = {"tracks": cmd_tracks, "combine": cmd_combine, "compare": cmd_compare, "calibrate": cmd_calibrate}
+COMMANDS = {
+    "tracks": cmd_tracks,
+    "combine": cmd_combine,
+    "compare": cmd_compare,
+    "calibrate": cmd_calibrate,
+    **predict.COMMANDS,
+}
 
 __all__ = ["COMMANDS", "DESCRIPTIONS", "build"]

@@ -9,7 +9,9 @@ tab:ErrorRatesR rates), :class:`Calibration`, :class:`Observation`.  Corrections
 and their combination (:mod:`.combine`).  Theory against experiment (:mod:`.compare`,
 :mod:`.flips`, :mod:`.compare_launches`), fits of the model to observed throws (:mod:`.throws`,
 :mod:`.fit`, :mod:`.trajectory_fit`) and the calibration on the paper's launch tables
-(:mod:`.calibration`, not imported here: ``python -m ringwing.experiment.calibration`` runs it).
+(:mod:`.calibration`, not imported here: ``python -m ringwing.experiment.calibration`` runs it), and
+the predictive distribution of a launch with its cross-validation (:func:`predict`,
+:func:`cross_validate`; :mod:`.predictive`, :mod:`.crossval`).
 See docs/experiment.md.
 
 Only numpy and the standard library load with this package; pandas and scipy load on use.
@@ -43,6 +45,18 @@ from .track import Track
 from .tracker import CoordSystem, TrackerProject, read_trk, read_trz, write_trk
 from .trajectory_fit import TrajectoryFit, fit_throws
 
+#: Loaded on first use (they import :mod:`.calibration`, which ``python -m`` runs as a script).
+_LAZY = {"predict": "predict_launch", "Prediction": "predictive", "cross_validate": "crossval"}
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        from importlib import import_module
+
+        return getattr(import_module(f".{_LAZY[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
 __all__ = [
     "OBSERVED_COLUMNS",
     "Calibration",
@@ -60,6 +74,7 @@ __all__ = [
     "MeasuredLaunch",
     "Observation",
     "Observed",
+    "Prediction",
     "Throw",
     "Track",
     "TrackerProject",
@@ -74,6 +89,7 @@ __all__ = [
     "compare_launches",
     "correct_observation",
     "coupled_correction",
+    "cross_validate",
     "film",
     "first_frames_value",
     "fit_throws",
@@ -84,6 +100,7 @@ __all__ = [
     "observation_uncertainty",
     "observed_torque_flips",
     "position_uncertainty",
+    "predict",
     "read_csv_track",
     "read_tracker_table",
     "read_tracks",

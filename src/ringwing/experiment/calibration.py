@@ -248,7 +248,7 @@ def _error_rows(names, before: np.ndarray, after: np.ndarray) -> list[dict]:
 
 
 def launches_digest(path=None) -> str:
-    """SHA-256 of the launches file the calibration read (the shipped one by default)."""
+    """SHA-256 of a whole launches file (the shipped one by default)."""
     data = (
         (resources.files("ringwing") / "data" / "launches.csv").read_bytes()
         if path is None
@@ -257,13 +257,41 @@ def launches_digest(path=None) -> str:
     return hashlib.sha256(data).hexdigest()
 
 
-def data_record(calibration: dict, when: str | None = None) -> dict:
-    """The calibrated model's data file: the fit with its provenance (what, when, which tables)."""
+def training_digest(path=None) -> str:
+    """SHA-256 of the training launches' rows as read (:data:`TRAIN`; every field, in file order).
+
+    The data file records this rather than the whole file's digest: a validation launch's numbers
+    must not change the file (tests/test_no_hidden_choice.py).
+    """
+    import dataclasses
+
+    rows = [dataclasses.asdict(m) for m in launches_by_name(TRAIN, path)]
+    return hashlib.sha256(json.dumps(rows, sort_keys=True).encode("utf-8")).hexdigest()
+
+
+#: Keys of :func:`calibrate`'s result that the validation launches decide: printed by
+#: ``ringwing calibrate``, never written into the data file.
+VALIDATION_KEYS = (
+    "validation",
+    "validation_mape_distance_pct_before",
+    "validation_mape_distance_pct_after",
+    "validation_mape_time_pct_before",
+    "validation_mape_time_pct_after",
+)
+
+
+def data_record(calibration: dict, when: str | None = None, launches_path=None) -> dict:
+    """The calibrated model's data file: the fit with its provenance (what, when, which tables).
+
+    Nothing in it depends on a validation launch's measured numbers (:data:`VALIDATION_KEYS` are
+    left out; ``ringwing calibrate`` computes them), so that the file is bit for bit the same
+    whatever they are.
+    """
     from .._version import __version__
     from ..aero.registry import get_model
 
     return {
-        "format": "ringwing calibrated aero model, format 1",
+        "format": "ringwing calibrated aero model, format 2",
         "name": CALIBRATED_NAME,
         "base_model": BASE_MODEL,
         "base_table_digest": get_model(BASE_MODEL).data_digest(),
@@ -274,13 +302,15 @@ def data_record(calibration: dict, when: str | None = None) -> dict:
             "source": "tab:AoAComparisonStats (L3 is launch 5 of tab:LaunchComparisonStats)",
             "data": "distance and time aloft of each launch, weighted by the measured sigmas with the "
             "launch values' uncertainties propagated (effective variance)",
-            "launches_file_sha256": launches_digest(),
+            "training_rows_sha256": training_digest(launches_path),
         },
         "validated_on": {
             "launches": list(VALIDATION),
             "source": "tab:LaunchComparisonStats (launch 5 = L3 left out)",
+            "results": "not stored: ringwing calibrate computes them, so that no validation number is in "
+            "this file",
         },
-        "calibration": calibration,
+        "calibration": {k: v for k, v in calibration.items() if k not in VALIDATION_KEYS},
         "date": when or datetime.date.today().isoformat(),
         "ringwing_version": __version__,
         "command": "python -m ringwing.experiment.calibration",
@@ -289,12 +319,17 @@ def data_record(calibration: dict, when: str | None = None) -> dict:
     }
 
 
-def write(out_dir=None, when: str | None = None) -> Path:
-    """Run the calibration and write :data:`DATA_FILE` into ``out_dir`` (default: the package's data)."""
+def write(out_dir=None, when: str | None = None, launches_path=None) -> Path:
+    """Run the calibration and write :data:`DATA_FILE` into ``out_dir`` (default: the package's data).
+
+    ``launches_path`` is a launches file to calibrate on instead of the shipped one (the test that
+    no validation number reaches the file).
+    """
     out = Path(out_dir) if out_dir is not None else Path(str(resources.files("ringwing").joinpath("data")))
     out.mkdir(parents=True, exist_ok=True)
     path = out / DATA_FILE
-    path.write_text(json.dumps(data_record(calibrate(), when), indent=2) + "\n", encoding="utf-8")
+    record = data_record(calibrate(launches_path), when, launches_path)
+    path.write_text(json.dumps(record, indent=2) + "\n", encoding="utf-8")
     return path
 
 

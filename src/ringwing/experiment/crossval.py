@@ -54,7 +54,8 @@ def _detail(p: pv.Prediction, model: pv.PredictiveModel, names) -> dict:
         "mean": dict(zip(QUANTITY_KEYS, map(float, p.mean), strict=True)),
         "sigma": dict(zip(QUANTITY_KEYS, map(float, p.sigma), strict=True)),
         "sigma_terms": {
-            term: dict(zip(QUANTITY_KEYS, map(float, np.sqrt(v)), strict=True)) for term, v in p.variances.items()
+            term: dict(zip(QUANTITY_KEYS, map(float, np.sqrt(v)), strict=True))
+            for term, v in p.variances.items()
         },
         "z": dict(zip(QUANTITY_KEYS, map(float, p.z()), strict=True)),
     }
@@ -71,7 +72,14 @@ def coverage(inside, level: float) -> dict:
     k, n = int(inside.sum()), int(inside.size)
     ci = binomtest(k, n, level).proportion_ci(0.95, method="exact")
     low, high = float(ci.low), float(ci.high)
-    return {"inside": k, "of": n, "fraction": k / n, "nominal": level, "ci95": [low, high], "consistent": low <= level <= high}
+    return {
+        "inside": k,
+        "of": n,
+        "fraction": k / n,
+        "nominal": level,
+        "ci95": [low, high],
+        "consistent": low <= level <= high,
+    }
 
 
 def reliability(z, levels=RELIABILITY_LEVELS) -> list[dict]:
@@ -104,8 +112,9 @@ def _check_names(launches) -> None:
         for name in m.names:
             if name in seen:
                 raise ValueError(
-                    f"launches: the name {name!r} is given to rows {seen[name]!r} and {m.id!r}; one flight is one "
-                    "row (launch 5 = L3 is one row with an alias), or it would train the fold that holds it out"
+                    f"launches: the name {name!r} is given to rows {seen[name]!r} and {m.id!r}; one flight "
+                    "is one row (launch 5 = L3 is one row with an alias), or it would train the fold that "
+                    "holds it out"
                 )
             seen[name] = m.id
 

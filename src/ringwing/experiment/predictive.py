@@ -135,8 +135,12 @@ def variance_terms(setup: _Setup, launches, scales: dict) -> Terms:
     pred = np.stack([batch.column(q) for q in QUANTITIES], axis=1).reshape(len(blocks), n, 2)
     if not np.all(np.isfinite(pred)):
         bad = int(np.argwhere(~np.isfinite(pred))[0][1])
-        reason = next(iter(batch.refused.values()), "a flight did not land") if batch.refused else "no landing"
-        raise ValueError(f"launch {launches[bad].id}: the model refused a flight of its prediction ({reason})")
+        reason = (
+            next(iter(batch.refused.values()), "a flight did not land") if batch.refused else "no landing"
+        )
+        raise ValueError(
+            f"launch {launches[bad].id}: the model refused a flight of its prediction ({reason})"
+        )
     kinds = np.array([kind for kind, _, _ in blocks])
     launch_var = (((pred[kinds == "launch"] - pred[0]) / PROPAGATION_STEP) ** 2).sum(axis=0)
     ends = pred[kinds == "table"].reshape(len(setup.family), 2, n, 2)
@@ -155,7 +159,9 @@ def discrepancy(residuals: np.ndarray, variance: np.ndarray, prediction: np.ndar
     from scipy.optimize import brentq
 
     if dof <= 0:
-        raise ValueError(f"dof: {dof:g} degrees of freedom; more training launches than half the scales needed")
+        raise ValueError(
+            f"dof: {dof:g} degrees of freedom; more training launches than half the scales needed"
+        )
 
     def excess(tau):
         return float(np.sum(residuals**2 / (variance + (tau * prediction) ** 2))) - dof
@@ -261,7 +267,9 @@ class PredictiveModel:
         for c in self.candidates:
             if c.names == tuple(names):
                 return c
-        raise ValueError(f"names: {tuple(names)!r} was not a candidate; candidates: {[c.names for c in self.candidates]}")
+        raise ValueError(
+            f"names: {tuple(names)!r} was not a candidate; candidates: {[c.names for c in self.candidates]}"
+        )
 
 
 def fit(train, base_model: str = BASE_MODEL, candidates=CANDIDATES) -> PredictiveModel:
@@ -356,5 +364,7 @@ def predict_launches(model: PredictiveModel, launches, names=None, measured: boo
             "discrepancy": (candidate.tau * terms.prediction[i]) ** 2,
         }
         value = np.array([getattr(m, QUANTITIES[q][0]) for q in QUANTITIES]) if measured else None
-        out.append(Prediction(m.id, terms.prediction[i], variances, value, dict(candidate.scales), model.train))
+        out.append(
+            Prediction(m.id, terms.prediction[i], variances, value, dict(candidate.scales), model.train)
+        )
     return out
