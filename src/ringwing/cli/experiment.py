@@ -502,6 +502,14 @@ def cmd_calibrate(args) -> int:
         f"{result['validation_mape_time_pct_after']:11.1f}"
     )
     print(
+        f"on the launches no choice saw but the hand pick of the pair "
+        f"({', '.join(result['unseen_validation'])}; docs/aero.md, 'What saw which measurement'): "
+        f"distance {result['unseen_validation_mape_distance_pct_before']:.1f} -> "
+        f"{result['unseen_validation_mape_distance_pct_after']:.1f} %, time aloft "
+        f"{result['unseen_validation_mape_time_pct_before']:.1f} -> "
+        f"{result['unseen_validation_mape_time_pct_after']:.1f} %"
+    )
+    print(
         f"training set MAPE: distance {result['train_mape_distance_pct_before']:.1f} -> "
         f"{result['train_mape_distance_pct_after']:.1f} %, time aloft "
         f"{result['train_mape_time_pct_before']:.1f} -> {result['train_mape_time_pct_after']:.1f} %"

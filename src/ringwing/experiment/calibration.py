@@ -215,6 +215,7 @@ def calibrate(launches_path=None, fitted: dict | None = None) -> dict:
         "train_mape_time_pct_before": float(np.mean(np.abs(before_t[:, 1]))),
         "train_mape_time_pct_after": float(np.mean(np.abs(after_t[:, 1]))),
         "train_errors": _error_rows(list(TRAIN), before_t, after_t),
+        **_unseen_mape(validation, before_v, after_v),
         "fit": {
             "base_model": BASE_MODEL,
             "converged": result.converged,
@@ -230,6 +231,18 @@ def calibrate(launches_path=None, fitted: dict | None = None) -> dict:
             "n_flights": result.n_flights,
         },
     }
+    return out
+
+
+def _unseen_mape(validation, before: np.ndarray, after: np.ndarray) -> dict:
+    """The validation MAPE over the launches whose outcomes no choice saw (:mod:`.provenance`)."""
+    from .provenance import unseen
+
+    keep = np.array([m.id in unseen() for m in validation])
+    out = {"unseen_validation": [m.id for m, k in zip(validation, keep, strict=True) if k]}
+    for q, column in (("distance", 0), ("time", 1)):
+        for when, errors in (("before", before), ("after", after)):
+            out[f"unseen_validation_mape_{q}_pct_{when}"] = float(np.mean(np.abs(errors[keep, column])))
     return out
 
 
@@ -277,6 +290,11 @@ VALIDATION_KEYS = (
     "validation_mape_distance_pct_after",
     "validation_mape_time_pct_before",
     "validation_mape_time_pct_after",
+    "unseen_validation",
+    "unseen_validation_mape_distance_pct_before",
+    "unseen_validation_mape_distance_pct_after",
+    "unseen_validation_mape_time_pct_before",
+    "unseen_validation_mape_time_pct_after",
 )
 
 
