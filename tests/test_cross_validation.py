@@ -94,6 +94,24 @@ def test_reliability_counts_central_intervals():
     assert low == pytest.approx(0.0676, abs=1e-4) and high == pytest.approx(0.9324, abs=1e-4)
 
 
+def test_the_reliability_figure_draws_the_result_without_flying(cheap, monkeypatch):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from ringwing.analysis import batch
+    from ringwing.plotting.reliability import plot_reliability
+
+    def no_flights(*args, **kwargs):
+        raise AssertionError("the figure flew a flight")
+
+    monkeypatch.setattr(batch, "simulate_many", no_flights)
+    fig = plot_reliability(cheap)
+    left, right = fig.axes
+    observed = left.containers[0].lines[0].get_ydata()  # the first series' points: its fractions
+    np.testing.assert_allclose(observed, [r["fraction"] for r in cheap["reliability"]])
+    assert [t.get_text() for t in right.get_yticklabels()] == ["launch1", "launch3", "L2", "L4"]
+
+
 def test_one_flight_in_two_rows_is_refused(tmp_path):
     duplicate = dataclasses.replace(ROWS["launch5"], id="L3", aliases=())
     with pytest.raises(ValueError, match="launches: the name 'L3' is given to rows 'launch5' and 'L3'"):

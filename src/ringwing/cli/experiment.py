@@ -22,8 +22,8 @@ DESCRIPTIONS = {
     "tracks": "print the tracks of a Tracker .trk/.trz, a Tracker table or a track CSV",
     "combine": "combine one launch value measured by several cameras (VALUE,STAT,SYS each)",
     "compare": "observed flights against the model: RMSE, deviations, corridors, landing, torque flips",
-    "calibrate": "fit the table's lift and drag scales on L1-L4 and validate them on launches 1-4; "
-    "--cross-validate: leave one launch out",
+    "calibrate": "fit lift and drag scales on L1-L4, validate on launches 1-4 "
+    "(--cross-validate: leave one out)",
     "predict": predict.DESCRIPTION,
 }
 #: Flight flags that ``compare`` without files would ignore: it flies the measured launches with

@@ -145,7 +145,7 @@ def cross_validate(
         over the held-out quantities), ``coverage_68_binomial``/``_95_binomial`` (counts and exact
         95 % intervals), ``reliability`` (observed against nominal coverage), ``details`` (per fold
         the choices made and every variance term), ``uncalibrated`` (the same for the table as is,
-        with its own discrepancy), ``base_model``, ``candidates``, ``seconds``.
+        with its own discrepancy), ``base_model``, ``candidates``, ``n_flights``, ``seconds``.
     """
     from .launches import load_launches
 
@@ -158,8 +158,10 @@ def cross_validate(
     if () not in candidates:
         candidates = [(), *candidates]
     rows = {"chosen": ([], []), "uncalibrated": ([], [])}
+    flights = 0
     for held in launches:
         model = pv.fit([m for m in launches if m.id != held.id], base_model, candidates)
+        flights += sum(c.n_flights for c in model.candidates)
         for key, names in (("chosen", None), ("uncalibrated", ())):
             p = pv.predict_launches(model, [held], names=names)[0]
             rows[key][0].append(_fold_row(p))
@@ -167,5 +169,6 @@ def cross_validate(
     out = _summary(*rows["chosen"])
     out["uncalibrated"] = _summary(*rows["uncalibrated"])
     out.update(base_model=base_model, candidates=[list(c) for c in candidates])
+    out["n_flights"] = flights  # of the fits (the predictions add 2 x 17 per fold)
     out["seconds"] = time.perf_counter() - started
     return out
