@@ -209,7 +209,7 @@ def draw_flight(spec, compare_name=None) -> dict:
     other = _compare(spec, compare_name, [])
     return {
         "figure_3d": figure_3d(views.trajectory_3d(exploration, other)),
-        "summary": views.summary_rows(exploration, other),
+        "summary": views.summary_rows(exploration, other, compute.prediction(spec)),
     }
 
 

@@ -292,12 +292,55 @@ def study(spec: dict) -> Study:
     return _study(canonical(spec))
 
 
+#: The ring, launch fields and air of the measured flights the predictive interval is fitted on.
+PREDICTIVE_RING = "xzylo-painted"
+
+
+@functools.lru_cache(maxsize=2)
+def _predictive_model(base_model: str):
+    from ..experiment import predictive as pv
+    from ..experiment.launches import load_launches
+
+    return pv.fit(load_launches(), base_model)
+
+
+@functools.lru_cache(maxsize=MEMO_SIZE)
+def _prediction(key: str):
+    from ..experiment import predictive as pv
+    from ..experiment.predict_launch import SIGMA_FIELDS, as_measured, check_sigmas
+
+    spec = json.loads(key)
+    if spec.get("disc") or (spec.get("ring") or {}).get("name") != PREDICTIVE_RING or spec.get("wind"):
+        return None
+    _, launch = objects(spec)
+    if launch.aoa_deg != 0.0 or launch.roll_deg != 0.0:
+        return None
+    given = spec.get("uncertainties") or {}
+    sigmas = check_sigmas({name: float(given[name]) for name in SIGMA_FIELDS if name in given})
+    with _lock, warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the nominal flight's notices say what the model warns of
+        model = _predictive_model(pv.BASE_MODEL)
+        return pv.predict_launches(model, [as_measured(launch, sigmas, PREDICTIVE_RING)], measured=False)[0]
+
+
+def prediction(spec: dict):
+    """The predictive distribution of the spec's launch (:mod:`ringwing.experiment.predictive`), or None.
+
+    Fitted on the 8 measured flights of the paper's tables (the painted X-Zylo leaving the launcher
+    at AoA 0 in still air), with the spec's launch-value uncertainties (the paper's for launch 1
+    where the form gives none); None for another body, a wind, or an initial AoA or roll.
+    """
+    return _prediction(canonical({k: v for k, v in spec.items() if k not in ("aero", "compare")}))
+
+
 def warm() -> None:
-    """Fly the default inputs once: loads (or compiles) the flight core and the batch core."""
+    """Fly the default inputs once: loads (or compiles) the flight core and the batch core, and
+    fits the predictive intervals' model."""
     from .inputs import default_form, read_form
 
     spec, _ = read_form(default_form())
     explore(spec)
+    prediction(spec)  # fits the predictive model on the measured flights once (about 2 s)
 
 
 __all__ = [
@@ -310,6 +353,7 @@ __all__ = [
     "environment",
     "explore",
     "objects",
+    "prediction",
     "settings",
     "study",
     "warm",

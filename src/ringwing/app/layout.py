@@ -325,6 +325,14 @@ def _flight_tab():
                 className="downloads",
             ),
             html.Table(id="summary", className="summary"),
+            html.P(
+                "corridor: the paper's spread of this model under the launch and CFD uncertainties. "
+                "predictive: where a measured flight of these launch values should land, fitted on the "
+                "paper's 8 measured flights (k-omega-sst@2 with the table family, the fit's covariance and "
+                "the model discrepancy they show; painted X-Zylo from the launcher in still air only; "
+                "docs/experiment.md).",
+                className="hint",
+            ),
             _observations(),
         ],
     )

@@ -228,12 +228,20 @@ SUMMARY_ROWS = (
 )
 
 
-def summary_rows(exploration, compare=None) -> tuple[list[str], list[list[str]]]:
+#: Summary rows that get the predictive intervals beside the corridor: key -> index in Prediction.
+PREDICTIVE_ROWS = {"distance_m": 0, "time_aloft_s": 1}
+
+
+def summary_rows(exploration, compare=None, prediction=None) -> tuple[list[str], list[list[str]]]:
     """The summary table: header and rows of text (quantity, nominal, corridor, second model).
 
     Distance, time aloft, heights and drifts with their corridor where the
     corridor gives one, the torque flips (time, place, angle of attack) and
-    the flight phases.
+    the flight phases.  With a ``prediction`` (:class:`ringwing.experiment.Prediction`), the
+    distance and time aloft rows are followed by its 68 % and 95 % intervals in the corridor's
+    column, labelled as predictive: the corridor is the paper's spread of the model under its
+    uncertainties, the predictive interval adds the table family and the discrepancy the measured
+    flights show (docs/experiment.md).
     """
     summary = exploration.summary
     band = exploration.corridor.summary if exploration.corridor is not None else {}
@@ -248,6 +256,8 @@ def summary_rows(exploration, compare=None) -> tuple[list[str], list[list[str]]]
         )
         row = [f"{name} [{unit}]", _number(summary[key], digits), corridor]
         rows.append(row + ([_number(other.get(key), digits)] if other else []))
+        if prediction is not None and key in PREDICTIVE_ROWS:
+            rows += _predictive_rows(prediction, PREDICTIVE_ROWS[key], digits, bool(other))
     rows.append(
         ["torque flips", str(len(summary["torque_flips"])), ""]
         + ([str(len(other["torque_flips"]))] if other else [])
@@ -258,6 +268,19 @@ def summary_rows(exploration, compare=None) -> tuple[list[str], list[list[str]]]
     rows += [row + ([phase] if other else []) for row, phase in _phase_rows(summary, other)]
     rows.append(["termination", summary["termination"], ""] + ([other["termination"]] if other else []))
     return header, rows
+
+
+def _predictive_rows(prediction, i: int, digits: int, other: bool) -> list[list[str]]:
+    mean, sigma = prediction.mean[i], prediction.sigma[i]
+    rows = []
+    for level in ("68", "95"):
+        low, high = prediction.interval(level)[:, i]
+        centre = f"{_number(mean, digits)} +- {_number(sigma, digits)}" if level == "68" else ""
+        label = f"  predictive {level} % ({len(prediction.train)} measured flights)"
+        rows.append(
+            [label, centre, f"{_number(low, digits)} to {_number(high, digits)}"] + ([""] if other else [])
+        )
+    return rows
 
 
 def _phase_text(phases, key, digits=2, unit="s") -> str:

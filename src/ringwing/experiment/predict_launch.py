@@ -58,7 +58,8 @@ def check_sigmas(sigmas: dict | None) -> dict[str, float]:
     return out
 
 
-def _as_measured(launch, sigmas: dict, ring: str):
+def as_measured(launch, sigmas: dict, ring: str):
+    """``launch`` (a :class:`ringwing.Launch`) with ``sigmas`` as a MeasuredLaunch without outcomes."""
     from .launches import MeasuredLaunch
 
     for name, allowed in FIXED_FIELDS.items():
@@ -132,7 +133,7 @@ def predict(
         target = launch
     elif isinstance(launch, Launch):
         ring = rows[0].ring if rows else "xzylo-painted"
-        target = _as_measured(launch, check_sigmas(sigmas), ring)
+        target = as_measured(launch, check_sigmas(sigmas), ring)
     else:
         raise ValueError(
             f"launch: {type(launch).__name__} is not allowed; a measured launch's name, a MeasuredLaunch or "
