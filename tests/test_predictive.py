@@ -153,6 +153,8 @@ def test_launch_values_are_predicted_without_a_measurement_term():
         (lambda: predict("launch2", train=["launch2", "L1"]), "train: 'launch2' is the launch predicted"),
         (lambda: predict("launch2", train=["L9"]), "train: 'L9' not measured launches"),
         (lambda: predict("L1", sigmas={"speed": 0.1}), "sigmas: a measured launch carries its own"),
+        (lambda: predict("L1", train=["L2", "L4"]), "train: 2 launches given; at least 3 are needed"),
+        (lambda: predict("L1", candidates=[("cop",)]), "candidates: cop not allowed; the scales are cl, cd"),
         (
             lambda: predict(rw.Launch(speed=16, angle_deg=10, spin_hz=20, aoa_deg=3)),
             "launch.aoa_deg: 3 is not allowed",

@@ -50,6 +50,7 @@ def _detail(p: pv.Prediction, model: pv.PredictiveModel, names) -> dict:
         "scales": dict(fit.scales),
         "tau_pct": {k: 100.0 * float(t) for k, t in zip(QUANTITY_KEYS, fit.tau, strict=True)},
         "aicc": {"+".join(c.names) or "none": float(c.aicc) for c in model.candidates},
+        "converged": {"+".join(c.names) or "none": bool(c.converged) for c in model.candidates},
         "measured": dict(zip(QUANTITY_KEYS, map(float, p.measured), strict=True)),
         "mean": dict(zip(QUANTITY_KEYS, map(float, p.mean), strict=True)),
         "sigma": dict(zip(QUANTITY_KEYS, map(float, p.sigma), strict=True)),

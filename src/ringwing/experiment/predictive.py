@@ -45,6 +45,10 @@ from .fit import FitParameter, solve
 BASE_MODEL = "k-omega-sst@2"
 #: The candidate sets of fitted scale factors; AICc on the training launches picks one.
 CANDIDATES = ((), ("cd",), ("cl",), ("cl", "cd"))
+#: The scales a candidate may fit (the lift and drag of the table, as the calibration does).
+SCALES = ("cl", "cd")
+#: Fewest training launches: AICc needs n - k - 1 > 0 with 2 data per launch and k = 2 + 2.
+MIN_TRAIN = 3
 #: Least-squares passes, each with the variances (and tau) at the previous pass's result.
 FIT_PASSES = 2
 #: Relative step of the scales' finite differences (the calibration term's Jacobian).
@@ -221,14 +225,16 @@ def fit_candidate(setup: _Setup, train, names=()) -> CandidateFit:
     measured = np.array([[getattr(m, QUANTITIES[q][0]) for q in QUANTITIES] for m in train])
     scales = {name: 1.0 for name in names}
     covariance, converged, flights = np.zeros((0, 0)), True, 0
+    converged_all = True
     for _ in range(FIT_PASSES if names else 0):
         terms = variance_terms(setup, train, scales)
         tau = _taus(terms, measured, len(names))
         sigma = np.sqrt(terms.known() + (tau * terms.prediction) ** 2)
-        specs = [FitParameter(name, 1.0) for name in names]
+        specs = [FitParameter(name, scales[name]) for name in names]  # from the previous pass
         result = solve(LaunchTableProblem(train, sigma, specs), setup.simulate)
         scales = {name: float(result.values[name]) for name in names}
         covariance, converged = np.asarray(result.covariance, dtype=float), result.converged
+        converged_all = converged_all and converged
         flights += terms.n_flights + result.n_flights
     terms = variance_terms(setup, train, scales)
     tau = _taus(terms, measured, len(names))
@@ -236,9 +242,9 @@ def fit_candidate(setup: _Setup, train, names=()) -> CandidateFit:
     r2 = (measured - terms.prediction) ** 2 / variance
     n, k = measured.size, len(names) + 2  # the scales and the two taus
     nll2 = float(np.sum(r2 + np.log(2.0 * math.pi * variance)))
-    aicc = nll2 + 2 * k + (2 * k * (k + 1) / (n - k - 1) if n - k - 1 > 0 else math.inf)
+    aicc = nll2 + 2 * k + 2 * k * (k + 1) / (n - k - 1)
     return CandidateFit(
-        names, scales, covariance, tau, float(r2.sum()), aicc, n, converged, flights + terms.n_flights
+        names, scales, covariance, tau, float(r2.sum()), aicc, n, converged_all, flights + terms.n_flights
     )
 
 
@@ -290,11 +296,22 @@ def fit(train, base_model: str = BASE_MODEL, candidates=CANDIDATES) -> Predictiv
     """
     train = list(train)
     candidates = [tuple(c) for c in candidates]
-    if not train or not candidates:
-        raise ValueError("train, candidates: at least one training launch and one candidate are required")
+    if len(train) < MIN_TRAIN:
+        raise ValueError(
+            f"train: {len(train)} launches given; at least {MIN_TRAIN} are needed (two scales and the two "
+            "discrepancy sigmas from the distances and times of the training launches)"
+        )
+    if not candidates:
+        raise ValueError("candidates: none given; at least one set of scales (() for the table as is)")
+    unknown = sorted({name for c in candidates for name in c} - set(SCALES))
+    if unknown:
+        raise ValueError(f"candidates: {', '.join(unknown)} not allowed; the scales are {', '.join(SCALES)}")
     setup = _setup(base_model, _one_ring(train))
     fits = [fit_candidate(setup, train, names) for names in candidates]
-    chosen = min(fits, key=lambda c: c.aicc)
+    converged = [c for c in fits if c.converged]  # a fit that did not converge is never chosen
+    if not converged:
+        raise ValueError(f"train: no candidate fit converged on {', '.join(m.id for m in train)}")
+    chosen = min(converged, key=lambda c: c.aicc)
     return PredictiveModel(base_model, tuple(m.id for m in train), chosen, fits)
 
 
