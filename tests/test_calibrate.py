@@ -148,3 +148,16 @@ def test_ringwing_calibrate_prints_the_table_in_under_30_s():
         ).stdout
     )
     assert set(data) >= KEYS
+
+
+def test_the_validation_on_the_launches_no_choice_saw(result):
+    """Launch 1's measured time is a threshold of the tables' tests (docs/aero.md, 'What saw which
+    measurement'): the honest validation is on launches 2-4; issue 19 measured 5.76 % and 4.19 %."""
+    assert result["unseen_validation"] == ["launch2", "launch3", "launch4"]
+    after = [r for r in result["validation"] if r["launch"] != "launch1"]
+    assert result["unseen_validation_mape_distance_pct_after"] == pytest.approx(
+        np.mean([abs(r["distance_err_pct_after"]) for r in after])
+    )
+    assert result["unseen_validation_mape_distance_pct_after"] == pytest.approx(5.76, abs=0.01)
+    assert result["unseen_validation_mape_time_pct_after"] == pytest.approx(4.19, abs=0.01)
+    assert result["unseen_validation_mape_distance_pct_before"] == pytest.approx(6.83, abs=0.01)

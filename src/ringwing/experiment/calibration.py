@@ -23,8 +23,9 @@ uncertainties (chi^2/dof above 1), so the fitted scales' uncertainties are widen
 ratio sqrt(chi^2/dof) (the rule of :mod:`.combine`, when it exceeds 1).
 
 ``python -m ringwing.experiment.calibration [OUT_DIR]`` writes the calibrated model's data file
-:data:`DATA_FILE` (the fit, its provenance, the validation); ``ringwing calibrate`` prints the
-same calibration; the registry flies it as ``k-omega-sst@2-calibrated``
+:data:`DATA_FILE` (the fit and its provenance; no validation result, so that a validation
+launch's numbers cannot change it: tests/test_no_hidden_choice.py); ``ringwing calibrate`` prints
+the same calibration with its validation; the registry flies it as ``k-omega-sst@2-calibrated``
 (:mod:`ringwing.aero.registry`).
 """
 

@@ -20,8 +20,12 @@ each term's derivatives taken by finite differences in one batch of flights):
   need none.  The ``p`` fitted scales are shared by the two quantities, so each quantity's degrees
   of freedom are ``n - p/2``.
 
-The fit (:func:`fit`) is weighted least squares with these variances (the discrepancy included),
-so its covariance needs no Birge widening: ``tau`` is re-estimated at each pass
+The first-order Gaussian matches 2000 Monte Carlo draws of the same terms to 0.2 m and 10 ms in
+its 68 % and 95 % bounds (launch 2 held out; ``docs/reliability.py``).
+
+The fit (:func:`fit`) is weighted least squares with these variances (the discrepancy included;
+the calibration term is the fit's own result, not a weight), so its covariance needs no Birge
+widening: ``tau`` is re-estimated at each pass
 (:data:`FIT_PASSES`) and once more at the result.  Which scales are fitted is chosen from
 :data:`CANDIDATES` by AICc (Hurvich and Tsai, Biometrika 76 (1989) 297) of the Gaussian likelihood
 of the training data, every candidate with its own ``tau``: the training launches alone decide.
