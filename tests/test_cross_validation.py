@@ -43,6 +43,13 @@ def cheap():
 
 def test_the_pinned_keys(cheap):
     assert set(cheap) >= TOP_KEYS and set(cheap["uncalibrated"]) >= TOP_KEYS
+    assert cheap["table_family"] == [
+        "sep_onset_deg",
+        "sep_width_deg",
+        "drag_exponent",
+        "cn90",
+        "cop_exponent",
+    ]
     assert [f["held_out"] for f in cheap["folds"]] == ["launch1", "launch3", "L2", "L4"]
     assert all(set(f) == FOLD_KEYS for f in cheap["folds"] + cheap["uncalibrated"]["folds"])
     json.dumps(cheap, allow_nan=False)  # plain JSON, no NaN
@@ -83,6 +90,14 @@ def test_a_held_out_launchs_numbers_move_only_its_own_errors(cheap):
         assert again["details"][i][key] == cheap["details"][i][key], key
     assert again["folds"][i]["distance_err_pct"] != cheap["folds"][i]["distance_err_pct"]
     assert again["details"][0]["aicc"] != cheap["details"][0]["aicc"]  # L2 trains the launch1 fold
+
+
+def test_any_base_model_a_table_without_a_family_has_no_table_term():
+    result = crossval.cross_validate(launches=SUBSET, candidates=CHEAP, base_model="k-omega-sst@1")
+    assert result["base_model"] == "k-omega-sst@1" and result["table_family"] == []
+    assert all(d["sigma_terms"]["table"] == {"distance": 0.0, "time_aloft": 0.0} for d in result["details"])
+    # version 1 flies launch 1 short (README: -10.2 % to +1.3 % in distance)
+    assert result["uncalibrated"]["folds"][0]["distance_err_pct"] < 0
 
 
 def test_reliability_counts_central_intervals():

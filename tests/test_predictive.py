@@ -9,6 +9,7 @@ prediction against its training set (the held-out measurement enters nothing but
 from __future__ import annotations
 
 import dataclasses
+import json
 import math
 
 import numpy as np
@@ -205,3 +206,17 @@ def write_launches(path, rows):
         lines.append(",".join(cells))
     path.write_text("\n".join(lines) + "\n", encoding="utf-8")
     return path
+
+
+def test_ringwing_predict_json_is_the_api(held_out_launch2, capsys):
+    from ringwing.cli import main
+
+    assert main(["predict", "launch2", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert set(out) == {"launch", "base_model", "train", "scales", "distance_m", "time_aloft_s"}
+    p = held_out_launch2
+    for i, q in enumerate(("distance_m", "time_aloft_s")):
+        assert set(out[q]) == {"mean", "sigma", "sigma_terms", "interval_68", "interval_95", "measured"}
+        assert out[q]["interval_95"] == pytest.approx(list(p.interval("95")[:, i]), rel=1e-12)
+        assert out[q]["sigma_terms"]["discrepancy"] == pytest.approx(p.variances["discrepancy"][i] ** 0.5)
+    assert out["distance_m"]["measured"] == 39.7 and out["train"] == list(p.train)

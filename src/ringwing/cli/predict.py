@@ -177,6 +177,10 @@ def cmd_cross_validate(args) -> int:
         f"(launch 5 = L3 is one flight); scales chosen in each fold by AICc from "
         f"{', '.join('+'.join(c) or 'none' for c in result['candidates'])}"
     )
+    family = (
+        ", ".join(result["table_family"]) or f"none ({result['base_model']} has no family: no table term)"
+    )
+    print(f"table family in the intervals: {family}")
     header = f"{'held out':10s}{'fitted':>10s}{'dist err %':>12s}{'in 68/95':>10s}"
     header += f"{'time err %':>12s}{'in 68/95':>10s}"
     for title, part in (

@@ -146,7 +146,9 @@ def cross_validate(
         over the held-out quantities), ``coverage_68_binomial``/``_95_binomial`` (counts and exact
         95 % intervals), ``reliability`` (observed against nominal coverage), ``details`` (per fold
         the choices made and every variance term), ``uncalibrated`` (the same for the table as is,
-        with its own discrepancy), ``base_model``, ``candidates``, ``n_flights``, ``seconds``.
+        with its own discrepancy), ``base_model``, ``candidates``, ``table_family`` (the shape
+        parameters of the table term; empty for a model without a family, whose table term is 0),
+        ``n_flights``, ``seconds``.
     """
     from .launches import load_launches
 
@@ -170,6 +172,7 @@ def cross_validate(
     out = _summary(*rows["chosen"])
     out["uncalibrated"] = _summary(*rows["uncalibrated"])
     out.update(base_model=base_model, candidates=[list(c) for c in candidates])
+    out["table_family"] = list(pv._setup(base_model, launches[0].ring).family)  # [] for a table without one
     out["n_flights"] = flights  # of the fits (the predictions add 2 x 17 per fold)
     out["seconds"] = time.perf_counter() - started
     return out
