@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from ringwing.aero import reconstruction
+from ringwing.aero import reconstruction, reconstruction_v1
 from ringwing.experiment import calibration as cal
 from ringwing.experiment import launches as launches_module
 from ringwing.experiment import provenance
@@ -22,6 +22,8 @@ from ringwing.experiment.launches import load_launches
 from tests.test_predictive import write_launches
 
 WHEN = "2000-01-01"
+#: The modules that rebuild the shipped tables (each has write_tables(directory) and DATA_DIR).
+TABLE_BUILDERS = (reconstruction, reconstruction_v1)
 #: Every number of a flight this test changes, and by how much (factor).
 CHANGES = {
     "distance_m": 1.15,
@@ -84,11 +86,14 @@ def test_no_shipped_file_changes_with_an_unseen_flights_numbers(tmp_path, monkey
     monkeypatch.setattr(launches_module, "load_launches", lambda path=None: original(path or changed))
     assert load_launches is not launches_module.load_launches
     assert launches_module.load_launches()[1].distance_m == pytest.approx(39.7 * 1.15)
-    reconstruction.write_tables(tmp_path / "tables")
+    for builder in TABLE_BUILDERS:
+        builder.write_tables(tmp_path / "tables" / builder.__name__)
     cal.write(tmp_path / "moved_default", when=WHEN)
     monkeypatch.undo()
-    regenerated = _files(tmp_path / "tables")
-    assert regenerated == {name: (reconstruction.DATA_DIR / name).read_bytes() for name in regenerated}
+    for builder in TABLE_BUILDERS:
+        regenerated = _files(tmp_path / "tables" / builder.__name__)
+        assert regenerated, builder.__name__
+        assert regenerated == {name: (builder.DATA_DIR / name).read_bytes() for name in regenerated}
     assert (tmp_path / "moved_default" / cal.DATA_FILE).read_bytes() == shipped.read_bytes()
 
 
