@@ -19,7 +19,7 @@ from scipy.stats import norm
 from ringwing.cli import main
 from ringwing.experiment import crossval
 from ringwing.experiment.launches import load_launches
-from tests.test_predictive import write_launches
+from tests._launch_files import write_launches
 
 FOLD_KEYS = {
     "held_out",

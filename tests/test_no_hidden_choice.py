@@ -19,7 +19,7 @@ from ringwing.experiment import calibration as cal
 from ringwing.experiment import launches as launches_module
 from ringwing.experiment import provenance
 from ringwing.experiment.launches import load_launches
-from tests.test_predictive import write_launches
+from tests._launch_files import write_launches
 
 WHEN = "2000-01-01"
 #: The modules that rebuild the shipped tables (each has write_tables(directory) and DATA_DIR).

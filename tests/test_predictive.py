@@ -23,6 +23,7 @@ from ringwing.experiment import calibration as cal
 from ringwing.experiment import predictive as pv
 from ringwing.experiment.launches import load_launches
 from ringwing.experiment.predict_launch import check_sigmas, default_sigmas, predict
+from tests._launch_files import write_launches
 
 LAUNCHES = {m.id: m for m in load_launches()}
 
@@ -191,21 +192,6 @@ def _launches_file(tmp_path, change: dict, name="launches.csv"):
             m = dataclasses.replace(m, distance_m=m.distance_m * d, time_aloft_s=m.time_aloft_s * t)
         rows.append(m)
     return write_launches(tmp_path / name, rows)
-
-
-def write_launches(path, rows):
-    """Write measured launches in the shipped format (its header; floats as repr)."""
-    from ringwing.experiment.launches import FIELDS
-
-    lines = ["# test copy of ringwing/data/launches.csv", ",".join(FIELDS)]
-    for m in rows:
-        cells = [
-            ";".join(v) if isinstance(v, tuple) else (repr(v) if isinstance(v, float) else str(v))
-            for v in (getattr(m, f) for f in FIELDS)
-        ]
-        lines.append(",".join(cells))
-    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
-    return path
 
 
 def test_ringwing_predict_json_is_the_api(held_out_launch2, capsys):
