@@ -206,3 +206,11 @@ def test_ringwing_predict_json_is_the_api(held_out_launch2, capsys):
         assert out[q]["interval_95"] == pytest.approx(list(p.interval("95")[:, i]), rel=1e-12)
         assert out[q]["sigma_terms"]["discrepancy"] == pytest.approx(p.variances["discrepancy"][i] ** 0.5)
     assert out["distance_m"]["measured"] == 39.7 and out["train"] == list(p.train)
+
+
+def test_the_predicted_launchs_own_validity_is_warned_of():
+    from ringwing.validity import ValidityWarning
+
+    with pytest.warns(ValidityWarning, match="80 Hz is above 63 Hz"):
+        p = predict(rw.Launch(speed=16.0, angle_deg=10.0, spin_hz=80.0))
+    assert np.all(np.isfinite(p.sigma))

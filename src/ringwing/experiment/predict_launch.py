@@ -157,5 +157,8 @@ def predict(
                 f"train: {target.id!r} is the launch predicted; a held-out launch may not train its own "
                 "prediction"
             )
+    from ..flight import simulate
+
+    simulate(target.ring, target.launch(), aero=base_model)  # its own validity warnings, once, unhidden
     model = pv.fit(training, base_model, candidates)
     return pv.predict_launches(model, [target], measured=measured)[0]

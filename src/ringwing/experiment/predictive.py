@@ -85,7 +85,7 @@ def _setup(base_model: str, ring: str) -> _Setup:
 
     def simulate(**kwargs):
         # the propagation's steps of 0.1 sigma pass the table's spin limit (63 Hz) for launch 4 at
-        # 63 Hz; the launch's own validity is reported by the command that names it (ringwing predict)
+        # 63 Hz; the predicted launch's own validity is warned of by predict_launch.predict
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", ValidityWarning)
             return flights(**kwargs)
@@ -143,9 +143,7 @@ def variance_terms(setup: _Setup, launches, scales: dict) -> Terms:
     pred = np.stack([batch.column(q) for q in QUANTITIES], axis=1).reshape(len(blocks), n, 2)
     if not np.all(np.isfinite(pred)):
         bad = int(np.argwhere(~np.isfinite(pred))[0][1])
-        reason = (
-            next(iter(batch.refused.values()), "a flight did not land") if batch.refused else "no landing"
-        )
+        reason = next(iter(batch.refused.values()), "it did not land")
         raise ValueError(
             f"launch {launches[bad].id}: the model refused a flight of its prediction ({reason})"
         )
@@ -229,7 +227,6 @@ def fit_candidate(setup: _Setup, train, names=()) -> CandidateFit:
     measured = np.array([[getattr(m, QUANTITIES[q][0]) for q in QUANTITIES] for m in train])
     scales = {name: 1.0 for name in names}
     covariance, converged, flights = np.zeros((0, 0)), True, 0
-    converged_all = True
     for _ in range(FIT_PASSES if names else 0):
         terms = variance_terms(setup, train, scales)
         tau = _taus(terms, measured, len(names))
@@ -237,8 +234,8 @@ def fit_candidate(setup: _Setup, train, names=()) -> CandidateFit:
         specs = [FitParameter(name, scales[name]) for name in names]  # from the previous pass
         result = solve(LaunchTableProblem(train, sigma, specs), setup.simulate)
         scales = {name: float(result.values[name]) for name in names}
-        covariance, converged = np.asarray(result.covariance, dtype=float), result.converged
-        converged_all = converged_all and converged
+        covariance = np.asarray(result.covariance, dtype=float)
+        converged = converged and result.converged
         flights += terms.n_flights + result.n_flights
     terms = variance_terms(setup, train, scales)
     tau = _taus(terms, measured, len(names))
@@ -248,7 +245,7 @@ def fit_candidate(setup: _Setup, train, names=()) -> CandidateFit:
     nll2 = float(np.sum(r2 + np.log(2.0 * math.pi * variance)))
     aicc = nll2 + 2 * k + 2 * k * (k + 1) / (n - k - 1)
     return CandidateFit(
-        names, scales, covariance, tau, float(r2.sum()), aicc, n, converged_all, flights + terms.n_flights
+        names, scales, covariance, tau, float(r2.sum()), aicc, n, converged, flights + terms.n_flights
     )
 
 
