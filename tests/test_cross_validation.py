@@ -43,6 +43,7 @@ def cheap():
 
 def test_the_pinned_keys(cheap):
     assert set(cheap) >= TOP_KEYS and set(cheap["uncalibrated"]) >= TOP_KEYS
+    assert cheap["unseen"]["launches"] == ["launch3"] and cheap["unseen"]["of"] == 2  # no choice saw it
     assert cheap["table_family"] == [
         "sep_onset_deg",
         "sep_width_deg",
@@ -151,6 +152,12 @@ def test_the_full_cross_validation_on_the_command_line(capsys):
     assert result["coverage_68"] == 7 / 16 and result["coverage_95"] == 15 / 16
     assert result["coverage_68_binomial"]["consistent"] and result["coverage_95_binomial"]["consistent"]
     assert result["uncalibrated"]["coverage_68"] == 8 / 16
+    # on launches 2-4 only, which no choice saw (docs/aero.md): 7.56 % / 4.71 %, 3 and 5 of 6
+    unseen = result["unseen"]
+    assert unseen["launches"] == ["launch2", "launch3", "launch4"] and unseen["of"] == 6
+    assert unseen["mape_distance_pct"] == pytest.approx(7.56, abs=0.02)
+    assert unseen["mape_time_aloft_pct"] == pytest.approx(4.71, abs=0.02)
+    assert (unseen["inside_68"], unseen["inside_95"]) == (3, 5)
 
 
 @pytest.mark.parametrize(

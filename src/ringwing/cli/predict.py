@@ -203,6 +203,14 @@ def cmd_cross_validate(args) -> int:
             f"coverage 68 %: {c68['inside']}/{c68['of']} ({_ci(c68)}), "
             f"95 %: {c95['inside']}/{c95['of']} ({_ci(c95)})"
         )
+        unseen = part["unseen"]
+        if unseen["launches"]:
+            print(
+                f"  on the launches no choice saw ({', '.join(unseen['launches'])}): MAPE distance "
+                f"{unseen['mape_distance_pct']:.2f} %, time aloft {unseen['mape_time_aloft_pct']:.2f} %; "
+                f"inside 68 %: {unseen['inside_68']}/{unseen['of']}, "
+                f"95 %: {unseen['inside_95']}/{unseen['of']}"
+            )
     print(f"{result['seconds']:.1f} s")
     return 0
 

@@ -103,7 +103,23 @@ def _summary(folds: list[dict], details: list[dict]) -> dict:
         out[f"coverage_{level}_binomial"] = coverage(inside, nominal)
     z = [d["z"][q] for d in details for q in QUANTITY_KEYS]
     out["reliability"] = reliability(z)
+    out["unseen"] = _unseen(folds)
     out["details"] = details
+    return out
+
+
+def _unseen(folds: list[dict]) -> dict:
+    """The figures over the folds whose launch no choice saw (:func:`.provenance.unseen`)."""
+    from .provenance import unseen
+
+    kept = [f for f in folds if f["held_out"] in unseen()]
+    out = {"launches": [f["held_out"] for f in kept], "of": 2 * len(kept)}
+    if not kept:
+        return out
+    out["mape_distance_pct"] = float(np.mean([abs(f["distance_err_pct"]) for f in kept]))
+    out["mape_time_aloft_pct"] = float(np.mean([abs(f["time_aloft_err_pct"]) for f in kept]))
+    for level in pv.LEVELS:
+        out[f"inside_{level}"] = int(sum(f[f"{q}_in_{level}"] for f in kept for q in QUANTITY_KEYS))
     return out
 
 
@@ -144,7 +160,9 @@ def cross_validate(
         ``distance_in_68``, ``distance_in_95``, ``time_aloft_in_68``, ``time_aloft_in_95``),
         ``mape_distance_pct``, ``mape_time_aloft_pct``, ``coverage_68``, ``coverage_95`` (fractions
         over the held-out quantities), ``coverage_68_binomial``/``_95_binomial`` (counts and exact
-        95 % intervals), ``reliability`` (observed against nominal coverage), ``details`` (per fold
+        95 % intervals), ``reliability`` (observed against nominal coverage), ``unseen`` (the
+        same figures over the folds whose launch no choice saw, :func:`.provenance.unseen`),
+        ``details`` (per fold
         the choices made and every variance term), ``uncalibrated`` (the same for the table as is,
         with its own discrepancy), ``base_model``, ``candidates``, ``table_family`` (the shape
         parameters of the table term; empty for a model without a family, whose table term is 0),
