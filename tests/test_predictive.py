@@ -97,11 +97,14 @@ def test_the_discrepancy_solves_its_equation(residuals, variance, prediction, do
     f = np.full(r.size, prediction)
     tau = pv.discrepancy(r, v, f, dof)
     assert tau >= 0.0 and math.isfinite(tau)
-    excess = np.sum(r**2 / (v + (tau * f) ** 2)) - dof
+
+    def excess(t):
+        return np.sum(r**2 / (v + (t * f) ** 2)) - dof
+
     if tau == 0.0:
-        assert excess <= 0.0
-    else:
-        assert excess == pytest.approx(0.0, abs=1e-8 * dof)
+        assert excess(0.0) <= 0.0
+    else:  # the root, to a millionth of tau: the excess changes sign across it
+        assert excess(tau * (1 - 1e-6)) >= -1e-12 and excess(tau * (1 + 1e-6)) <= 1e-12
 
 
 def test_intervals_are_gaussian_quantiles():
