@@ -98,7 +98,8 @@ def test_the_shipped_model_is_this_calibration_with_its_provenance(result):
     assert record["base_model"] == "k-omega-sst@2" and record["name"] == NAME
     assert record["fitted_on"]["launches"] == list(cal.TRAIN)
     assert record["base_table_digest"] == get_model("k-omega-sst@2").data_digest()
-    assert record["fitted_on"]["launches_file_sha256"] == cal.launches_digest()
+    assert record["fitted_on"]["training_rows_sha256"] == cal.training_digest()
+    assert not set(cal.VALIDATION_KEYS) & set(record["calibration"])  # tests/test_no_hidden_choice.py
     # rerunning gives the shipped numbers: to 1e-7 of the scale (about 1e-6 of its one-sigma
     # uncertainty); another machine's scipy and BLAS move the least-squares optimum by about 1e-9
     for name, (value, sigma) in result["fitted"].items():
@@ -147,3 +148,16 @@ def test_ringwing_calibrate_prints_the_table_in_under_30_s():
         ).stdout
     )
     assert set(data) >= KEYS
+
+
+def test_the_validation_on_the_launches_no_choice_saw(result):
+    """Launch 1's measured time is a threshold of the tables' tests (docs/aero.md, 'What saw which
+    measurement'): the honest validation is on launches 2-4; issue 19 measured 5.76 % and 4.19 %."""
+    assert result["unseen_validation"] == ["launch2", "launch3", "launch4"]
+    after = [r for r in result["validation"] if r["launch"] != "launch1"]
+    assert result["unseen_validation_mape_distance_pct_after"] == pytest.approx(
+        np.mean([abs(r["distance_err_pct_after"]) for r in after])
+    )
+    assert result["unseen_validation_mape_distance_pct_after"] == pytest.approx(5.76, abs=0.01)
+    assert result["unseen_validation_mape_time_pct_after"] == pytest.approx(4.19, abs=0.01)
+    assert result["unseen_validation_mape_distance_pct_before"] == pytest.approx(6.83, abs=0.01)
