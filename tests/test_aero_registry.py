@@ -20,6 +20,8 @@ def test_names_and_default():
         "transition-sst",
         "k-omega-sst@2",
         "transition-sst@2",
+        "k-omega-sst@3",  # issue 19: v2 smooth at 90 deg, not the default until the lead decides
+        "transition-sst@3",
         "k-omega-sst@1",
         "transition-sst@1",
         "k-omega-sst@2-calibrated",  # k-omega-sst@2 with the scales of ringwing.experiment.calibration

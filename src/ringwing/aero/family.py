@@ -18,7 +18,11 @@ import math
 import numpy as np
 
 from . import reconstruction as rec
+from . import reconstruction_v3 as rec_v3
 from .base import blasius_shear_coef
+
+#: Table versions that have a family: version -> the module that builds its members.
+VERSIONS = {rec.VERSION: rec, rec_v3.VERSION: rec_v3}
 
 
 class TableFamily:
@@ -32,24 +36,39 @@ class TableFamily:
         Geometry the members are flown on (m^2, m); default the X-Zylo's
         ``d l`` and mean chord (a ring of other size rescales the
         non-dimensional members, as :meth:`AeroModel.for_geometry` does).
+    version : {2, 3}, optional
+        Table version (:data:`VERSIONS`): 2 (default, :mod:`.reconstruction`)
+        or 3 (:mod:`.reconstruction_v3`, the smooth separated branch); both
+        have the same shape parameters.
     """
 
-    def __init__(self, model: str, reference_area: float = rec.REFERENCE_AREA, reference_length=rec.CHORD):
+    def __init__(
+        self,
+        model: str,
+        reference_area: float = rec.REFERENCE_AREA,
+        reference_length=rec.CHORD,
+        version: int = rec.VERSION,
+    ):
         if model not in rec.MODELS:
             raise ValueError(f"model: {model!r} has no table family; allowed: {', '.join(rec.MODELS)}")
+        if version not in VERSIONS:
+            allowed = ", ".join(map(str, VERSIONS))
+            raise ValueError(f"version: {version!r} has no table family; allowed: {allowed}")
         self.model = model
         self.reference_area = float(reference_area)
         self.reference_length = float(reference_length)
+        self._version = int(version)
+        self._builder = VERSIONS[self._version]
 
     @property
     def name(self) -> str:
         """Name of the nominal table (``k-omega-sst@2``)."""
-        return f"{self.model}@{rec.VERSION}"
+        return f"{self.model}@{self._version}"
 
     @property
     def version(self) -> int:
         """Table version of the family."""
-        return rec.VERSION
+        return self._version
 
     @property
     def parameters(self) -> dict:
@@ -59,12 +78,12 @@ class TableFamily:
     def __repr__(self) -> str:
         return (
             f"TableFamily({self.model!r}, reference_area={self.reference_area!r}, "
-            f"reference_length={self.reference_length!r})"
+            f"reference_length={self.reference_length!r}, version={self._version!r})"
         )
 
     def for_geometry(self, reference_area: float, reference_length: float) -> TableFamily:
         """The same family on another reference area and length."""
-        return TableFamily(self.model, reference_area, reference_length)
+        return TableFamily(self.model, reference_area, reference_length, self._version)
 
     def nominal(self) -> dict[str, float]:
         """Shape parameters of the nominal member (the shipped table)."""
@@ -83,10 +102,10 @@ class TableFamily:
         from .table import AeroTable
 
         grid = np.deg2rad(rec.GRID_DEG)
-        cl, cd, cop = rec.curves(self.model, grid, shape)
+        cl, cd, cop = self._builder.curves(self.model, grid, shape)
         if cl.shape[0] != 1:
             raise ValueError("shape: table() builds one member; use stacked_kernels() for many")
-        options = rec.table_options(self.model)
+        options = self._builder.table_options(self.model)
         if shape:
             options["name"] = f"{self.name}[{', '.join(f'{k}={v:g}' for k, v in sorted(shape.items()))}]"
         table = AeroTable(grid, cl[0], cd[0], cop[0], **options)
@@ -99,7 +118,7 @@ class TableFamily:
         from ringwing.core.aerokernel import N_SCALARS, mirror_coefficients
 
         grid = np.deg2rad(rec.GRID_DEG)
-        curves = rec.curves(self.model, grid, values)
+        curves = self._builder.curves(self.model, grid, values)
         k = curves[0].shape[0]
         # one spline over (nodes, members): the same not-a-knot spline AeroTable makes of each member;
         # each member's pieces to 90 deg and their mirror images beyond are written straight into the

@@ -291,7 +291,7 @@ def _cd_attached_slope(a, n):
     return n * (CD_M2 - CD0_K) * np.maximum(a, 0.0) ** (n - 1.0) / ALPHA_M2**n
 
 
-def _lift_drag(a, onset, width, n, cn90, a0, cd0):
+def _lift_drag(a, onset, width, n, cn90, a0, cd0, branch="cos"):
     """CL and CD of one turbulence model for members (K, 1) at angles ``a`` (J,); also R (K, 1).
 
     The attached curves above, continued by :func:`ringwing.aero.separation.lift_drag`.
@@ -299,7 +299,15 @@ def _lift_drag(a, onset, width, n, cn90, a0, cd0):
     lift = separation.Curve(lambda x: cl_attached(x, a0), lambda x: _cl_attached_slope(x, a0))
     drag = separation.Curve(lambda x: cd_attached(x, n, cd0), lambda x: _cd_attached_slope(x, n[..., None]))
     return separation.lift_drag(
-        a, onset, width, cl_attached=lift, cd_attached=drag, cn90=cn90, cd0=cd0, gauss_points=_GAUSS_POINTS
+        a,
+        onset,
+        width,
+        cl_attached=lift,
+        cd_attached=drag,
+        cn90=cn90,
+        cd0=cd0,
+        gauss_points=_GAUSS_POINTS,
+        branch=branch,
     )
 
 
@@ -322,7 +330,7 @@ def _transition_a0() -> float:
 A0_T = _transition_a0()
 
 
-def curves(model: str, aoa, shape: dict | None = None):
+def curves(model: str, aoa, shape: dict | None = None, branch: str = "cos"):
     """CL, CD and COP fraction of family members at the angles ``aoa``.
 
     Parameters
@@ -334,6 +342,9 @@ def curves(model: str, aoa, shape: dict | None = None):
     shape : dict, optional
         Shape parameter name -> value or array of K values (missing names
         take their nominal value; see :data:`SHAPE_PARAMETERS`).
+    branch : {"cos", "cos2"}
+        Separated branch: version 2's ``R cos a`` (default) or version 3's
+        smooth ``R cos**2 a`` (:mod:`ringwing.aero.separation`).
 
     Returns
     -------
@@ -349,7 +360,7 @@ def curves(model: str, aoa, shape: dict | None = None):
     out = np.empty((3, k, a.size))
     for start in range(0, k, _MEMBER_CHUNK):
         part = slice(start, min(k, start + _MEMBER_CHUNK))
-        out[:, part] = _curves_chunk(model, a, {name: v[part, None] for name, v in values.items()})
+        out[:, part] = _curves_chunk(model, a, {name: v[part, None] for name, v in values.items()}, branch)
     return out[0], out[1], out[2]
 
 
@@ -371,16 +382,16 @@ def _member_values(shape: dict | None) -> dict[str, np.ndarray]:
     return {name: np.broadcast_to(v, (k,)).copy() for name, v in arrays.items()}
 
 
-def _curves_chunk(model, a, v):
+def _curves_chunk(model, a, v, branch="cos"):
     onset = np.radians(v["sep_onset_deg"])
     width = np.radians(v["sep_width_deg"])
     n, cn90 = v["drag_exponent"], v["cn90"]
     cop_k, a_c = _cop_law(a, v["cop_exponent"])
     if model == "k-omega-sst":
-        cl, cd, _ = _lift_drag(a, onset, width, n, cn90, A0_K, CD0_K)
+        cl, cd, _ = _lift_drag(a, onset, width, n, cn90, A0_K, CD0_K, branch)
         return cl, cd, cop_k
     delay = math.radians(TRANSITION_SEP_DELAY_DEG)
-    cl, cd_k, _ = _lift_drag(a, onset + delay, width, n, cn90, A0_T, CD0_K)
+    cl, cd_k, _ = _lift_drag(a, onset + delay, width, n, cn90, A0_T, CD0_K, branch)
     # the Gaussian drag difference, its width from Hirata's ratio at 2 deg (depends on n)
     cd_k2 = cd_attached(ALPHA_HIRATA, n)
     share = (1.0 - HIRATA_CD_RATIO) * cd_k2 / (CD0_K - CD0_T)
@@ -462,15 +473,20 @@ def table_options(model: str) -> dict:
 
 def build_tables(shape: dict | None = None) -> dict:
     """The two version-2 tables (one member of the family: nominal by default), keyed by versioned name."""
+    return tables_of(curves, table_options, shape)
+
+
+def tables_of(curves_of, options_of, shape: dict | None = None) -> dict:
+    """One member's table of each model from ``curves_of(model, grid, shape)`` and ``options_of(model)``."""
     from .table import AeroTable
 
     grid = np.deg2rad(GRID_DEG)
     tables = {}
     for model in MODELS:
-        cl, cd, cop = curves(model, grid, shape)
+        cl, cd, cop = curves_of(model, grid, shape)
         if cl.shape[0] != 1:
-            raise ValueError("shape: build_tables builds one member; use family() for many")
-        options = table_options(model)
+            raise ValueError("shape: build_tables builds one member; use the family for many")
+        options = options_of(model)
         tables[options["name"]] = AeroTable(grid, cl[0], cd[0], cop[0], **options)
     return tables
 

@@ -10,11 +10,15 @@ from .base import AeroModel
 
 DATA_DIR = Path(__file__).with_name("data")
 #: Shipped reconstructed X-Zylo tables by versioned name: version 2
-#: (:mod:`ringwing.aero.reconstruction`, the default) and version 1
+#: (:mod:`ringwing.aero.reconstruction`, the default), version 3
+#: (:mod:`ringwing.aero.reconstruction_v3`: v2 with a separated branch smooth
+#: at 90 deg, not yet the default) and version 1
 #: (:mod:`ringwing.aero.reconstruction_v1`, kept so that old studies rerun).
 TABLES = {
     "k-omega-sst@2": "xzylo_k_omega_sst_v2.csv",
     "transition-sst@2": "xzylo_transition_sst_v2.csv",
+    "k-omega-sst@3": "xzylo_k_omega_sst_v3.csv",
+    "transition-sst@3": "xzylo_transition_sst_v3.csv",
     "k-omega-sst@1": "xzylo_k_omega_sst_v1.csv",
     "transition-sst@1": "xzylo_transition_sst_v1.csv",
 }
@@ -22,7 +26,12 @@ TABLES = {
 CURRENT = {"k-omega-sst": "k-omega-sst@2", "transition-sst": "transition-sst@2"}
 #: Versioned tables that are the nominal member of a family of tables
 #: (:class:`ringwing.aero.family.TableFamily`).
-FAMILIES = {"k-omega-sst@2": "k-omega-sst", "transition-sst@2": "transition-sst"}
+FAMILIES = {
+    "k-omega-sst@2": ("k-omega-sst", 2),
+    "transition-sst@2": ("transition-sst", 2),
+    "k-omega-sst@3": ("k-omega-sst", 3),
+    "transition-sst@3": ("transition-sst", 3),
+}
 #: Analytic models; they need the ring's geometry.
 THEORIES = ("ribner-pivko", "weissinger", "tarr")
 #: Shipped tables calibrated against measured flights, by name -> their data file in
@@ -94,7 +103,8 @@ def get_model(name=DEFAULT_MODEL, ring=None) -> AeroModel:
         if key in FAMILIES and table.family is None:
             from .family import TableFamily
 
-            table.family = TableFamily(FAMILIES[key], table.reference_area, table.reference_length)
+            model, version = FAMILIES[key]
+            table.family = TableFamily(model, table.reference_area, table.reference_length, version)
         return table
     if key in CALIBRATED:
         return calibrated_model(key)

@@ -20,6 +20,25 @@ drag curves past a separation onset, the way the version-2 X-Zylo tables do
   (front-back symmetry of a ring in crossflow).  The separated lift slope is
   the "biplane-like" second slope of the paper's CFD (sec:CFD_results).
 
+Two forms of the kept lift ``R`` (:data:`BRANCHES`):
+
+* ``"cos"`` (the version-2 tables): ``CN = CN90 sin a + R cos a``.  ``R cos a``
+  is odd about 90 deg, so the table mirrored past 90 deg
+  (:func:`ringwing.core.aerokernel.mirror_beyond_90`, which assumes a ring
+  symmetric front to back) has a drag slope jumping from ``-R`` to ``+R``
+  there and a lift curvature jumping from ``2 R`` to ``-2 R``.
+* ``"cos2"`` (version 3): ``CN = CN90 sin a + R cos**2 a``.  The mirror
+  ``CL(pi - a) = -CL(a)``, ``CD(pi - a) = CD(a)`` is smooth at 90 deg only if
+  the normal force is even about 90 deg (``CN(pi - a) = CN(a)``, the same
+  front-back symmetry the mirror assumes) and the axial force odd (``CD0 cos
+  a`` is).  ``sin a`` and ``cos**2 a`` are even; ``cos**2`` is the lowest power
+  of ``cos a`` that is, so the branch keeps one more parameter's worth of
+  shape and nothing else.  Then ``CL = (CN90 - CD0) sin a cos a + R cos**3 a``
+  and ``CD = CN90 sin**2 a + R sin a cos**2 a + CD0 cos**2 a`` are sums of
+  ``sin(n a)`` (odd n) and ``cos(2 n a)`` terms: every odd derivative of CD
+  and every even one of CL vanishes at 90 deg, so the mirrored curves are
+  infinitely differentiable there (docs/aero.md, 'Version 3').
+
 This is a model, not a solution of the flow: ``onset``, ``width`` and
 ``CN90`` are inputs (the version-2 tables take 10 deg, 6 deg and 1.2 from the
 paper's statements and Hoerner's flat plates, see docs/aero.md).
@@ -36,6 +55,7 @@ import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -43,6 +63,8 @@ import numpy as np
 GAUSS_POINTS = 24
 #: Step (rad) of the central difference used when a callable comes without its slope.
 SLOPE_STEP = 1e-6
+#: Forms of the kept lift R in the separated normal force (see the module docstring).
+BRANCHES = ("cos", "cos2")
 
 
 def smoothstep(t):
@@ -189,6 +211,7 @@ def lift_drag(
     cn90,
     cd0,
     gauss_points: int = GAUSS_POINTS,
+    branch: str = "cos",
 ):
     """Lift and drag of attached curves continued by the separated normal-force branch.
 
@@ -212,6 +235,9 @@ def lift_drag(
         zero-lift drag).
     gauss_points : int
         Gauss-Legendre points of the blend integrals.
+    branch : {"cos", "cos2"}
+        Form of the kept lift: ``R cos a`` (version 2, kinked when mirrored
+        past 90 deg) or ``R cos**2 a`` (version 3, smooth); see the module docstring.
 
     Returns
     -------
@@ -225,18 +251,48 @@ def lift_drag(
     onset, width, cn90 = _column("onset", onset), _column("width", width), _column("cn90", cn90)
     if np.any(onset <= 0) or np.any(width <= 0) or np.any(onset + width >= math.pi / 2):
         raise ValueError("onset, width: onset > 0, width > 0 and onset + width < 90 deg are required")
+    if branch not in BRANCHES:
+        raise ValueError(f"branch: {branch!r} is not allowed; one of {', '.join(BRANCHES)}")
     cl_curve, cd_curve = as_curve(cl_attached, a), as_curve(cd_attached, a)
     extended = abs(a[-1] - math.pi / 2) > 1e-12
     if extended:
         a = np.append(a, math.pi / 2)
-    cl, cd, kept = _lift_drag(a, onset, width, cl_curve, cd_curve, cn90, cd0, gauss_points)
+    cl, cd, kept = _lift_drag(a, onset, width, cl_curve, cd_curve, cn90, cd0, gauss_points, branch)
     if extended:
         cl, cd = cl[:, :-1], cd[:, :-1]
     return cl, cd, kept
 
 
-def _lift_drag(a, onset, width, cl_curve: Curve, cd_curve: Curve, cn90, cd0, gauss_points):
-    """:func:`lift_drag` on checked inputs: ``a`` ends at pi/2, members (K, 1)."""
+class _KeptLift(NamedTuple):
+    """The R terms of a separated branch (per unit R): CN's ``g(a)``, CL's ``cos a g`` and the slopes."""
+
+    normal: Callable  # g(a), the kept part of the normal force
+    lift: Callable  # cos a g(a)
+    lift_slope: Callable  # d(cos a g)/da
+    drag_slope: Callable  # d(sin a g)/da
+
+
+#: The kept lift of each branch (module docstring).  ``"cos"`` is written with the operations of
+#: the version-2 tables (their files are rebuilt bit for bit).
+_KEPT = {
+    "cos": _KeptLift(np.cos, lambda x: np.cos(x) ** 2, lambda x: -np.sin(2 * x), lambda x: np.cos(2 * x)),
+    "cos2": _KeptLift(
+        lambda x: np.cos(x) ** 2,
+        lambda x: np.cos(x) ** 3,
+        lambda x: -3.0 * np.cos(x) ** 2 * np.sin(x),
+        lambda x: np.cos(x) ** 3 - 2.0 * np.sin(x) ** 2 * np.cos(x),
+    ),
+}
+
+
+def _lift_drag(a, onset, width, cl_curve: Curve, cd_curve: Curve, cn90, cd0, gauss_points, branch="cos"):
+    """:func:`lift_drag` on checked inputs: ``a`` ends at pi/2, members (K, 1).
+
+    With ``N = CN90 - CD0`` and the kept normal force ``R g(a)`` (``g = cos`` or ``cos**2``, :data:`_KEPT`),
+    the separated branch is ``CL = N sin a cos a + R cos a g``, ``CD = CN90 sin**2 a + R sin a g +
+    CD0 cos**2 a``; the slopes are integrated through the blend.
+    """
+    kept_lift = _KEPT[branch]
     # a member-wise cd0 enters the (K, J, G) integrands with one more axis
     cd0_g = cd0[..., None] if np.ndim(cd0) else cd0
     full = onset + width
@@ -249,20 +305,20 @@ def _lift_drag(a, onset, width, cl_curve: Curve, cd_curve: Curve, cn90, cd0, gau
     normal = cn90[..., None] - cd0_g  # CN90 - CD0 along the nodes
     # CL = A + R B: the lift is linear in R, and CL(90 deg) = 0 fixes R
     lift_a = cl_curve.value(below) + nodes.integrate(cl_curve.slope(nodes.x), normal * cos_2x)
-    lift_b = nodes.integrate(np.zeros_like(nodes.x), -sin_2x)
+    lift_b = nodes.integrate(np.zeros_like(nodes.x), kept_lift.lift_slope(nodes.x))
 
     def sep_r0(x):  # the separated lift without R
         return np.cos(x) * (cn90 - cd0) * np.sin(x)
 
     lift_a = lift_a + np.where(after, sep_r0(a_row) - sep_r0(full), 0.0)
-    lift_b = lift_b + np.where(after, np.cos(a_row) ** 2 - np.cos(full) ** 2, 0.0)
+    lift_b = lift_b + np.where(after, kept_lift.lift(a_row) - kept_lift.lift(full), 0.0)
     kept = -lift_a[:, -1:] / lift_b[:, -1:]  # R; the grid ends at 90 deg
     cl = lift_a + kept * lift_b
 
     def cd_separated(x):
-        return np.sin(x) * (cn90 * np.sin(x) + kept * np.cos(x)) + cd0 * np.cos(x) ** 2
+        return np.sin(x) * (cn90 * np.sin(x) + kept * kept_lift.normal(x)) + cd0 * np.cos(x) ** 2
 
-    cd_separated_slope = normal * sin_2x + kept[..., None] * cos_2x
+    cd_separated_slope = normal * sin_2x + kept[..., None] * kept_lift.drag_slope(nodes.x)
     cd = cd_curve.value(below) + nodes.integrate(cd_curve.slope(nodes.x), cd_separated_slope)
     cd = cd + np.where(after, cd_separated(a_row) - cd_separated(full), 0.0)
     return cl, cd, kept
