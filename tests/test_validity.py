@@ -5,6 +5,7 @@ keeps fixed.
 """
 
 import math
+import re
 import time
 import warnings
 
@@ -23,6 +24,14 @@ from .conftest import LAUNCH1
 @pytest.fixture(scope="module")
 def launch():
     return rw.Launch(**LAUNCH1)
+
+
+def _messages(fly) -> list[str]:
+    """The ValidityWarnings of ``fly()`` in order, as text (warnings stay errors for any other kind)."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", v.ValidityWarning)
+        fly()
+    return [str(w.message) for w in caught if issubclass(w.category, v.ValidityWarning)]
 
 
 @pytest.fixture(scope="module")
@@ -152,8 +161,12 @@ def test_validity_warning_is_a_user_warning():
 def test_a_spin_beyond_the_spin_corrections_warns_and_a_supersonic_rim_is_refused(launch):
     """Issue 7: `--spin 10000` landed silently.  Above 63 Hz (the spin corrections' end) a flight
     warns; at 10000 Hz the rim moves at 3 km/s (Mach 8.9): refused, incompressible model."""
-    with pytest.warns(v.ValidityWarning, match=r"spin_hz: 100 Hz is above 63 Hz, where the spin corrections"):
-        rw.simulate("xzylo-painted", launch.with_changes(spin_hz=100))
+    # the faster spin adds 9.5 % of drag (the held correction, 1 + 0.06 (63/50)^2): the flight also
+    # slows below the paper's 6 m/s before it lands (issue 19: checked along the flight)
+    messages = _messages(lambda: rw.simulate("xzylo-painted", launch.with_changes(spin_hz=100)))
+    assert re.match(r"spin_hz: 100 Hz is above 63 Hz, where the spin corrections", messages[0])
+    assert re.match(r"speed: the airspeed falls to 5.9\d m/s .* from 3.\d\d s to 3.\d\d s ", messages[1])
+    assert len(messages) == 2
     with pytest.raises(ValueError, match=r"spin_hz: 10000 Hz moves the ring's surface .* \(Mach 8.88\)"):
         rw.simulate("xzylo-painted", launch.with_changes(spin_hz=10000))
 
@@ -177,8 +190,10 @@ def test_scale_factors_have_a_documented_range(launch):
     refused outside [0.1, 10], warned outside [1/3, 3]; a COP scaled off the body warns."""
     with pytest.raises(ValueError, match=r"scales\['cl'\]: 1000000.0 is not allowed; .* \[0.1, 10\]"):
         rw.simulate("xzylo-painted", launch, scales={"cl": 1e6})
-    with pytest.warns(v.ValidityWarning, match=r"scales\['cd'\]: 4.0 is outside \[0.333, 3\]"):
-        rw.simulate("xzylo-painted", launch, scales={"cd": 4.0})
+    # four times the drag also slows the flight far below 6 m/s (3.4 m/s), which is said too (issue 19)
+    messages = _messages(lambda: rw.simulate("xzylo-painted", launch, scales={"cd": 4.0}))
+    assert re.match(r"scales\['cd'\]: 4.0 is outside \[0.333, 3\]", messages[0])
+    assert re.match(r"speed: the airspeed falls to 3.\d\d m/s .*\(touchdown\)", messages[1])
     with pytest.warns(v.ValidityWarning, match=r"scales\['cop'\]: 2.5 puts the centre of pressure .* off"):
         rw.simulate("xzylo-painted", launch, scales={"cop": 2.5})
 
@@ -216,14 +231,19 @@ def test_ranges_are_silent_for_a_monte_carlo_of_launch_1(launch):
 @pytest.mark.parametrize("speed", [6.0, 18.0])
 def test_the_papers_own_speed_range_does_not_warn(speed):
     """Issue 19, 'Validity messages': a launch at the paper's 6 or 18 m/s ('between 6 m/s and 18 m/s')
-    must not warn about the Reynolds number (the table's air is the paper's, rounded)."""
-    import warnings
+    must not warn about its Reynolds number (the table's air is the paper's, rounded).
 
+    Changed for issue 19's along-flight check: the 6 m/s launch at 10 deg slows to 5.65 m/s before it
+    lands, below the paper's range, and that (not the launch) is now said; the 18 m/s one stays silent.
+    """
     import ringwing as rw
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        rw.simulate(launch=rw.Launch(speed=speed, angle_deg=10.0, spin_hz=20.0))
+    messages = _messages(lambda: rw.simulate(launch=rw.Launch(speed=speed, angle_deg=10.0, spin_hz=20.0)))
+    assert not any("gives a Reynolds number" in m for m in messages)  # the launch check is silent
+    if speed > 10:
+        assert messages == []
+    else:
+        assert len(messages) == 1 and re.match(r"speed: the airspeed falls to 5.6\d m/s", messages[0])
     with pytest.warns(rw.validity.ValidityWarning, match="Reynolds number"):
         rw.simulate(
             launch=rw.Launch(speed=speed * (1.003 if speed > 10 else 0.997), angle_deg=10.0, spin_hz=20.0)

@@ -42,6 +42,7 @@ from .scenario import (
     resolve_aero,
     resolve_ring,
 )
+from .validity import check_along_flight
 
 __all__ = [
     "DEFAULT_DT",
@@ -174,6 +175,10 @@ def simulate(
     )
     if len(t) == 1 and status not in (lay.LANDED, lay.UNPHYSICAL, lay.NOT_GYROSCOPIC):
         _raise_for_initial_state(status, scenario.launch, kernel)
+    # where the flight left the model's data after its launch: ValidityWarnings (docs/validity.md)
+    left_data = check_along_flight(
+        t, diagnostics, params, kernel, scenario.aero, landed=status == lay.LANDED, stacklevel=2
+    )
     return Flight(
         t,
         states,
@@ -188,6 +193,7 @@ def simulate(
         kernel=kernel,
         settings=settings,
         diagnostics=diagnostics,
+        left_data=left_data,
     )
 
 
@@ -198,7 +204,7 @@ def _raise_for_initial_state(status: int, launch: Launch, kernel: AeroKernel) ->
         raise InputError(
             "aoa_deg",
             f"the launch's angle of attack {show(abs(launch.aoa_deg))} deg is outside the "
-            f"aerodynamic model, which covers 0 to {limit:g} deg"
+            f"aerodynamic model, which covers 0 to {limit:g} deg",
         )
     if status == lay.NON_FINITE:
         raise ValueError(f"launch: {launch!r} gives non-finite forces at release (speed or spin too large)")
@@ -216,6 +222,10 @@ class Flight:
         ``(P_COM, v, L)`` and its time derivative at ``t``.
     termination : str
         ``"landed"`` or why the flight stopped early.
+    left_data : list of dict
+        Where the flight left the model's data after its launch (Reynolds number, spin, angle of
+        attack; :func:`ringwing.validity.check_along_flight`, which also warns): each with
+        ``field``, ``quantity``, ``spans`` (``(start_s, end_s)`` pairs) and ``extreme``.
     """
 
     def __init__(
@@ -234,6 +244,7 @@ class Flight:
         kernel,
         settings,
         diagnostics=None,
+        left_data=(),
     ):
         if diagnostics is not None:  # the integrator's own (see the property)
             self.__dict__["diagnostics"] = diagnostics
@@ -250,6 +261,7 @@ class Flight:
         self.params = params
         self.kernel = kernel
         self.settings = settings
+        self.left_data = list(left_data)
 
     def __repr__(self) -> str:
         return (

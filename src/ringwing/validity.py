@@ -266,6 +266,15 @@ def _table_reynolds_range(model):
     return reynolds * low / PAPER_TABLE_SPEED / slack, reynolds * high / PAPER_TABLE_SPEED * slack
 
 
+def _table_aoa_end(model, kernel):
+    """The last angle of attack (rad) of a table's own data when its kernel goes beyond it, else None."""
+    aoa = getattr(model, "aoa", None)
+    if aoa is None or _is_theory(model) or np.ndim(aoa) != 1 or len(aoa) < 2:
+        return None
+    end = float(aoa[-1])
+    return end if float(kernel.breaks[-1]) > end + 1e-9 else None
+
+
 def _is_theory(model) -> bool:
     from .aero.analytic import RingWingTheory
 
@@ -573,3 +582,142 @@ def _limits(model, method: str, dt: float, body_length: float) -> np.ndarray:
         _LIMITS.clear()
     _LIMITS[key] = (model, limits)
     return limits
+
+
+# -- along the flight ---------------------------------------------------------------------------
+#: Digits of the times in the along-flight messages (the stored steps are some 0.05 s apart).
+_TIME_FORMAT = ".2f"
+
+
+def _spans(t: np.ndarray, bad: np.ndarray) -> list[tuple[float, float]]:
+    """The time spans ``(start, end)`` of the runs of ``bad`` samples, s, in order."""
+    edges = np.diff(np.concatenate(([0], bad.view(np.int8), [0])))
+    starts, ends = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1) - 1
+    return [(float(t[i]), float(t[j])) for i, j in zip(starts, ends, strict=True)]
+
+
+def _when(t: np.ndarray, spans, touchdown: bool) -> str:
+    """Words for the spans: ``from 3.21 s to 4.02 s (touchdown)``, the first two and how many more."""
+    words = []
+    for start, end in spans[:2]:
+        last = " (touchdown)" if touchdown and end == float(t[-1]) else ""
+        words.append(f"from {start:{_TIME_FORMAT}} s to {end:{_TIME_FORMAT}} s{last}")
+    more = f" and {len(spans) - 2} more spans" if len(spans) > 2 else ""
+    return " and ".join(words) + more
+
+
+def check_along_flight(t, diagnostics, params, kernel, model, *, landed: bool, stacklevel: int = 2) -> list:
+    """Warn where a flown flight leaves the model's data after its launch (docs/validity.md).
+
+    The launch checks (:func:`check_flights`) see the release only; a flight slows, its spin
+    decays and its angle of attack grows.  This looks at every stored step, vectorised over the
+    trajectory (a few tens of microseconds for a flight of 100 steps, benchmarks/flight.py):
+
+    * the Reynolds number ``v l / nu`` leaving the table's range (:func:`_table_reynolds_range`,
+      the paper's 6 to 18 m/s for tables made at 17.35 m/s);
+    * the spin becoming slow for the gyroscopic model: the precession rate of the axis (the
+      linearised torque ``q S |CL_a| |COP - COM|`` over ``I omega``, as at launch) above
+      :data:`GYROSCOPIC_RATIO` of the spin rate;
+    * the angle of attack beyond a table's data: above its last angle (90 deg for the shipped
+      tables; beyond, the front-back mirror of :func:`ringwing.core.aerokernel.mirror_beyond_90`,
+      an approximation for the X-Zylo).  The small-angle theories are not followed along the
+      flight: every flight passes their 10 deg in its second drop.
+
+    A span that starts at release is left to the launch check (one warning for one fact).
+    Each warning is one line: what left the data, its farthest value and the time spans.
+
+    Parameters
+    ----------
+    t : ndarray, shape (n,)
+        Stored times, s.
+    diagnostics : ndarray, shape (n, N_DIAG)
+        The flight's diagnostics (:mod:`ringwing.core.layout`).
+    params : ndarray, shape (N_PARAMS,)
+    kernel : AeroKernel
+    model : object or None
+        The aerodynamic model (None: the reference parabola, nothing is checked).
+    landed : bool
+        Whether the last time is the touchdown (the message says so).
+    stacklevel : int
+        Of the warnings: 2 (default) is the caller of the function that calls this one.
+
+    Returns
+    -------
+    list of dict
+        One per quantity that left the data: ``field``, ``quantity``, ``spans`` (list of
+        ``(start_s, end_s)``) and ``extreme`` (the farthest value, in the quantity's unit); the
+        same facts as the warnings.
+    """
+    if model is None or params[lay.AERO_ON] == 0.0 or len(t) < 2:
+        return []
+    t = np.asarray(t, dtype=np.float64)
+    speed, omega, aoa = (diagnostics[:, k] for k in (lay.D_SPEED, lay.D_OMEGA, lay.D_AOA))
+    name = getattr(model, "name", "the model")
+    found = []
+
+    def report(bad, field, quantity, extreme, words):
+        if bad[0]:  # a span from the release is the launch check's (one warning for one fact)
+            bad[: np.argmin(bad) if not bad.all() else bad.size] = False
+        if not bad.any():
+            return
+        spans = _spans(t, bad)
+        found.append({"field": field, "quantity": quantity, "spans": spans, "extreme": extreme(bad)})
+        detail = f"{words(bad)} {_when(t, spans, landed)} (docs/validity.md)"
+        # warn <- report <- check_along_flight <- its caller <- that caller's caller
+        warnings.warn(ValidityWarning(field, detail), stacklevel=stacklevel + 2)
+
+    table_range = _table_reynolds_range(model)
+    length = float(getattr(model, "reference_length", math.nan))
+    if table_range is not None and math.isfinite(length):
+        low, high = table_range
+        reynolds = speed * (length / params[lay.NU])
+        slow = reynolds < low
+        fast = reynolds > high
+        for bad, side, pick in ((slow, "below", np.min), (fast, "above", np.max)):
+            report(
+                bad,
+                "speed",
+                "reynolds_number",
+                lambda b, pick=pick: float(pick(reynolds[b])),
+                lambda b, side=side, pick=pick: (
+                    f"the airspeed {'falls' if side == 'below' else 'rises'} to "
+                    f"{float(pick(speed[b])):.3g} m/s (Reynolds number {float(pick(reynolds[b])):.3g}, "
+                    f"{side} {low if side == 'below' else high:.3g}, where the coefficients of "
+                    f"{name!r} hold: the paper's {PAPER_SPEED_RANGE[0]:g} to {PAPER_SPEED_RANGE[1]:g} m/s)"
+                ),
+            )
+    # the precession rate of the launch check, at every step
+    i, dx = _piece(kernel, np.minimum(aoa, kernel.breaks[-1]))
+    _, cl_slope = _value_and_slope(kernel.cl_coef, i, dx)
+    cl_slope = np.abs(cl_slope * _spin_factor(kernel, ak.SPIN_CL, omega) * params[lay.CL_SCALE])
+    arm = np.abs(diagnostics[:, lay.D_ARM])
+    q_area = 0.5 * params[lay.RHO] * speed**2 * kernel.scalars[ak.REFERENCE_AREA]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = q_area * cl_slope * arm / (params[lay.SPIN_INERTIA] * omega * omega)
+    report(
+        ratio > GYROSCOPIC_RATIO,
+        "spin_hz",
+        "precession_ratio",
+        lambda b: float(np.max(ratio[b])),
+        lambda b: (
+            f"the spin decays to {float(np.min(omega[b])) / (2 * math.pi):.3g} Hz, slow for the gyroscopic "
+            f"model (precession up to {float(np.max(ratio[b])):.2g} of the spin rate, valid below "
+            f"{GYROSCOPIC_RATIO:g})"
+        ),
+    )
+    # the angle of attack beyond a table's data (a small-angle theory is not followed: every
+    # flight passes 10 deg in its second drop, and the launch check says where the theory ends)
+    data_end = _table_aoa_end(model, kernel)
+    if data_end is not None:
+        report(
+            aoa > data_end + 1e-9,
+            "aoa_deg",
+            "aoa_deg",
+            lambda b: math.degrees(float(np.max(aoa[b]))),
+            lambda b: (
+                f"the angle of attack reaches {math.degrees(float(np.max(aoa[b]))):.3g} deg, beyond "
+                f"{math.degrees(data_end):.3g} deg, where the data of {name!r} end (beyond, the table "
+                "is mirrored by front-back symmetry)"
+            ),
+        )
+    return found
