@@ -13,7 +13,7 @@ from ringwing import analysis
 from ringwing.core import layout as lay
 from ringwing.core.aerokernel import make_kernel
 from ringwing.core.dynamics import rhs
-from ringwing.validity import ValidityWarning
+from ringwing.validity import FlightValidityWarning, ValidityWarning
 
 from .conftest import LAUNCH1, smooth_kernel
 
@@ -191,6 +191,9 @@ def test_a_flight_without_an_equilibrium_reports_no_phases(changes, warns):
     with warnings.catch_warnings():
         # 1e-6 m/s is far below the tables' Reynolds numbers (docs/validity.md): it warns
         warnings.simplefilter("ignore" if warns else "error", ValidityWarning)
+        # the steep launches are inside the ranges at launch, but slow below the paper's 6 m/s in
+        # flight (to 3.9 and 0.05 m/s), which is said along the flight (issue 19): not this test's subject
+        warnings.simplefilter("ignore", FlightValidityWarning)
         phases = rw.simulate("xzylo-painted", launch).summary()["phases"]
         batch = analysis.simulate_many("xzylo-painted", launch, values={"angle": [launch.angle_deg]})
     assert set(phases.values()) == {None}, phases

@@ -88,6 +88,14 @@ class ValidityWarning(FieldWarning):
     """
 
 
+class FlightValidityWarning(ValidityWarning):
+    """A flight left the model's data after its launch (:func:`check_along_flight`).
+
+    A :class:`ValidityWarning` of its own kind, so that a study of many flights, or a test suite,
+    can treat the launch checks and the along-flight ones apart (``warnings.simplefilter``).
+    """
+
+
 #: Speed at which the paper's CFD tables were made, m/s (Mach 0.05, section 'Mesh Independence
 #: Study').
 PAPER_TABLE_SPEED = 17.35
@@ -664,7 +672,7 @@ def check_along_flight(t, diagnostics, params, kernel, model, *, landed: bool, s
         found.append({"field": field, "quantity": quantity, "spans": spans, "extreme": extreme(bad)})
         detail = f"{words(bad)} {_when(t, spans, landed)} (docs/validity.md)"
         # warn <- report <- check_along_flight <- its caller <- that caller's caller
-        warnings.warn(ValidityWarning(field, detail), stacklevel=stacklevel + 2)
+        warnings.warn(FlightValidityWarning(field, detail), stacklevel=stacklevel + 2)
 
     table_range = _table_reynolds_range(model)
     length = float(getattr(model, "reference_length", math.nan))

@@ -108,6 +108,9 @@ class TableFamily:
         options = self._builder.table_options(self.model)
         if shape:
             options["name"] = f"{self.name}[{', '.join(f'{k}={v:g}' for k, v in sorted(shape.items()))}]"
+        values = {name: (shape or {}).get(name, p.nominal) for name, p in self.parameters.items()}
+        options["spin_poly"] = rec.spin_poly([values["spin_scale"]])[0]
+        options["laminar_drag"] = float(rec.laminar_drag(cd[0, 0], values["reynolds_share"]))
         table = AeroTable(grid, cl[0], cd[0], cop[0], **options)
         return table.for_geometry(self.reference_area, self.reference_length)
 
@@ -115,11 +118,13 @@ class TableFamily:
         """Kernel arrays of members (see :meth:`stacked_kernels`), as a tuple of arrays."""
         from scipy.interpolate import CubicSpline
 
-        from ringwing.core.aerokernel import N_SCALARS, mirror_coefficients
+        from ringwing.core.aerokernel import CD_VISCOUS, N_SCALARS, mirror_coefficients
 
         grid = np.deg2rad(rec.GRID_DEG)
         curves = self._builder.curves(self.model, grid, values)
         k = curves[0].shape[0]
+        members = rec._member_values(values)  # checked, broadcast to K (the kernel parameters too)
+        laminar = rec.laminar_drag(curves[1][:, 0], members["reynolds_share"])  # (K,)
         # one spline over (nodes, members): the same not-a-knot spline AeroTable makes of each member;
         # each member's pieces to 90 deg and their mirror images beyond are written straight into the
         # kernel's C-contiguous arrays (no concatenated copies of 10,000-member stacks)
@@ -136,6 +141,8 @@ class TableFamily:
                 out[..., :m] = pieces
             else:
                 np.multiply(pieces, scale, out=out[..., :m])
+            if sign > 0:  # the drag: its laminar part goes to the kernel's sqrt(nu / v) term
+                out[:, 3, :m] -= laminar[:, None]
             mirror_coefficients(grid, out[..., :m], sign, offset, out=out[..., m:])
             arrays.append(out)
         cl, cd, cop = arrays
@@ -148,7 +155,9 @@ class TableFamily:
             math.pi,
             2 * math.pi * rec.SPIN_CORRECTION_MAX_HZ,
         ]
-        spin = np.broadcast_to(rec.spin_poly(), (k, 3, 4)).copy()
+        # AeroTable.cd_viscous_coef of each member: a sqrt(Re_table / l)
+        scalars[:, CD_VISCOUS] = laminar * math.sqrt(rec.REYNOLDS / self.reference_length)
+        spin = rec.spin_poly(members["spin_scale"])
         return breaks, cl, cd, cop, spin, scalars
 
     def stacked_kernels(self, values: dict):

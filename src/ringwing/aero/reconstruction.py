@@ -258,8 +258,37 @@ SHAPE_PARAMETERS = {
             "passes 22.24 % at 5 deg and 13.0 mm at 6.5 deg; 1.5 to 2.5 move the COP at 0 deg from "
             "10.1 to 11.1 mm (10.75 nominal) and at 15 deg from 18.3 to 21.4 mm (19.7 nominal)",
         ),
+        ShapeParameter(
+            "reynolds_share",
+            0.0,
+            -1.0,
+            1.0,
+            "1",
+            "Reynolds-number dependence of the viscous drag (sec:OpenIssues i: CFD at 17.15 m/s, flights "
+            "at 6 to 16 m/s): the share |s| of the zero-lift drag CD0 that follows Blasius' laminar flat "
+            "plate, CD0 |s| sqrt(Re_table / Re) (ringwing.aero.solver.viscous: its laminar and "
+            "transitional laws coincide below Re 5e5, the whole flight); 0 is the paper's Re-independent "
+            "table, |s| = 1 all of CD0 (Blasius on both wall sides gives 0.0334 at the table's Re, 84 % of "
+            "k-omega-SST's CD0 and 112 % of Transition SST's). The sign carries no physics: the range is "
+            "symmetric so that a corridor's +-delta pair reaches both the nominal and the laminar end "
+            "(both signs are the same member)",
+        ),
+        ShapeParameter(
+            "spin_scale",
+            1.0,
+            0.0,
+            2.0,
+            "1",
+            "the spin corrections, made at 5 deg only (sec:CFD_Rotation; sec:OpenIssues i: 'a different "
+            "behavior could be present for other AoA'), times this factor at every AoA: 0 none, 2 twice. "
+            "An AoA law proper needs a kernel term (the core's spin factor is a function of the spin "
+            "only), so this bounds it; a round bound of our own, not in the paper",
+        ),
     )
 }
+#: Shape parameters that do not change the curves (CL, CD, COP at the table's Reynolds number and
+#: without spin): they act on the member's kernel (ringwing.aero.family.TableFamily).
+KERNEL_PARAMETERS = ("reynolds_share", "spin_scale")
 
 
 def nominal_shape() -> dict[str, float]:
@@ -401,17 +430,31 @@ def _curves_chunk(model, a, v, branch="cos"):
     return cl, cd, cop
 
 
-def spin_poly() -> np.ndarray:
-    """The (3, 4) spin corrections (rows CL, CD, COP) of both tables."""
+def spin_poly(scale=None) -> np.ndarray:
+    """The (3, 4) spin corrections (rows CL, CD, COP) of both tables; ``scale`` (K,) gives (K, 3, 4).
+
+    ``scale`` is the family's ``spin_scale``: the corrections' ``w**2`` terms times it (1 leaves
+    them bit for bit).
+    """
     poly = np.zeros((3, 4))
     poly[:, 0] = 1.0
     poly[:, 2] = np.array([SPIN_DELTA_CL, SPIN_DELTA_CD, SPIN_DELTA_COP]) / SPIN_REF**2
-    return poly
+    if scale is None:
+        return poly
+    members = np.broadcast_to(poly, (np.size(scale), 3, 4)).copy()
+    members[:, :, 2] *= np.reshape(np.asarray(scale, dtype=np.float64), (-1, 1))
+    return members
+
+
+def laminar_drag(cd0, share) -> np.ndarray:
+    """The laminar (Reynolds-dependent) part of the drag: ``|share| CD0`` (see ``reynolds_share``)."""
+    return np.abs(np.asarray(share, dtype=np.float64)) * np.asarray(cd0, dtype=np.float64)
 
 
 # -- the tables -----------------------------------------------------------------------------
 def _provenance(model: str) -> str:
-    nominal = ", ".join(f"{k} {v:g}" for k, v in nominal_shape().items())
+    # the curves' parameters (the kernel's, KERNEL_PARAMETERS, came later and change no number here)
+    nominal = ", ".join(f"{k} {v:g}" for k, v in nominal_shape().items() if k not in KERNEL_PARAMETERS)
     text = f"""\
 Reconstruction, version {VERSION}, not CFD output: the paper (Theoretical and Experimental Investigation
 into the flight of an X-Zylo) draws its CFD curves (fig:results) but lists only the mesh study at 5 deg.

@@ -39,7 +39,7 @@ from ringwing._validation import show
 from ringwing.core.aerokernel import SPIN_CD, SPIN_CL, SPIN_COP
 from ringwing.errors import InputError
 
-from .base import AeroModel
+from .base import NU_AIR, AeroModel
 
 #: Precomputed spline coefficients of the shipped tables, by data digest.
 SPLINE_DIR = Path(__file__).resolve().parent / "data" / "splines"
@@ -336,6 +336,7 @@ class AeroTable(AeroModel):
         spin_poly=None,
         extrapolate: str = "error",
         metadata: dict | None = None,
+        laminar_drag: float = 0.0,
     ):
         aoa = _check_column("aoa", aoa)
         n = aoa.size
@@ -383,8 +384,43 @@ class AeroTable(AeroModel):
         if "spin_correction_max_hz" in self.metadata:
             limit = check.positive("spin_correction_max_hz", float(self.metadata["spin_correction_max_hz"]))
             self.spin_max = 2 * math.pi * limit
+        laminar_drag = float(laminar_drag)
+        if laminar_drag != 0.0 and not (
+            0.0 < laminar_drag <= float(np.min(cd)) and math.isfinite(self.reynolds_number)
+        ):
+            raise ValueError(
+                f"laminar_drag: {show(laminar_drag)} is not allowed; 0 to the smallest drag coefficient "
+                f"({show(float(np.min(cd)))}), with a finite reynolds_number, is required"
+            )
+        self.laminar_drag = laminar_drag
         self._splines = None
         self._coefficients = None
+
+    # -- the Reynolds-number dependence of a family member (ringwing.aero.family) ------------------
+    @property
+    def cd_viscous_coef(self) -> float:
+        """Coefficient of ``sqrt(nu / v)`` of the laminar part (0 for a shipped table).
+
+        A table's drag holds at its :attr:`reynolds_number`; with ``laminar_drag = a`` the part
+        ``a`` of it follows Blasius' laminar flat plate, ``a sqrt(Re_table / Re)`` with ``Re = v l
+        / nu`` (Schlichting, eq. 2.9; ringwing.aero.solver.viscous), so the kernel's drag is
+        ``cd - a + c sqrt(nu / v)`` with ``c = a sqrt(Re_table / l)``, ``l`` the reference length
+        flown (a ring of other size: its own Reynolds number).
+        """
+        if self.laminar_drag == 0.0:
+            return 0.0
+        return self.laminar_drag * math.sqrt(self.reynolds_number / self.reference_length)
+
+    def cd(self, aoa, speed=None, spin=0.0, nu=NU_AIR):
+        """Drag coefficient (:meth:`AeroModel.cd`): the data at the table's Reynolds number, or at ``speed``.
+
+        Without ``speed`` (or without a laminar part) the table's own numbers; with ``speed`` and
+        ``laminar_drag`` the laminar part is moved to that speed's Reynolds number.
+        """
+        if speed is None or self.laminar_drag == 0.0:
+            return super().cd(aoa, None, spin, nu)
+        moved = super().cd(aoa, speed, spin, nu)
+        return moved - self.laminar_drag * self._spin_factor(SPIN_CD, spin)
 
     # -- interpolation ------------------------------------------------------------------
     @property
@@ -470,6 +506,9 @@ class AeroTable(AeroModel):
             )
         breaks = self.aoa  # the spline's knots are the data points (make_kernel copies what it keeps)
         cl, cd, cop_fraction = self.spline_coefficients()
+        if self.laminar_drag != 0.0:  # the laminar part goes to the kernel's sqrt(nu / v) term
+            cd = cd.copy()
+            cd[3] -= self.laminar_drag
         coefs = [cl, cd, cop_fraction * self.reference_length]  # COP fraction -> metres
         lo, hi = FLIGHT_RANGE
         if breaks[0] > lo + _TOL:  # constant piece down to 0 deg
@@ -599,6 +638,11 @@ class AeroTable(AeroModel):
 
     def save(self, path) -> Path:
         """Write the table to ``path`` (see :meth:`to_csv_text`); return the path."""
+        if self.laminar_drag != 0.0:
+            raise ValueError(
+                f"{self.name!r}: a table with a laminar (Reynolds-dependent) drag part is a family member, "
+                "not written as a file (the format has no field for it)"
+            )
         path = Path(os.fspath(path))
         path.write_text(self.to_csv_text(), encoding="utf-8")
         return path
