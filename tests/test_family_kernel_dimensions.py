@@ -41,7 +41,7 @@ def test_nominal_kernel_dimensions_change_nothing():
     # away), its viscous coefficient exactly 0 and its spin corrections the table's, bit for bit.
     from scipy.interpolate import CubicSpline
 
-    breaks, cl, cd, cop, spin, scalars = FAMILY.member_coefficients(_member())
+    _, _, cd, _, spin, scalars = FAMILY.member_coefficients(_member())
     grid = np.deg2rad(rec.GRID_DEG)
     _, cd_curve, _ = rec.curves("k-omega-sst", grid)
     m = grid.size - 1
