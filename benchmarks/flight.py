@@ -6,6 +6,8 @@ Run:  python benchmarks/flight.py   (in the environment where ringwing is instal
 Prints, for the paper's launch 1 (painted X-Zylo, 15.94 m/s, 11.77 deg,
 18.5 Hz, k-omega-SST, default rk45):
 * the in-process median wall time of one ``ringwing.simulate`` call;
+* the time of its along-flight validity checks (issue 19; part of that call) and their share
+  (issue 16: validity checks under 20 % of a flight's cost);
 * the landing error against an rtol = 1e-10 reference;
 * the import time of ``ringwing`` (fresh interpreter, minus a bare interpreter);
 * the wall time of a warm ``ringwing simulate --json`` process;
@@ -62,6 +64,25 @@ def frispy_throw_time(repeats: int) -> float | None:
     return median_time(throw, repeats)
 
 
+def along_flight_times(nominal, ring) -> tuple[float, float, int]:
+    """Median time of the along-flight validity checks (issue 19), s: of launch 1 (nothing leaves the
+    data) and of a 6 m/s launch at 30 deg, which slows to 4.3 m/s (one warning, built and filtered)."""
+    import warnings
+
+    import ringwing as rw
+    from ringwing.validity import FlightValidityWarning, check_along_flight
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", FlightValidityWarning)
+        slow = rw.simulate(ring, rw.Launch(speed=6.0, angle_deg=30.0, spin_hz=20.0, height=1.40))
+
+        def check(f):
+            return lambda: check_along_flight(f.t, f.diagnostics, f.params, f.kernel, f.aero, landed=True)
+
+        times = [median_time(check(f), repeats=15, inner=200) for f in (nominal, slow)]
+    return times[0], times[1], len(slow.t)
+
+
 def main() -> None:
     import ringwing as rw
 
@@ -76,6 +97,7 @@ def main() -> None:
     first = time.perf_counter() - first
     per_flight = median_time(flight, repeats=15, inner=20)
     per_summary = median_time(lambda: flight().summary(), repeats=15, inner=20) - per_flight
+    along, along_leaving, leaving_steps = along_flight_times(nominal, ring)
     reference = rw.simulate(ring, launch, aero="k-omega-sst", rtol=1e-10, max_step=0.01)
     s, r = nominal.summary(), reference.summary()
     landing_error = math.hypot(s["landing_x_m"] - r["landing_x_m"], s["landing_y_m"] - r["landing_y_m"])
@@ -97,6 +119,15 @@ def main() -> None:
     )
     print(f"  steps per flight                     {s['steps']:8d}")
     print(f"  Flight.summary() on top of a flight  {per_summary * 1e3:8.3f} ms")
+    share = along / per_flight
+    print(
+        f"  along-flight validity checks         {along * 1e3:8.3f} ms   ({100 * share:.1f} % of a flight, "
+        f"which includes them; target < 20 %: {'met' if share < 0.2 else 'MISSED'})"
+    )
+    print(
+        f"    the same, 6 m/s launch that warns  {along_leaving * 1e3:8.3f} ms   ({leaving_steps} steps, "
+        "one warning built and filtered)"
+    )
     landing_met = "met" if landing_error <= TARGET_LANDING_M else "MISSED"
     print(
         f"  landing error vs rtol 1e-10          {landing_error * 1e3:8.3f} mm   "

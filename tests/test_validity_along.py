@@ -12,7 +12,7 @@ import warnings
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import ringwing as rw
@@ -114,3 +114,26 @@ def test_spans_cover_exactly_the_samples_outside(flags):
     np.testing.assert_array_equal(inside, bad)
     runs = int(np.count_nonzero(np.diff(np.concatenate(([False], bad)).astype(int)) == 1))
     assert len(spans) == runs
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    speed=st.floats(4.0, 20.0),
+    angle=st.floats(-5.0, 50.0),
+    spin=st.floats(3.0, 70.0),
+)
+def test_the_compiled_precheck_never_hides_a_warning(speed, angle, spin):
+    # Whenever core.launch_check.quiet_flight says 'clear', the numpy checks find nothing either.
+    from ringwing.core import launch_check as lc
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", v.ValidityWarning)
+        flight = rw.simulate("xzylo-painted", rw.Launch(speed=speed, angle_deg=angle, spin_hz=spin))
+        k, limits = flight.kernel, v._flight_limits(flight.aero, flight.kernel)
+        quiet = lc.quiet_flight(
+            flight.diagnostics, flight.params, k.breaks, k.cl_coef, k.spin_poly, k.scalars, limits
+        )
+        found = v._along_flight(flight.t, flight.diagnostics, flight.params, k, flight.aero, True, 2)
+    if quiet:
+        assert found == []
+    assert found == flight.left_data

@@ -593,6 +593,31 @@ def _limits(model, method: str, dt: float, body_length: float) -> np.ndarray:
 
 
 # -- along the flight ---------------------------------------------------------------------------
+#: Limits of the along-flight pre-check by (id(model), id(kernel)), with both kept (as _LIMITS).
+_FLIGHT_LIMITS: dict = {}
+
+
+def _flight_limits(model, kernel) -> np.ndarray:
+    """The limits of :func:`ringwing.core.launch_check.quiet_flight` for ``model`` and ``kernel``."""
+    key = (id(model), id(kernel))
+    entry = _FLIGHT_LIMITS.get(key)
+    if entry is not None and entry[0] is model and entry[1] is kernel:
+        return entry[2]
+    from .core import launch_check as lc
+
+    limits = np.empty(lc.N_FLIGHT_LIMITS)
+    table_range = _table_reynolds_range(model)
+    limits[lc.FLIGHT_REYNOLDS_LOW], limits[lc.FLIGHT_REYNOLDS_HIGH] = table_range or (math.nan, math.nan)
+    limits[lc.FLIGHT_REFERENCE_LENGTH] = float(getattr(model, "reference_length", math.nan))
+    limits[lc.FLIGHT_GYROSCOPIC_RATIO] = GYROSCOPIC_RATIO
+    end = _table_aoa_end(model, kernel)
+    limits[lc.FLIGHT_AOA_END] = math.inf if end is None else end + 1e-9
+    if len(_FLIGHT_LIMITS) >= _LIMITS_KEPT:
+        _FLIGHT_LIMITS.clear()
+    _FLIGHT_LIMITS[key] = (model, kernel, limits)
+    return limits
+
+
 #: Digits of the times in the along-flight messages (the stored steps are some 0.05 s apart).
 _TIME_FORMAT = ".2f"
 
@@ -658,6 +683,17 @@ def check_along_flight(t, diagnostics, params, kernel, model, *, landed: bool, s
     """
     if model is None or params[lay.AERO_ON] == 0.0 or len(t) < 2:
         return []
+    from .core import launch_check as lc
+
+    limits = _flight_limits(model, kernel)
+    k = kernel
+    if lc.quiet_flight(diagnostics, params, k.breaks, k.cl_coef, k.spin_poly, k.scalars, limits):
+        return []  # no check comes near its limit at any step (the compiled pre-check)
+    return _along_flight(t, diagnostics, params, kernel, model, landed, stacklevel + 1)
+
+
+def _along_flight(t, diagnostics, params, kernel, model, landed: bool, stacklevel: int) -> list:
+    """The numpy checks of :func:`check_along_flight` (which words the messages), without the pre-check."""
     t = np.asarray(t, dtype=np.float64)
     speed, omega, aoa = (diagnostics[:, k] for k in (lay.D_SPEED, lay.D_OMEGA, lay.D_AOA))
     name = getattr(model, "name", "the model")

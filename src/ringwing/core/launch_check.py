@@ -164,3 +164,47 @@ def quiet_launches(y0s, params, breaks, cl_coef, cd_coef, cop_coef, spin_poly, s
         if not _clear_below(cop_max * p[lay.COP_SCALE], limits[LIMIT_BODY_LENGTH]):
             return False
     return True
+
+
+# --- along the flight (ringwing.validity.check_along_flight) ----------------------------------
+#: Slots of the limits of :func:`quiet_flight`.
+FLIGHT_REYNOLDS_LOW, FLIGHT_REYNOLDS_HIGH = 0, 1  #: the table's Reynolds range (NaN: none)
+FLIGHT_REFERENCE_LENGTH = 2  #: the model's reference length, m (NaN: none)
+FLIGHT_GYROSCOPIC_RATIO = 3  #: precession over spin rate
+FLIGHT_AOA_END = 4  #: last angle of attack of the table's data, rad (inf: not followed)
+N_FLIGHT_LIMITS = 5
+
+
+@njit(cache=True)
+def quiet_flight(diagnostics, params, breaks, cl_coef, spin_poly, scalars, limits):
+    """True when no along-flight check can fire at any stored step after the release.
+
+    The quantities of :func:`ringwing.validity.check_along_flight` (the Reynolds number, the
+    precession ratio, the angle of attack) in one compiled loop over ``diagnostics`` (shape (n,
+    N_DIAG)); the numpy checks run, and word the messages, only when this says no.  ``params``
+    is one flight's vector; the kernel's fields as in :func:`quiet_launches`.
+    """
+    low, high = limits[FLIGHT_REYNOLDS_LOW], limits[FLIGHT_REYNOLDS_HIGH]
+    length = limits[FLIGHT_REFERENCE_LENGTH]
+    reynolds_on = math.isfinite(low) and math.isfinite(length)
+    spin_max = scalars[ak.SPIN_MAX]
+    half_rho_area = 0.5 * params[lay.RHO] * scalars[ak.REFERENCE_AREA]
+    for i in range(1, diagnostics.shape[0]):
+        d = diagnostics[i]
+        speed, omega, aoa = d[lay.D_SPEED], d[lay.D_OMEGA], d[lay.D_AOA]
+        if not (math.isfinite(speed) and math.isfinite(omega) and omega > 0.0):
+            return False
+        if reynolds_on:
+            reynolds = speed * (length / params[lay.NU])
+            if not (_clear_above(reynolds, low) and _clear_below(reynolds, high)):
+                return False
+        if not _clear_below(aoa, limits[FLIGHT_AOA_END]):
+            return False
+        cl_slope = _piece_value_and_slope(cl_coef, breaks, min(aoa, breaks[-1]))[1]
+        factor = _spin_factor(spin_poly, ak.SPIN_CL, min(omega, spin_max))
+        cl_slope = abs(cl_slope * factor * params[lay.CL_SCALE])
+        ratio = half_rho_area * speed * speed * cl_slope * abs(d[lay.D_ARM])
+        ratio /= params[lay.SPIN_INERTIA] * omega * omega
+        if not _clear_below(ratio, limits[FLIGHT_GYROSCOPIC_RATIO]):
+            return False
+    return True
