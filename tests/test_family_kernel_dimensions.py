@@ -141,3 +141,17 @@ def test_the_corridor_table_term_varies_the_kernel_dimensions():
     row = result.contributions.set_index("parameter").loc["reynolds_share"]
     assert row["distance_m_plus"] == pytest.approx(row["distance_m_minus"], abs=1e-9)  # same member
     assert row["distance_m_plus"] < -1.0  # the laminar end: more than 1 m shorter
+
+
+@given(
+    bad=st.one_of(st.floats(max_value=-1e-12), st.floats(min_value=0.05, max_value=1e3), st.just(math.nan))
+)
+def test_a_laminar_part_outside_zero_to_the_smallest_drag_is_refused(bad):
+    # The laminar part of the drag lies between 0 and the smallest drag coefficient (CD0 = 0.0398
+    # here): more would make the drag at the table's Reynolds number negative in the kernel.
+    from ringwing.aero import AeroTable
+
+    grid = np.deg2rad(rec.GRID_DEG)
+    cl, cd, cop = rec.curves("k-omega-sst", grid)
+    with pytest.raises(ValueError, match=r"^laminar_drag: .* is not allowed; 0 to the smallest drag"):
+        AeroTable(grid, cl[0], cd[0], cop[0], **{**rec.table_options("k-omega-sst"), "laminar_drag": bad})
