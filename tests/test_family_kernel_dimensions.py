@@ -129,15 +129,20 @@ def test_a_member_with_a_laminar_part_is_not_written(tmp_path):
     assert not (tmp_path / "member.csv").exists()
 
 
-def test_the_corridor_table_term_varies_the_kernel_dimensions():
-    # --uncertainty table=1 expands into every shape parameter, the two kernel ones included.
+def test_the_corridor_open_issues_term_varies_the_kernel_dimensions():
+    # --uncertainty open_issues=1 expands into the two kernel dimensions; table=1 into the others, as
+    # before them (tests/test_regression.py's Monte Carlo of the table term stays bit for bit).
     from ringwing import analysis
 
+    launch = rw.Launch(**LAUNCH1)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", FlightValidityWarning)
-        result = analysis.corridor("xzylo-painted", rw.Launch(**LAUNCH1), uncertainties={"table": 1.0})
+        result = analysis.corridor("xzylo-painted", launch, uncertainties={"open_issues": 1.0})
+        table = analysis.corridor("xzylo-painted", launch, uncertainties={"table": 1.0})
     names = set(result.contributions["parameter"])
-    assert {"reynolds_share", "spin_scale"} <= names
+    assert names == {"reynolds_share", "spin_scale"}
+    assert not names & set(table.contributions["parameter"])
+    assert len(table.contributions) == 5
     row = result.contributions.set_index("parameter").loc["reynolds_share"]
     assert row["distance_m_plus"] == pytest.approx(row["distance_m_minus"], abs=1e-9)  # same member
     assert row["distance_m_plus"] < -1.0  # the laminar end: more than 1 m shorter
@@ -155,3 +160,14 @@ def test_a_laminar_part_outside_zero_to_the_smallest_drag_is_refused(bad):
     cl, cd, cop = rec.curves("k-omega-sst", grid)
     with pytest.raises(ValueError, match=r"^laminar_drag: .* is not allowed; 0 to the smallest drag"):
         AeroTable(grid, cl[0], cd[0], cop[0], **{**rec.table_options("k-omega-sst"), "laminar_drag": bad})
+
+
+def test_the_open_issues_term_needs_a_family_with_them():
+    from ringwing import analysis
+
+    with pytest.raises(
+        ValueError, match="uncertainty of open_issues: the aero model 'weissinger' has no family"
+    ):
+        analysis.corridor(
+            "xzylo-painted", rw.Launch(**LAUNCH1), aero="weissinger", uncertainties={"open_issues": 1.0}
+        )

@@ -15,7 +15,10 @@ from ringwing.analysis.uncertainty import TABLE_TERM
 from ringwing.cli import main
 
 L1 = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4)
-SHAPES = list(rec.SHAPE_PARAMETERS)
+# the table term's shape parameters: the curves' (issue 19's kernel dimensions have their own term,
+# open_issues, tests/test_family_kernel_dimensions.py)
+TABLE_SHAPES = {n: p for n, p in rec.SHAPE_PARAMETERS.items() if n not in rec.KERNEL_PARAMETERS}
+SHAPES = list(TABLE_SHAPES)
 
 
 def test_corridor_table_term_flies_the_extreme_members():
@@ -23,7 +26,7 @@ def test_corridor_table_term_flies_the_extreme_members():
     band = corridor("xzylo-painted", L1, uncertainties={"speed": 0.21, TABLE_TERM: 1.0})
     assert band.batch.n == 1 + 2 * (1 + len(SHAPES))
     rows = band.contributions.set_index("parameter")
-    for name, p in rec.SHAPE_PARAMETERS.items():
+    for name, p in TABLE_SHAPES.items():
         assert rows.loc[name, "delta"] == pytest.approx(0.5 * (p.high - p.low))
         assert rows.loc[name, "unit"] == p.unit
     # the drag exponent moves the landing by more than 0.5 m either way (docs/studies.md: -0.80/+0.83 m)
@@ -50,7 +53,7 @@ def test_monte_carlo_draws_members_uniformly_over_the_admissible_range():
     # Every member is an equally admissible reconstruction: uniform over [low, high] whatever the
     # distribution of the other parameters; the standard deviation of a uniform is half range / sqrt(3).
     mc = monte_carlo("xzylo-painted", L1, n=600, seed=3, uncertainties={"speed": 0.21, TABLE_TERM: 1.0})
-    for name, p in rec.SHAPE_PARAMETERS.items():
+    for name, p in TABLE_SHAPES.items():
         drawn = mc.samples[name].to_numpy()
         assert p.low <= drawn.min() and drawn.max() <= p.high
         assert drawn.std() == pytest.approx(0.5 * (p.high - p.low) / np.sqrt(3), rel=0.1)

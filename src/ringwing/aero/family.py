@@ -71,6 +71,15 @@ class TableFamily:
         return self._version
 
     @property
+    def open_issue_parameters(self) -> tuple:
+        """The dimensions of the paper's open issue i (Reynolds number, spin corrections).
+
+        A study's ``open_issues`` term varies them, its ``table`` term the others
+        (:data:`ringwing.analysis.uncertainty.OPEN_ISSUES_TERM`).
+        """
+        return rec.KERNEL_PARAMETERS
+
+    @property
     def parameters(self) -> dict:
         """Shape parameter name -> :class:`~ringwing.aero.reconstruction.ShapeParameter`."""
         return dict(rec.SHAPE_PARAMETERS)

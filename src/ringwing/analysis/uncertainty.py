@@ -40,6 +40,12 @@ from .parameters import PARAMETERS, SCALE_PARAMETERS, aero_parameters, nominal_v
 #: and Sobol draw members uniformly over the range (every member is an
 #: equally admissible reconstruction), whatever the other parameters' distribution.
 TABLE_TERM = "table"
+#: Uncertainty name for the family's dimensions of the paper's open issue i (sec:OpenIssues): the
+#: Reynolds-number dependence and the spin corrections' AoA dependence (the family's
+#: ``open_issue_parameters``, :data:`ringwing.aero.reconstruction.KERNEL_PARAMETERS`), with the
+#: same meaning as :data:`TABLE_TERM`.  They are apart so that a ``table`` study stays the study
+#: it was (tests/test_regression.py): ``{"table": 1, "open_issues": 1}`` takes the whole family.
+OPEN_ISSUES_TERM = "open_issues"
 
 #: Summary quantities that get a corridor / statistics.
 OUTPUTS = (
@@ -79,7 +85,9 @@ def study_inputs(ring, launch, aero, env, uncertainties):
     (:func:`~ringwing.analysis.parameters.paper_uncertainties`); a body
     without a wall (a generic :class:`~ringwing.Body`) drops ``thickness``.
     A :data:`TABLE_TERM` entry expands into one uncertainty per shape
-    parameter of the model's family of tables (half range times its value);
+    parameter of the model's family of tables (half range times its value),
+    an :data:`OPEN_ISSUES_TERM` entry likewise into the family's open-issue
+    dimensions (Reynolds number, spin corrections), which ``table`` leaves out;
     a shape parameter named on its own keeps its own delta.
 
     Returns
@@ -98,7 +106,8 @@ def study_inputs(ring, launch, aero, env, uncertainties):
         raise ValueError("launch: a Launch is required")
     ring_obj, body = resolve_ring(ring)
     nominal = nominal_values(ring_obj or body, launch, env or Environment())
-    family = aero_parameters(resolve_aero(aero, ring_obj))
+    resolved = resolve_aero(aero, ring_obj)
+    family = aero_parameters(resolved)
     nominal.update({name: p.nominal for name, p in family.items()})
     if uncertainties is not None and not isinstance(uncertainties, dict):
         raise ValueError(
@@ -109,20 +118,26 @@ def study_inputs(ring, launch, aero, env, uncertainties):
     uncertainties = default_uncertainties(body, aero) if uncertainties is None else dict(uncertainties)
     if "thickness" in uncertainties and "thickness" not in nominal:
         uncertainties.pop("thickness")
-    if TABLE_TERM in uncertainties:
-        fraction = uncertainties.pop(TABLE_TERM)
+    open_names = tuple(getattr(getattr(resolved, "family", None), "open_issue_parameters", ()))
+    for term in (TABLE_TERM, OPEN_ISSUES_TERM):
+        if term not in uncertainties:
+            continue
+        fraction = uncertainties.pop(term)
         if isinstance(fraction, bool) or not isinstance(fraction, int | float) or not 0 <= fraction <= 1:
             raise ValueError(
-                f"uncertainty of {TABLE_TERM}: {fraction!r} is not allowed; it is the fraction of each shape "
+                f"uncertainty of {term}: {fraction!r} is not allowed; it is the fraction of each shape "
                 "parameter's half range, a number from 0 to 1"
             )
-        if not family:
+        names = [n for n in family if (n in open_names) == (term == OPEN_ISSUES_TERM)]
+        if not names:
             name = aero if isinstance(aero, str) else getattr(aero, "name", aero)
+            what = "no family of tables" if not family else "no open-issue dimensions in its family"
             raise ValueError(
-                f"uncertainty of {TABLE_TERM}: the aero model {name!r} has no family of tables; "
-                "the shipped version-2 tables (k-omega-sst, transition-sst) have one"
+                f"uncertainty of {term}: the aero model {name!r} has {what}; "
+                "the shipped tables (k-omega-sst, transition-sst, versions 2 and 3) have them"
             )
-        for name, p in family.items():
+        for name in names:
+            p = family[name]
             uncertainties.setdefault(name, float(fraction) * 0.5 * (p.high - p.low))
     return nominal, uncertainties, {**PARAMETERS, **family}
 
@@ -741,6 +756,7 @@ def compare(corridor_result: CorridorResult, mc: MonteCarloResult):
 
 
 __all__ = [
+    "OPEN_ISSUES_TERM",
     "SCALE_PARAMETERS",
     "TABLE_TERM",
     "CorridorResult",

@@ -51,9 +51,9 @@ def _parameter_names() -> str:
 
 
 def _uncertainty_help() -> str:
-    from ..aero.reconstruction import SHAPE_PARAMETERS
+    from ..aero.reconstruction import KERNEL_PARAMETERS, SHAPE_PARAMETERS
     from ..analysis.parameters import paper_uncertainties
-    from ..analysis.uncertainty import TABLE_TERM
+    from ..analysis.uncertainty import OPEN_ISSUES_TERM, TABLE_TERM
     from ._messages import plain
 
     defaults = ", ".join(f"{k}={plain(v)}" for k, v in paper_uncertainties("k-omega-sst").items())
@@ -61,8 +61,11 @@ def _uncertainty_help() -> str:
         "one uncertainty: one sigma (the half width with --distribution uniform), in the unit of the "
         f"parameter (relative for the factors cl, cd, cop and shear: 0.01 = 1 %%); repeatable. NAME is "
         f"one of {_parameter_names()}, or {TABLE_TERM}=F: F (0 to 1) of the half range of every shape "
-        f"parameter of the shipped tables' family ({', '.join(SHAPE_PARAMETERS)}; each may also be "
-        "named on its own). A family parameter (a shape parameter, or with --aero solver the geometry) "
+        "parameter of the shipped tables' family "
+        f"({', '.join(n for n in SHAPE_PARAMETERS if n not in KERNEL_PARAMETERS)}), or "
+        f"{OPEN_ISSUES_TERM}=F: the same for its open-issue dimensions ({', '.join(KERNEL_PARAMETERS)}: "
+        "the Reynolds number and the spin corrections; each may also be named on its own). A family "
+        "parameter (a shape parameter, or with --aero solver the geometry) "
         f"is always drawn uniformly: DELTA is its half width. Default: the paper's, {defaults}"
     ).replace("%%", "%")
 
