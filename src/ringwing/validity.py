@@ -16,7 +16,10 @@ anything is flown:
 
 After the flight, the compiled core ends a flight whose energy or spin rises
 without a source with ``termination = "unphysical"``
-(:mod:`ringwing.core.integrators`).
+(:mod:`ringwing.core.integrators`), and :func:`check_along_flight` (called by
+:func:`ringwing.simulate`) warns with a :class:`FlightValidityWarning` where the
+flown flight left the Reynolds numbers, the gyroscopic range or the table's
+angles after its launch, saying when (issue 19).
 
 Ranges
 ------
