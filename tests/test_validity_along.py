@@ -34,7 +34,7 @@ def test_a_6_m_s_launch_that_slows_to_4_3_m_s_warns_with_its_time_span():
     flight, messages = _fly(speed=6.0, angle_deg=30.0, spin_hz=20.0)
     assert len(messages) == 1
     match = re.match(
-        r"speed: the airspeed falls to (\S+) m/s \(Reynolds number \S+, below 2.15e\+04, where the "
+        r"speed: the airspeed falls to (\S+) m/s \(Reynolds number \S+, below 2.155e\+04, where the "
         r"coefficients of 'k-omega-sst@2' hold: the paper's 6 to 18 m/s\) from (\S+) s to (\S+) s "
         r"\(touchdown\) \(docs/validity.md\)$",
         messages[0],

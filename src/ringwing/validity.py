@@ -728,8 +728,8 @@ def _along_flight(t, diagnostics, params, kernel, model, landed: bool, stackleve
                 lambda b, pick=pick: float(pick(reynolds[b])),
                 lambda b, side=side, pick=pick: (
                     f"the airspeed {'falls' if side == 'below' else 'rises'} to "
-                    f"{float(pick(speed[b])):.3g} m/s (Reynolds number {float(pick(reynolds[b])):.3g}, "
-                    f"{side} {low if side == 'below' else high:.3g}, where the coefficients of "
+                    f"{float(pick(speed[b])):.3g} m/s (Reynolds number {float(pick(reynolds[b])):.4g}, "
+                    f"{side} {low if side == 'below' else high:.4g}, where the coefficients of "
                     f"{name!r} hold: the paper's {PAPER_SPEED_RANGE[0]:g} to {PAPER_SPEED_RANGE[1]:g} m/s)"
                 ),
             )
