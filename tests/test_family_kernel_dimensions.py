@@ -171,3 +171,18 @@ def test_the_open_issues_term_needs_a_family_with_them():
         analysis.corridor(
             "xzylo-painted", rw.Launch(**LAUNCH1), aero="weissinger", uncertainties={"open_issues": 1.0}
         )
+
+
+def test_a_calibrated_family_scales_the_laminar_part_with_its_drag():
+    # k-omega-sst@2-calibrated multiplies the members' drag by its cd scale: the laminar part too.
+    from ringwing.aero import get_model
+
+    calibrated = get_model("k-omega-sst@2-calibrated")
+    scale = calibrated.family.scales["cd"]
+    values = _member(reynolds_share=1.0)
+    plain = FAMILY.stacked_kernels(values)
+    scaled = calibrated.family.stacked_kernels(values)
+    assert scaled.scalars[0, ak.CD_VISCOUS] == pytest.approx(
+        scale * plain.scalars[0, ak.CD_VISCOUS], rel=1e-15
+    )
+    np.testing.assert_allclose(scaled.cd_coef, scale * plain.cd_coef, rtol=1e-15)

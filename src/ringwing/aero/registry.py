@@ -155,10 +155,16 @@ class ScaledFamily:
 
     def stacked_kernels(self, values: dict):
         """The family's members (see :meth:`TableFamily.stacked_kernels`) with the scales applied."""
+        from ringwing.core.aerokernel import CD_VISCOUS
+
         stacked = self.family.stacked_kernels(values)
+        scalars = stacked.scalars.copy()
+        # a member's laminar drag part (reynolds_share) is drag too: the cd scale multiplies it
+        scalars[:, CD_VISCOUS] *= self.scales.get("cd", 1.0)
         return stacked._replace(
             cl_coef=stacked.cl_coef * self.scales.get("cl", 1.0),
             cd_coef=stacked.cd_coef * self.scales.get("cd", 1.0),
+            scalars=scalars,
         )
 
 
