@@ -207,3 +207,17 @@ def test_cli_flies_the_rigid_body(capsys):
     import json
 
     assert json.loads(out)["distance_m"] == pytest.approx(expected, abs=1e-9)
+
+
+def test_the_rigid_body_is_not_warned_of_a_slow_spin():
+    """The gyroscopic model's "slow spin" warning (docs/validity.md) is not the rigid body's."""
+    slow = LAUNCH1.with_changes(spin_hz=4.0)
+    with warnings.catch_warnings(record=True) as gyro:
+        warnings.simplefilter("always")
+        rw.simulate(RING, slow)
+    assert any("slow for the gyroscopic model" in str(w.message) for w in gyro)
+    with warnings.catch_warnings(record=True) as rigid:
+        warnings.simplefilter("always")
+        rw.simulate(RING, slow, dynamics="rigid")
+        simulate_many(RING, slow, values={"spin": [4.0, 5.0]}, dynamics="rigid")
+    assert not any("gyroscopic model" in str(w.message) for w in rigid)

@@ -42,6 +42,7 @@ from .scenario import (
     resolve_aero,
     resolve_ring,
 )
+from .validity import check_along_flight
 
 __all__ = [
     "DEFAULT_DT",
@@ -182,6 +183,11 @@ def simulate(
     )
     if len(t) == 1 and status not in (lay.LANDED, lay.UNPHYSICAL, lay.NOT_GYROSCOPIC):
         _raise_for_initial_state(status, scenario.launch, kernel)
+    # where the flight left the model's data after its launch: ValidityWarnings (docs/validity.md)
+    left_data = check_along_flight(
+        t, diagnostics, params, kernel, scenario.aero, landed=status == lay.LANDED, stacklevel=2,
+        gyroscopic=scenario.dynamics == "gyroscopic",
+    )  # fmt: skip
     return Flight(
         t,
         states,
@@ -197,6 +203,7 @@ def simulate(
         settings=settings,
         diagnostics=diagnostics,
         dynamics=scenario.dynamics,
+        left_data=left_data,
     )
 
 
@@ -207,7 +214,7 @@ def _raise_for_initial_state(status: int, launch: Launch, kernel: AeroKernel) ->
         raise InputError(
             "aoa_deg",
             f"the launch's angle of attack {show(abs(launch.aoa_deg))} deg is outside the "
-            f"aerodynamic model, which covers 0 to {limit:g} deg"
+            f"aerodynamic model, which covers 0 to {limit:g} deg",
         )
     if status == lay.NON_FINITE:
         raise ValueError(f"launch: {launch!r} gives non-finite forces at release (speed or spin too large)")
@@ -228,6 +235,10 @@ class Flight:
         ``"gyroscopic"`` or ``"rigid"`` (:func:`simulate`).
     termination : str
         ``"landed"`` or why the flight stopped early.
+    left_data : list of dict
+        Where the flight left the model's data after its launch (Reynolds number, spin, angle of
+        attack; :func:`ringwing.validity.check_along_flight`, which also warns): each with
+        ``field``, ``quantity``, ``spans`` (``(start_s, end_s)`` pairs) and ``extreme``.
     """
 
     def __init__(
@@ -247,6 +258,7 @@ class Flight:
         settings,
         diagnostics=None,
         dynamics="gyroscopic",
+        left_data=(),
     ):
         if diagnostics is not None:  # the integrator's own (see the property)
             self.__dict__["diagnostics"] = diagnostics
@@ -264,6 +276,7 @@ class Flight:
         self.kernel = kernel
         self.settings = settings
         self.dynamics = dynamics
+        self.left_data = list(left_data)
 
     def __repr__(self) -> str:
         return (

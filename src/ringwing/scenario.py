@@ -315,7 +315,7 @@ class Scenario:
                 try:
                     check_flights(
                         self.launch_state, self.params, self.kernel, self.aero, self.settings,
-                        body_length=self.body.length,
+                        body_length=self.body.length, gyroscopic=self.dynamics == "gyroscopic",
                     )  # fmt: skip
                     refusal = None
                 except ValueError as error:

@@ -258,8 +258,37 @@ SHAPE_PARAMETERS = {
             "passes 22.24 % at 5 deg and 13.0 mm at 6.5 deg; 1.5 to 2.5 move the COP at 0 deg from "
             "10.1 to 11.1 mm (10.75 nominal) and at 15 deg from 18.3 to 21.4 mm (19.7 nominal)",
         ),
+        ShapeParameter(
+            "reynolds_share",
+            0.0,
+            -1.0,
+            1.0,
+            "1",
+            "Reynolds-number dependence of the viscous drag (sec:OpenIssues i: CFD at 17.15 m/s, flights "
+            "at 6 to 16 m/s): the share |s| of the zero-lift drag CD0 that follows Blasius' laminar flat "
+            "plate, CD0 |s| sqrt(Re_table / Re) (ringwing.aero.solver.viscous: its laminar and "
+            "transitional laws coincide below Re 5e5, the whole flight); 0 is the paper's Re-independent "
+            "table, |s| = 1 all of CD0 (Blasius on both wall sides gives 0.0334 at the table's Re, 84 % of "
+            "k-omega-SST's CD0 and 112 % of Transition SST's). The sign carries no physics: the range is "
+            "symmetric so that a corridor's +-delta pair reaches both the nominal and the laminar end "
+            "(both signs are the same member)",
+        ),
+        ShapeParameter(
+            "spin_scale",
+            1.0,
+            0.0,
+            2.0,
+            "1",
+            "the spin corrections, made at 5 deg only (sec:CFD_Rotation; sec:OpenIssues i: 'a different "
+            "behavior could be present for other AoA'), times this factor at every AoA: 0 none, 2 twice. "
+            "An AoA law proper needs a kernel term (the core's spin factor is a function of the spin "
+            "only), so this bounds it; a round bound of our own, not in the paper",
+        ),
     )
 }
+#: Shape parameters that do not change the curves (CL, CD, COP at the table's Reynolds number and
+#: without spin): they act on the member's kernel (ringwing.aero.family.TableFamily).
+KERNEL_PARAMETERS = ("reynolds_share", "spin_scale")
 
 
 def nominal_shape() -> dict[str, float]:
@@ -291,7 +320,7 @@ def _cd_attached_slope(a, n):
     return n * (CD_M2 - CD0_K) * np.maximum(a, 0.0) ** (n - 1.0) / ALPHA_M2**n
 
 
-def _lift_drag(a, onset, width, n, cn90, a0, cd0):
+def _lift_drag(a, onset, width, n, cn90, a0, cd0, branch="cos"):
     """CL and CD of one turbulence model for members (K, 1) at angles ``a`` (J,); also R (K, 1).
 
     The attached curves above, continued by :func:`ringwing.aero.separation.lift_drag`.
@@ -299,7 +328,15 @@ def _lift_drag(a, onset, width, n, cn90, a0, cd0):
     lift = separation.Curve(lambda x: cl_attached(x, a0), lambda x: _cl_attached_slope(x, a0))
     drag = separation.Curve(lambda x: cd_attached(x, n, cd0), lambda x: _cd_attached_slope(x, n[..., None]))
     return separation.lift_drag(
-        a, onset, width, cl_attached=lift, cd_attached=drag, cn90=cn90, cd0=cd0, gauss_points=_GAUSS_POINTS
+        a,
+        onset,
+        width,
+        cl_attached=lift,
+        cd_attached=drag,
+        cn90=cn90,
+        cd0=cd0,
+        gauss_points=_GAUSS_POINTS,
+        branch=branch,
     )
 
 
@@ -322,7 +359,7 @@ def _transition_a0() -> float:
 A0_T = _transition_a0()
 
 
-def curves(model: str, aoa, shape: dict | None = None):
+def curves(model: str, aoa, shape: dict | None = None, branch: str = "cos"):
     """CL, CD and COP fraction of family members at the angles ``aoa``.
 
     Parameters
@@ -334,6 +371,9 @@ def curves(model: str, aoa, shape: dict | None = None):
     shape : dict, optional
         Shape parameter name -> value or array of K values (missing names
         take their nominal value; see :data:`SHAPE_PARAMETERS`).
+    branch : {"cos", "cos2"}
+        Separated branch: version 2's ``R cos a`` (default) or version 3's
+        smooth ``R cos**2 a`` (:mod:`ringwing.aero.separation`).
 
     Returns
     -------
@@ -349,7 +389,7 @@ def curves(model: str, aoa, shape: dict | None = None):
     out = np.empty((3, k, a.size))
     for start in range(0, k, _MEMBER_CHUNK):
         part = slice(start, min(k, start + _MEMBER_CHUNK))
-        out[:, part] = _curves_chunk(model, a, {name: v[part, None] for name, v in values.items()})
+        out[:, part] = _curves_chunk(model, a, {name: v[part, None] for name, v in values.items()}, branch)
     return out[0], out[1], out[2]
 
 
@@ -371,16 +411,16 @@ def _member_values(shape: dict | None) -> dict[str, np.ndarray]:
     return {name: np.broadcast_to(v, (k,)).copy() for name, v in arrays.items()}
 
 
-def _curves_chunk(model, a, v):
+def _curves_chunk(model, a, v, branch="cos"):
     onset = np.radians(v["sep_onset_deg"])
     width = np.radians(v["sep_width_deg"])
     n, cn90 = v["drag_exponent"], v["cn90"]
     cop_k, a_c = _cop_law(a, v["cop_exponent"])
     if model == "k-omega-sst":
-        cl, cd, _ = _lift_drag(a, onset, width, n, cn90, A0_K, CD0_K)
+        cl, cd, _ = _lift_drag(a, onset, width, n, cn90, A0_K, CD0_K, branch)
         return cl, cd, cop_k
     delay = math.radians(TRANSITION_SEP_DELAY_DEG)
-    cl, cd_k, _ = _lift_drag(a, onset + delay, width, n, cn90, A0_T, CD0_K)
+    cl, cd_k, _ = _lift_drag(a, onset + delay, width, n, cn90, A0_T, CD0_K, branch)
     # the Gaussian drag difference, its width from Hirata's ratio at 2 deg (depends on n)
     cd_k2 = cd_attached(ALPHA_HIRATA, n)
     share = (1.0 - HIRATA_CD_RATIO) * cd_k2 / (CD0_K - CD0_T)
@@ -390,17 +430,31 @@ def _curves_chunk(model, a, v):
     return cl, cd, cop
 
 
-def spin_poly() -> np.ndarray:
-    """The (3, 4) spin corrections (rows CL, CD, COP) of both tables."""
+def spin_poly(scale=None) -> np.ndarray:
+    """The (3, 4) spin corrections (rows CL, CD, COP) of both tables; ``scale`` (K,) gives (K, 3, 4).
+
+    ``scale`` is the family's ``spin_scale``: the corrections' ``w**2`` terms times it (1 leaves
+    them bit for bit).
+    """
     poly = np.zeros((3, 4))
     poly[:, 0] = 1.0
     poly[:, 2] = np.array([SPIN_DELTA_CL, SPIN_DELTA_CD, SPIN_DELTA_COP]) / SPIN_REF**2
-    return poly
+    if scale is None:
+        return poly
+    members = np.broadcast_to(poly, (np.size(scale), 3, 4)).copy()
+    members[:, :, 2] *= np.reshape(np.asarray(scale, dtype=np.float64), (-1, 1))
+    return members
+
+
+def laminar_drag(cd0, share) -> np.ndarray:
+    """The laminar (Reynolds-dependent) part of the drag: ``|share| CD0`` (see ``reynolds_share``)."""
+    return np.abs(np.asarray(share, dtype=np.float64)) * np.asarray(cd0, dtype=np.float64)
 
 
 # -- the tables -----------------------------------------------------------------------------
 def _provenance(model: str) -> str:
-    nominal = ", ".join(f"{k} {v:g}" for k, v in nominal_shape().items())
+    # the curves' parameters (the kernel's, KERNEL_PARAMETERS, came later and change no number here)
+    nominal = ", ".join(f"{k} {v:g}" for k, v in nominal_shape().items() if k not in KERNEL_PARAMETERS)
     text = f"""\
 Reconstruction, version {VERSION}, not CFD output: the paper (Theoretical and Experimental Investigation
 into the flight of an X-Zylo) draws its CFD curves (fig:results) but lists only the mesh study at 5 deg.
@@ -462,15 +516,20 @@ def table_options(model: str) -> dict:
 
 def build_tables(shape: dict | None = None) -> dict:
     """The two version-2 tables (one member of the family: nominal by default), keyed by versioned name."""
+    return tables_of(curves, table_options, shape)
+
+
+def tables_of(curves_of, options_of, shape: dict | None = None) -> dict:
+    """One member's table of each model from ``curves_of(model, grid, shape)`` and ``options_of(model)``."""
     from .table import AeroTable
 
     grid = np.deg2rad(GRID_DEG)
     tables = {}
     for model in MODELS:
-        cl, cd, cop = curves(model, grid, shape)
+        cl, cd, cop = curves_of(model, grid, shape)
         if cl.shape[0] != 1:
-            raise ValueError("shape: build_tables builds one member; use family() for many")
-        options = table_options(model)
+            raise ValueError("shape: build_tables builds one member; use the family for many")
+        options = options_of(model)
         tables[options["name"]] = AeroTable(grid, cl[0], cd[0], cop[0], **options)
     return tables
 

@@ -317,7 +317,10 @@ def simulate_many(
     # refusals and ValidityWarnings before any flight (docs/validity.md), of the launch as the
     # gyroscopic model has it (a rigid body's wobble aside)
     launches = gyroscopic_part(y0s)
-    check_batch(launches, params, model, settings, body_length=flown["length"], values=values)
+    gyroscopic = dynamics == "gyroscopic"
+    check_batch(
+        launches, params, model, settings, body_length=flown["length"], values=values, gyroscopic=gyroscopic
+    )  # fmt: skip
     if dynamics == "rigid":
         check_rigid_steps(settings, y0s, params)
     grid_t, codes = sampling(trajectories, output_dt, t_grid, t_max, n)
@@ -540,8 +543,9 @@ def _refusals(ring, launch, env, model, settings, values, rule, dynamics="gyrosc
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", ValidityWarning)  # the flown flights warn once, later
                 check_batch(
-                    gyroscopic_part(y0s), params, model, settings, body_length=flown["length"], values=subset
-                )
+                    gyroscopic_part(y0s), params, model, settings, body_length=flown["length"], values=subset,
+                    gyroscopic=dynamics == "gyroscopic",
+                )  # fmt: skip
         except ValueError as exc:
             return str(exc)
         return None
