@@ -229,6 +229,29 @@ def _error_norm(y, y_new, err, atol, rtol):
     return math.sqrt(total / n_state)
 
 
+# The state's loops below run over the gyroscopic model's N_STATE entries with a bound known at
+# compile time (numba unrolls them, as before the rigid body), then over the rigid body's
+# quaternion, a loop of no iteration for the gyroscopic model.
+
+
+@njit(cache=True, inline="always")
+def _scale_into(out, w, kj, lo, hi):
+    for i in range(lo, hi):
+        out[i] = w * kj[i]
+
+
+@njit(cache=True, inline="always")
+def _add_scaled(out, w, kj, lo, hi):
+    for i in range(lo, hi):
+        out[i] += w * kj[i]
+
+
+@njit(cache=True, inline="always")
+def _step_from(out, y, hs, lo, hi):
+    for i in range(lo, hi):
+        out[i] = y[i] + hs * out[i]
+
+
 @njit(cache=True, inline="always")
 def _weighted_sum(weights, k, count, out):
     """``out[i] = sum_j weights[j] k[j, i]`` over the first ``count`` stages, non-zero weights only.
@@ -244,12 +267,12 @@ def _weighted_sum(weights, k, count, out):
             continue
         kj = k[j]
         if first:
-            for i in range(n_state):
-                out[i] = w * kj[i]
+            _scale_into(out, w, kj, 0, lay.N_STATE)
+            _scale_into(out, w, kj, lay.N_STATE, n_state)
             first = False
         else:
-            for i in range(n_state):
-                out[i] += w * kj[i]
+            _add_scaled(out, w, kj, 0, lay.N_STATE)
+            _add_scaled(out, w, kj, lay.N_STATE, n_state)
     if first:
         for i in range(n_state):
             out[i] = 0.0
@@ -268,15 +291,15 @@ def rk_step(a, scale, b, divisor, y, h, p, kernel, k, tmp, out, diag):
     for st in range(1, stages):
         hs = h * scale[st]
         _weighted_sum(a[st], k, st, tmp)
-        for i in range(n_state):
-            tmp[i] = y[i] + hs * tmp[i]
+        _step_from(tmp, y, hs, 0, lay.N_STATE)
+        _step_from(tmp, y, hs, lay.N_STATE, n_state)
         status = rhs(tmp, p, kernel, k[st], diag)
         if status != lay.OK:
             return status
     hb = h / divisor
     _weighted_sum(b, k, stages, out)
-    for i in range(n_state):
-        out[i] = y[i] + hb * out[i]
+    _step_from(out, y, hb, 0, lay.N_STATE)
+    _step_from(out, y, hb, lay.N_STATE, n_state)
     return lay.OK
 
 
