@@ -95,6 +95,8 @@ class InputError(ValueError):
         not make but has to (``length_unit`` of a file that does not record it), whose remedy in
         the detail names the keyword to pass.
 
+    Notes
+    -----
     ``str(error)`` is ``"where field: detail"`` in the API's words; :meth:`words` gives it for
     another audience and with another name for the field.
     """

@@ -68,6 +68,8 @@ class Launch:
         edge goes down (with heading 0: anhyzer for a right-handed backhand, hyzer for a
         forehand).
 
+    Notes
+    -----
     For a disc (:class:`~ringwing.Disc`) the axis is its upper normal: the velocity direction
     pitched up by ``90 deg + aoa_deg``, so ``aoa_deg`` is the angle between the velocity and
     the disc's plane (positive: the air meets its underside), then rolled by ``roll_deg``.

@@ -25,6 +25,11 @@ imported by ``import ringwing``.  Install with
 """
 
 from importlib import import_module
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # the names as static tools (type checkers, the API reference) see them; never run
+    from .server import create_app as create_app
+    from .server import serve as serve
 
 _EXPORTS = {"create_app": ".server", "serve": ".server"}
 

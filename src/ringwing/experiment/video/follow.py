@@ -36,7 +36,12 @@ import numpy as np
 from .kalman import ConstantAcceleration, smooth
 from .region import Region, cut, window_around
 
-FOUND, BRIDGED, MISSING = "found", "bridged", "missing"
+#: Status of a frame whose object was located in it.
+FOUND = "found"
+#: Status of a frame the object crossed unseen, its position predicted across the gap.
+BRIDGED = "bridged"
+#: Status of a frame without the object.
+MISSING = "missing"
 #: Found areas the area consistency compares with.
 AREA_MEMORY = 9
 

@@ -1,0 +1,218 @@
+"""MkDocs hook: run the gallery's scripts and the tutorials at build time, put their output in the site.
+
+The gallery: every ``examples/*.py`` becomes the page ``gallery/<name>.md`` with the script's
+docstring as its text, the figure the script draws (made by running it now: no figure is shipped)
+and its source.  The tutorials: each ``python`` block of a page under ``tutorials/`` is executed,
+in order, in one namespace per page; what it prints and every figure it leaves open are put
+under the block.
+
+Each script and each tutorial runs in its own Python process (two at a time: the machines have
+two cores) with matplotlib's Agg backend, in a temporary folder.  A script or block that fails
+fails the build with its traceback (a tutorial that does not run is a broken page).
+``python docs/hooks/gallery.py --script FILE`` and ``--tutorial FILE`` are those processes; they
+print one JSON object on standard output.
+"""
+
+from __future__ import annotations
+
+import base64
+import concurrent.futures
+import io
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+from contextlib import redirect_stdout
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLES = ROOT / "examples"
+TUTORIAL_DIR = "tutorials/"
+BLOCK = re.compile(r"^```python\n(.*?)^```\n", flags=re.S | re.M)
+#: Workers running scripts and tutorials side by side (the project's machines have two cores).
+WORKERS = 2
+
+_results: dict[str, dict] = {}
+
+
+# ---------------------------------------------------------------- the child processes
+
+
+def _figures_png(plt) -> list[str]:
+    """Every open figure as base64 PNG (in the order they were made), then closed."""
+    images = []
+    for number in plt.get_fignums():
+        buffer = io.BytesIO()
+        plt.figure(number).savefig(buffer, format="png", dpi=90)
+        images.append(base64.b64encode(buffer.getvalue()).decode("ascii"))
+    plt.close("all")
+    return images
+
+
+def _run_script(path: Path) -> dict:
+    import runpy
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out = io.StringIO()
+    start = time.perf_counter()
+    with redirect_stdout(out):
+        runpy.run_path(str(path), run_name="__main__")
+    seconds = time.perf_counter() - start
+    return {"stdout": out.getvalue(), "figures": _figures_png(plt), "seconds": seconds}
+
+
+def _run_tutorial(path: Path) -> dict:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    namespace: dict = {"__name__": "__main__"}
+    blocks = []
+    start = time.perf_counter()
+    for number, code in enumerate(BLOCK.findall(path.read_text()), start=1):
+        out = io.StringIO()
+        with redirect_stdout(out):
+            exec(compile(code, f"{path.name}, block {number}", "exec"), namespace)
+        blocks.append({"stdout": out.getvalue(), "figures": _figures_png(plt)})
+    return {"blocks": blocks, "seconds": time.perf_counter() - start}
+
+
+def _child(argv: list[str]) -> int:
+    kind, file = argv
+    path = Path(file).resolve()
+    with tempfile.TemporaryDirectory(prefix="ringwing-docs-") as folder:
+        os.chdir(folder)
+        result = _run_script(path) if kind == "--script" else _run_tutorial(path)
+    sys.stdout.write(json.dumps(result))
+    return 0
+
+
+# ---------------------------------------------------------------- the hook
+
+
+def _run(kind: str, path: Path) -> dict:
+    env = dict(os.environ, MPLBACKEND="Agg")
+    source = str(ROOT / "src")
+    env["PYTHONPATH"] = source + os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else source
+    done = subprocess.run(
+        [sys.executable, __file__, kind, str(path)], capture_output=True, text=True, env=env, check=False
+    )
+    if done.returncode != 0:
+        raise RuntimeError(f"{path.relative_to(ROOT)} failed:\n{done.stderr}")
+    return json.loads(done.stdout)
+
+
+def _docstring(path: Path) -> tuple[str, str]:
+    """The script's title (first docstring line) and the rest of its docstring."""
+    import ast
+
+    text = ast.get_docstring(ast.parse(path.read_text())) or path.stem
+    title, _, body = text.partition("\n")
+    return title.strip().rstrip("."), body.strip()
+
+
+def _source_without_docstring(path: Path) -> str:
+    import ast
+
+    text = path.read_text()
+    tree = ast.parse(text)
+    first = tree.body[0]
+    if isinstance(first, ast.Expr) and isinstance(first.value, ast.Constant):
+        lines = text.splitlines()[first.end_lineno :]
+        return "\n".join(lines).strip() + "\n"
+    return text
+
+
+def _image(data: str, alt: str) -> str:
+    return f"![{alt}](data:image/png;base64,{data})"
+
+
+def _gallery_page(path: Path, result: dict) -> str:
+    title, body = _docstring(path)
+    parts = [f"# {title}\n", body + "\n"]
+    parts += [_image(figure, title) + "\n" for figure in result["figures"]]
+    if result["stdout"].strip():
+        parts.append("```text\n" + result["stdout"].rstrip() + "\n```\n")
+    parts.append(
+        f"*`python examples/{path.name}` (ran in {result['seconds']:.1f} s when this page was built)*\n"
+    )
+    parts.append("```python\n" + _source_without_docstring(path) + "```\n")
+    return "\n".join(parts)
+
+
+def _gallery_index(scripts: list[Path]) -> str:
+    lines = [
+        "# Gallery\n",
+        "Short scripts in the repository's `examples/` folder, each drawing one figure. Every figure "
+        "on these pages was drawn by running the script when the site was built.\n",
+        "| example | what it shows |",
+        "|---|---|",
+    ]
+    for path in scripts:
+        title, body = _docstring(path)
+        first = body.split("\n\n")[0].replace("\n", " ")
+        lines.append(f"| [{title}]({path.stem}.md) | {first} |")
+    return "\n".join(lines) + "\n"
+
+
+def on_files(files, config):
+    """Run every script and tutorial (two at a time) and add the gallery's pages."""
+    from mkdocs.structure.files import File
+
+    scripts = sorted(EXAMPLES.glob("*.py"))
+    tutorials = [f for f in files if f.src_uri.startswith(TUTORIAL_DIR) and f.src_uri.endswith(".md")]
+    jobs = [("--script", path, f"gallery/{path.stem}.md") for path in scripts]
+    jobs += [
+        ("--tutorial", Path(f.abs_src_path), f.src_uri)
+        for f in tutorials
+        if f.src_uri != "tutorials/index.md"
+    ]
+    start = time.perf_counter()
+    with concurrent.futures.ThreadPoolExecutor(WORKERS) as pool:
+        futures = {uri: pool.submit(_run, kind, path) for kind, path, uri in jobs}
+        for uri, future in futures.items():
+            _results[uri] = future.result()
+    took = time.perf_counter() - start
+    print(
+        f"gallery hook: {len(scripts)} examples and {len(jobs) - len(scripts)} tutorials ran in {took:.1f} s"
+    )
+    for path in scripts:
+        files.append(
+            File.generated(
+                config,
+                f"gallery/{path.stem}.md",
+                content=_gallery_page(path, _results[f"gallery/{path.stem}.md"]),
+            )
+        )
+    files.append(File.generated(config, "gallery/index.md", content=_gallery_index(scripts)))
+    return files
+
+
+def on_page_markdown(markdown, page, config, files):
+    """Put each tutorial block's output and figures under it."""
+    uri = page.file.src_uri
+    if not uri.startswith(TUTORIAL_DIR) or uri not in _results:
+        return markdown
+    blocks = iter(_results[uri]["blocks"])
+
+    def with_output(match: re.Match) -> str:
+        block = next(blocks)
+        parts = [match.group(0)]
+        if block["stdout"].strip():
+            parts.append("\n```text\n" + block["stdout"].rstrip() + "\n```\n")
+        parts += ["\n" + _image(figure, "figure") + "\n" for figure in block["figures"]]
+        return "".join(parts)
+
+    return BLOCK.sub(with_output, markdown)
+
+
+if __name__ == "__main__":
+    raise SystemExit(_child(sys.argv[1:]))
