@@ -163,6 +163,17 @@ def _gallery_index(scripts: list[Path]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def on_config(config):
+    """List the gallery's pages under the nav's ``Gallery`` entry, each by its script's title."""
+    pages = ["gallery/index.md"] + [
+        {_docstring(path)[0]: f"gallery/{path.stem}.md"} for path in sorted(EXAMPLES.glob("*.py"))
+    ]
+    for number, entry in enumerate(config["nav"] or []):
+        if isinstance(entry, dict) and entry.get("Gallery") == "gallery/index.md":
+            config["nav"][number] = {"Gallery": pages}
+    return config
+
+
 def on_files(files, config):
     """Run every script and tutorial (two at a time) and add the gallery's pages."""
     from mkdocs.structure.files import File
