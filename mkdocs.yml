@@ -51,6 +51,12 @@ nav:
   - Home: index.md
   - Tutorials:
       - tutorials/index.md
+      - Your first flight: tutorials/first_flight.md
+      - Uncertainty: tutorials/uncertainty.md
+      - From a video to a comparison: tutorials/video_to_comparison.md
+      - Fitting and calibration: tutorials/fitting_calibration.md
+      - A geometry study: tutorials/geometry_study.md
+      - Discs and wind: tutorials/discs_and_wind.md
   - Gallery: gallery/index.md
   - User guide:
       - The flight model: physics.md
@@ -83,3 +89,8 @@ nav:
       - ringwing.validity: reference/validity.md
       - ringwing.core: reference/core.md
       - ringwing.app and ringwing.cli: reference/app_cli.md
+validation:
+  omitted_files: warn
+  absolute_links: warn
+  unrecognized_links: warn
+  anchors: warn

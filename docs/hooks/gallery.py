@@ -7,7 +7,8 @@ in order, in one namespace per page; what it prints and every figure it leaves o
 under the block.
 
 Each script and each tutorial runs in its own Python process (two at a time: the machines have
-two cores) with matplotlib's Agg backend, in a temporary folder.  A script or block that fails
+two cores) with matplotlib's Agg backend, from the repository's root (so that a page names the
+repository's files as a reader in a clone would; none of them writes files).  A script or block that fails
 fails the build with its traceback (a tutorial that does not run is a broken page).
 ``python docs/hooks/gallery.py --script FILE`` and ``--tutorial FILE`` are those processes; they
 print one JSON object on standard output.
@@ -23,8 +24,8 @@ import os
 import re
 import subprocess
 import sys
-import tempfile
 import time
+import warnings
 from contextlib import redirect_stdout
 from pathlib import Path
 
@@ -52,6 +53,12 @@ def _figures_png(plt) -> list[str]:
     return images
 
 
+def _printed(out: io.StringIO, caught: list) -> str:
+    """What a block printed, then each warning it raised (a page shows them, as a notebook does)."""
+    lines = [f"{w.category.__name__}: {w.message}" for w in caught]
+    return out.getvalue() + "".join(line + "\n" for line in lines)
+
+
 def _run_script(path: Path) -> dict:
     import runpy
 
@@ -62,10 +69,11 @@ def _run_script(path: Path) -> dict:
 
     out = io.StringIO()
     start = time.perf_counter()
-    with redirect_stdout(out):
+    with redirect_stdout(out), warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
         runpy.run_path(str(path), run_name="__main__")
     seconds = time.perf_counter() - start
-    return {"stdout": out.getvalue(), "figures": _figures_png(plt), "seconds": seconds}
+    return {"stdout": _printed(out, caught), "figures": _figures_png(plt), "seconds": seconds}
 
 
 def _run_tutorial(path: Path) -> dict:
@@ -79,18 +87,18 @@ def _run_tutorial(path: Path) -> dict:
     start = time.perf_counter()
     for number, code in enumerate(BLOCK.findall(path.read_text()), start=1):
         out = io.StringIO()
-        with redirect_stdout(out):
+        with redirect_stdout(out), warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
             exec(compile(code, f"{path.name}, block {number}", "exec"), namespace)
-        blocks.append({"stdout": out.getvalue(), "figures": _figures_png(plt)})
+        blocks.append({"stdout": _printed(out, caught), "figures": _figures_png(plt)})
     return {"blocks": blocks, "seconds": time.perf_counter() - start}
 
 
 def _child(argv: list[str]) -> int:
     kind, file = argv
     path = Path(file).resolve()
-    with tempfile.TemporaryDirectory(prefix="ringwing-docs-") as folder:
-        os.chdir(folder)
-        result = _run_script(path) if kind == "--script" else _run_tutorial(path)
+    os.chdir(ROOT)
+    result = _run_script(path) if kind == "--script" else _run_tutorial(path)
     sys.stdout.write(json.dumps(result))
     return 0
 
