@@ -10,6 +10,17 @@ Quick use::
 
 Heavy parts (the compiled core, scipy, pandas, matplotlib) load on first use,
 so ``import ringwing`` stays fast.
+
+Examples
+--------
+>>> import ringwing as rw
+>>> launch = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4)
+>>> flight = rw.simulate("xzylo-painted", launch, aero="k-omega-sst")
+>>> summary = flight.summary()
+>>> round(summary["distance_m"], 1), round(summary["time_aloft_s"], 2)  # m, s; measured 38.9 m, 4.33 s
+(41.0, 4.34)
+>>> round(summary["torque_flips"][0]["aoa_deg"], 1)  # the COP passes the COM at this AoA, deg
+6.5
 """
 
 from importlib import import_module

@@ -178,6 +178,13 @@ class Ring:
     the wetted area (inner plus outer surface) ``2 pi (r_a + r_i) l_mean``.
     The transverse inertia is not stored: the model keeps the angular
     momentum on the axis (no nutation), so it would never be used.
+
+    Examples
+    --------
+    >>> import ringwing as rw
+    >>> ring = rw.Ring.preset("xzylo-painted")
+    >>> ring.outer_diameter, round(ring.mass * 1e3, 2), round(ring.com_from_leading_edge * 1e3, 1)  # m, g, mm
+    (0.097, 23.97, 13.0)
     """
 
     outer_diameter: float

@@ -58,6 +58,17 @@ class Disc:
         (:meth:`ringwing.aero.disc.DiscAero.hummel`).
     name : str
         A label.
+
+    Examples
+    --------
+    >>> import ringwing as rw
+    >>> disc = rw.Disc.ultrastar()
+    >>> disc.mass, round(disc.diameter, 4)  # kg, m
+    (0.175, 0.273)
+    >>> launch = rw.Launch(speed=14.0, angle_deg=5.0, spin_hz=10.0, height=1.0, aoa_deg=5.0)
+    >>> flight = rw.simulate(disc, launch)
+    >>> flight.landed
+    True
     """
 
     diameter: float

@@ -99,6 +99,16 @@ class InputError(ValueError):
     -----
     ``str(error)`` is ``"where field: detail"`` in the API's words; :meth:`words` gives it for
     another audience and with another name for the field.
+
+    Examples
+    --------
+    >>> import ringwing as rw
+    >>> from ringwing.errors import InputError
+    >>> try:
+    ...     rw.Launch(speed=-1.0, angle_deg=10.0, spin_hz=20.0)
+    ... except InputError as error:
+    ...     print(error.field, error.value)
+    speed -1.0
     """
 
     def __init__(

@@ -73,6 +73,17 @@ class Launch:
     For a disc (:class:`~ringwing.Disc`) the axis is its upper normal: the velocity direction
     pitched up by ``90 deg + aoa_deg``, so ``aoa_deg`` is the angle between the velocity and
     the disc's plane (positive: the air meets its underside), then rolled by ``roll_deg``.
+
+    Examples
+    --------
+    >>> import ringwing as rw
+    >>> launch = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5)
+    >>> launch.height  # m, the paper's release height by default
+    1.4
+    >>> round(launch.spin, 2)  # rad/s
+    116.24
+    >>> launch.with_changes(angle_deg=6.0).angle_deg
+    6.0
     """
 
     speed: float
@@ -382,6 +393,13 @@ class Environment:
             Pa (> 0).
         gravity : float
             m/s^2.
+
+        Examples
+        --------
+        >>> import ringwing as rw
+        >>> air = rw.Environment.from_temperature_pressure(20.0, 101325.0)
+        >>> round(air.density, 4), round(air.dynamic_viscosity * 1e5, 4)  # kg/m^3, 1e-5 Pa s
+        (1.2041, 1.8133)
         """
         temperature_c = check.finite("temperature_c", temperature_c)
         kelvin = temperature_c + 273.15

@@ -157,7 +157,7 @@ class Wind:
     >>> wind = rw.Wind.log_profile(speed=3.0, reference_height=10.0, roughness_length=0.03,
     ...                            direction_deg=180.0)
     >>> round(float(wind.at(1.4)[0]), 3)  # m/s along x at 1.4 m: a headwind, weaker near the ground
-    -1.983
+    -1.985
     """
 
     speed: float = 0.0

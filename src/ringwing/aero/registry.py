@@ -79,6 +79,14 @@ def get_model(name=DEFAULT_MODEL, ring=None) -> AeroModel:
     ------
     ValueError
         For an unknown name (listing the allowed ones) or a missing ring.
+
+    Examples
+    --------
+    >>> import math
+    >>> from ringwing import aero
+    >>> table = aero.get_model("k-omega-sst")
+    >>> table.name, round(float(table.cl(math.radians(5.0))), 4)  # CL at 5 deg AoA
+    ('k-omega-sst@2', 0.3702)
     """
     if isinstance(name, AeroModel):
         return name

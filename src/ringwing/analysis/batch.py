@@ -255,6 +255,15 @@ def simulate_many(
     Returns
     -------
     BatchResult
+
+    Examples
+    --------
+    >>> import ringwing as rw
+    >>> from ringwing import analysis
+    >>> launch = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4)
+    >>> batch = analysis.simulate_many("xzylo-painted", launch, values={"angle": [5.0, 10.0, 15.0]})
+    >>> batch.n, batch.column("distance_m").round(1).tolist()  # flights, m
+    (3, [45.5, 43.3, 37.1])
     """
     options = {"dt": dt, "rtol": rtol, "max_step": max_step, "t_max": None, "max_steps": None}
     if t_max != DEFAULT_T_MAX:

@@ -132,6 +132,15 @@ def optimize(
         Of the maximum, for the operating interval.
     grid_points : int
         Points of the first, coarse search.
+
+    Examples
+    --------
+    >>> import ringwing as rw
+    >>> from ringwing import analysis
+    >>> launch = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4)
+    >>> best = analysis.optimize("xzylo-painted", launch, param="angle", bounds=(0.0, 30.0)).to_dict()
+    >>> round(best["best"], 1), [round(edge, 1) for edge in best["interval"]]  # deg
+    (6.3, [4.2, 10.7])
     """
     # a Scenario in place of ring, launch, aero, env, method and the integration settings
     ring, launch, aero, env, method, batch_kwargs = study_arguments(

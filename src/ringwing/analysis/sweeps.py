@@ -141,6 +141,15 @@ def sweep(
     n, seed
         Monte Carlo draws per point and their seed; the 16-84 % band needs at least
         :func:`~ringwing.analysis.uncertainty.draws_for_percentile` of 16 % (18) draws.
+
+    Examples
+    --------
+    >>> import ringwing as rw
+    >>> from ringwing import analysis
+    >>> launch = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4)
+    >>> study = analysis.sweep("xzylo-painted", launch, param="angle", values=[6.0, 12.0], band="none")
+    >>> study.table[["angle_deg", "distance_m"]].round(1).values.tolist()  # deg, m
+    [[6.0, 47.0], [12.0, 40.7]]
     """
     # a Scenario in place of ring, launch, aero, env, method and the integration settings
     ring, launch, aero, env, method, batch_kwargs = study_arguments(

@@ -301,6 +301,15 @@ def corridor(
     Returns
     -------
     CorridorResult
+
+    Examples
+    --------
+    >>> import ringwing as rw
+    >>> from ringwing import analysis
+    >>> launch = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4)
+    >>> band = analysis.corridor("xzylo-painted", launch)
+    >>> [round(value, 1) for value in band.summary["distance_m"]]  # nominal, lower, upper (m)
+    [41.0, 39.8, 42.2]
     """
     # a Scenario in place of ring, launch, aero, env, method and the integration settings
     ring, launch, aero, env, method, batch_kwargs = study_arguments(
@@ -623,6 +632,15 @@ def monte_carlo(
     **batch_kwargs
         Passed to :func:`~ringwing.analysis.batch.simulate_many` (``client``,
         ``scheduler``, ``checkpoint``, ``progress``, ``chunk_size``...).
+
+    Examples
+    --------
+    >>> import ringwing as rw
+    >>> from ringwing import analysis
+    >>> launch = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4)
+    >>> mc = analysis.monte_carlo("xzylo-painted", launch, n=200, seed=1)
+    >>> len(mc.samples), round(mc.stats["distance_m"]["mean"], 1)  # flights, mean distance (m)
+    (200, 41.1)
     """
     # a Scenario in place of ring, launch, aero, env, method and the integration settings
     ring, launch, aero, env, method, batch_kwargs = study_arguments(

@@ -52,6 +52,13 @@ def combine(values, *, sys_combination: str = "linear") -> Combined:
     ValueError
         For no inputs, a non-finite number, a negative uncertainty, a zero total uncertainty or one
         that overflows (stat + sys above the largest float).
+
+    Examples
+    --------
+    >>> from ringwing import experiment as ex
+    >>> speed = ex.combine([(16.15, 0.03, 0.30), (15.84, 0.15, 0.15), (15.5, 0.2, 0.5)])  # m/s
+    >>> round(speed.value, 2), round(speed.uncertainty, 2)
+    (15.94, 0.21)
     """
     if sys_combination not in ("linear", "quadrature"):
         raise ValueError(
