@@ -9,6 +9,8 @@ exclude_docs: |
   *.py
 theme:
   name: material
+  # the system's fonts: a page loads nothing from another host
+  font: false
   features:
     - navigation.sections
     - navigation.indexes
@@ -71,8 +73,10 @@ nav:
       - Video tracking: video.md
       - Cameras: cameras.md
       - The explorer: app.md
+      - Using ringwing: usage.md
       - Command line: cli.md
       - Architecture: architecture.md
+      - Performance: performance.md
   - API reference:
       - reference/index.md
       - ringwing: reference/ringwing.md

@@ -1,11 +1,12 @@
-"""Every command line of the README runs as it stands (issue 17, 'README').
+"""Every command line of the README and of docs/usage.md runs as it stands (issue 17, 'README').
 
-Each ``ringwing ...`` line of the README's shell blocks runs through the installed script, in a
-folder that holds the clone's ``src`` and ``tests/data`` (the paths the lines name), and must
-exit 0; ``ringwing app`` serves until Ctrl-C, so it is started, seen to print its URL and
-interrupted (exit 130).  The quick start's lines (a new virtual environment, an install) are what
-CI's ``.ci/run`` itself runs.  A synopsis line (``[--flag]``) in a README shell block is an error:
-those live in docs/cli.md.
+The README's command section moved to docs/usage.md when the README became a landing page
+(issue 20); both are read.  Each ``ringwing ...`` line of their shell blocks runs through the
+installed script, in a folder that holds the clone's ``src`` and ``tests/data`` (the paths the
+lines name), and must exit 0; ``ringwing app`` serves until Ctrl-C, so it is started, seen to
+print its URL and interrupted (exit 130).  The quick start's lines (a new virtual environment,
+an install) are what CI's ``.ci/run`` itself runs.  A synopsis line (``[--flag]``) in a README
+shell block is an error: those live in docs/cli.md.
 """
 
 from __future__ import annotations
@@ -23,11 +24,17 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
+#: The files whose shell blocks are pasted by readers: the README and the page its commands moved to.
+COMMAND_FILES = (README, ROOT / "docs" / "usage.md")
 SCRIPT = Path(sys.executable).with_name("ringwing")
 
 
 def shell_lines() -> list[str]:
-    blocks = re.findall(r"```bash\n(.*?)```", README.read_text(), flags=re.S)
+    blocks = [
+        block
+        for path in COMMAND_FILES
+        for block in re.findall(r"```bash\n(.*?)```", path.read_text(), flags=re.S)
+    ]
     return [line.strip() for block in blocks for line in block.splitlines() if line.strip()]
 
 

@@ -154,13 +154,13 @@ def test_license_citation_and_changelog_ship_with_the_package():
 
 
 def test_all_extra_installs_every_extra():
-    """Issue 7: pip install "ringwing[all]" brings every optional extra (test tooling excepted)."""
+    """Issue 7: pip install "ringwing[all]" brings every optional extra (test and docs tooling excepted)."""
     import tomllib
 
     extras = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["optional-dependencies"]
     everything = extras["all"][0]
     for name in extras:
-        if name not in ("all", "test"):
+        if name not in ("all", "test", "docs"):
             assert name in everything, f"extra {name!r} is missing from ringwing[all]"
 
 

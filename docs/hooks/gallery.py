@@ -1,5 +1,7 @@
 """MkDocs hook: run the gallery's scripts and the tutorials at build time, put their output in the site.
 
+The site's home page is the README (its links into docs/ made relative to the site).
+
 The gallery: every ``examples/*.py`` becomes the page ``gallery/<name>.md`` with the script's
 docstring as its text, the figure the script draws (made by running it now: no figure is shipped)
 and its source.  The tutorials: each ``python`` block of a page under ``tutorials/`` is executed,
@@ -11,7 +13,12 @@ two cores) with matplotlib's Agg backend, from the repository's root (so that a 
 repository's files as a reader in a clone would; none of them writes files).  A script or block that fails
 fails the build with its traceback (a tutorial that does not run is a broken page).
 ``python docs/hooks/gallery.py --script FILE`` and ``--tutorial FILE`` are those processes; they
-print one JSON object on standard output.
+print one JSON object on standard output.  ``gallery/timings.json`` in the site records each
+script's time (docs/hooks/check_site.py checks it).
+
+``RINGWING_DOCS_RUN=0`` builds without running anything: the gallery's pages then say that they
+were not run and show no figure, the tutorials show no output (a quick check of the reference
+and the links, tests/test_docs.py; the site itself is built without it).
 """
 
 from __future__ import annotations
@@ -35,6 +42,8 @@ TUTORIAL_DIR = "tutorials/"
 BLOCK = re.compile(r"^```python\n(.*?)^```\n", flags=re.S | re.M)
 #: Workers running scripts and tutorials side by side (the project's machines have two cores).
 WORKERS = 2
+#: Set to "0" to build without running the scripts and tutorials.
+RUN_VARIABLE = "RINGWING_DOCS_RUN"
 
 _results: dict[str, dict] = {}
 
@@ -106,7 +115,15 @@ def _child(argv: list[str]) -> int:
 # ---------------------------------------------------------------- the hook
 
 
+def _not_run(kind: str) -> dict:
+    if kind == "--script":
+        return {"stdout": "", "figures": [], "seconds": None}
+    return {"blocks": [], "seconds": None}
+
+
 def _run(kind: str, path: Path) -> dict:
+    if os.environ.get(RUN_VARIABLE) == "0":
+        return _not_run(kind)
     env = dict(os.environ, MPLBACKEND="Agg")
     source = str(ROOT / "src")
     env["PYTHONPATH"] = source + os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else source
@@ -149,9 +166,12 @@ def _gallery_page(path: Path, result: dict) -> str:
     parts += [_image(figure, title) + "\n" for figure in result["figures"]]
     if result["stdout"].strip():
         parts.append("```text\n" + result["stdout"].rstrip() + "\n```\n")
-    parts.append(
-        f"*`python examples/{path.name}` (ran in {result['seconds']:.1f} s when this page was built)*\n"
-    )
+    if result["seconds"] is None:
+        parts.append(f"*`python examples/{path.name}` (not run in this build: {RUN_VARIABLE}=0)*\n")
+    else:
+        parts.append(
+            f"*`python examples/{path.name}` (ran in {result['seconds']:.1f} s when this page was built)*\n"
+        )
     parts.append("```python\n" + _source_without_docstring(path) + "```\n")
     return "\n".join(parts)
 
@@ -182,9 +202,17 @@ def on_config(config):
     return config
 
 
+def _home() -> str:
+    """The README as the site's home page, its links to docs/ and examples/ made the site's."""
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    return text.replace("](docs/", "](").replace("](examples)", "](gallery/index.md)")
+
+
 def on_files(files, config):
-    """Run every script and tutorial (two at a time) and add the gallery's pages."""
+    """Run every script and tutorial (two at a time), add the gallery's pages and the home page."""
     from mkdocs.structure.files import File
+
+    files.append(File.generated(config, "index.md", content=_home()))
 
     scripts = sorted(EXAMPLES.glob("*.py"))
     tutorials = [f for f in files if f.src_uri.startswith(TUTORIAL_DIR) and f.src_uri.endswith(".md")]
@@ -212,6 +240,12 @@ def on_files(files, config):
             )
         )
     files.append(File.generated(config, "gallery/index.md", content=_gallery_index(scripts)))
+    timings = {
+        path.stem: _results[f"gallery/{path.stem}.md"]["seconds"]
+        for path in scripts
+        if _results[f"gallery/{path.stem}.md"]["seconds"] is not None
+    }
+    files.append(File.generated(config, "gallery/timings.json", content=json.dumps(timings, indent=1)))
     return files
 
 
@@ -223,7 +257,7 @@ def on_page_markdown(markdown, page, config, files):
     blocks = iter(_results[uri]["blocks"])
 
     def with_output(match: re.Match) -> str:
-        block = next(blocks)
+        block = next(blocks, {"stdout": "", "figures": []})
         parts = [match.group(0)]
         if block["stdout"].strip():
             parts.append("\n```text\n" + block["stdout"].rstrip() + "\n```\n")

@@ -114,18 +114,6 @@ def plot_trajectories(flights, path=None, *, parabola: bool = True, measured=Non
     Returns
     -------
     matplotlib.figure.Figure
-
-    Examples
-    --------
-    >>> import matplotlib
-    >>> matplotlib.use("Agg")
-    >>> import ringwing as rw
-    >>> launch = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4)
-    >>> models = ("k-omega-sst", "weissinger")
-    >>> flights = {model: rw.simulate("xzylo-painted", launch, aero=model) for model in models}
-    >>> fig = rw.plotting.plot_trajectories(flights, title="launch 1, two models")
-    >>> len(fig.axes) >= 2
-    True
     """
     plt = pyplot()
     items = _flights(flights)
