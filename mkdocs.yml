@@ -49,6 +49,7 @@ plugins:
             filters: public
 hooks:
   - docs/hooks/gallery.py
+  - docs/hooks/sphinx_roles.py
 nav:
   - Home: index.md
   - Tutorials:
