@@ -16,6 +16,7 @@ fails the build with its traceback (a tutorial that does not run is a broken pag
 print one JSON object on standard output.  ``gallery/timings.json`` in the site records each
 script's time (docs/hooks/check_site.py checks it).
 
+They run on the clone's ``src/`` (``RINGWING_DOCS_SOURCE=installed``: on the installed ringwing).
 ``RINGWING_DOCS_RUN=0`` builds without running anything: the gallery's pages then say that they
 were not run and show no figure, the tutorials show no output (a quick check of the reference
 and the links, tests/test_docs.py; the site itself is built without it).
@@ -44,6 +45,9 @@ BLOCK = re.compile(r"^```python\n(.*?)^```\n", flags=re.S | re.M)
 WORKERS = 2
 #: Set to "0" to build without running the scripts and tutorials.
 RUN_VARIABLE = "RINGWING_DOCS_RUN"
+#: Set to "installed" to run them on the installed ringwing rather than the clone's src/ (CI, whose
+#: installed copy is this checkout and whose compiled core is then already in numba's cache).
+SOURCE_VARIABLE = "RINGWING_DOCS_SOURCE"
 
 _results: dict[str, dict] = {}
 
@@ -103,11 +107,36 @@ def _run_tutorial(path: Path) -> dict:
     return {"blocks": blocks, "seconds": time.perf_counter() - start}
 
 
+def _warm_up() -> dict:
+    """Fly what the pages fly, once: loads the compiled core, or compiles it on a fresh install.
+
+    numba compiles the core on its first use after an install (20-60 s, more when two processes
+    compile at once) and caches it on disk; done here first, alone, the pages' times are their
+    own (the issue's 30 s per script is a script's, not the compiler's).
+    """
+    import ringwing as rw
+    from ringwing import analysis
+
+    start = time.perf_counter()
+    launch = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.4)
+    gusts = rw.Wind.uniform(1.0, direction_deg=0.0).with_gusts(intensity=0.3, length_scale=20.0, seed=1)
+    rw.simulate("xzylo-painted", launch)
+    analysis.corridor("xzylo-painted", launch)
+    analysis.monte_carlo("xzylo-painted", launch, n=20, seed=0, env=rw.Environment(wind=gusts))
+    rw.simulate(
+        rw.Disc.ultrastar(), rw.Launch(speed=14.0, angle_deg=5.0, spin_hz=10.0, height=1.0, aoa_deg=5.0)
+    )
+    return {"seconds": time.perf_counter() - start}
+
+
 def _child(argv: list[str]) -> int:
-    kind, file = argv
-    path = Path(file).resolve()
+    kind, file = [*argv, ""][:2]
     os.chdir(ROOT)
-    result = _run_script(path) if kind == "--script" else _run_tutorial(path)
+    if kind == "--warm-up":
+        result = _warm_up()
+    else:
+        path = Path(file).resolve()
+        result = _run_script(path) if kind == "--script" else _run_tutorial(path)
     sys.stdout.write(json.dumps(result))
     return 0
 
@@ -121,17 +150,17 @@ def _not_run(kind: str) -> dict:
     return {"blocks": [], "seconds": None}
 
 
-def _run(kind: str, path: Path) -> dict:
+def _run(kind: str, path: Path | None) -> dict:
     if os.environ.get(RUN_VARIABLE) == "0":
         return _not_run(kind)
     env = dict(os.environ, MPLBACKEND="Agg")
-    source = str(ROOT / "src")
-    env["PYTHONPATH"] = source + os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else source
-    done = subprocess.run(
-        [sys.executable, __file__, kind, str(path)], capture_output=True, text=True, env=env, check=False
-    )
+    if os.environ.get(SOURCE_VARIABLE) != "installed":
+        source = str(ROOT / "src")
+        env["PYTHONPATH"] = source + os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else source
+    command = [sys.executable, __file__, kind] + ([str(path)] if path else [])
+    done = subprocess.run(command, capture_output=True, text=True, env=env, check=False)
     if done.returncode != 0:
-        raise RuntimeError(f"{path.relative_to(ROOT)} failed:\n{done.stderr}")
+        raise RuntimeError(f"{path.relative_to(ROOT) if path else kind} failed:\n{done.stderr}")
     return json.loads(done.stdout)
 
 
@@ -223,6 +252,10 @@ def on_files(files, config):
         if f.src_uri != "tutorials/index.md"
     ]
     start = time.perf_counter()
+    if jobs and os.environ.get(RUN_VARIABLE) != "0":
+        warm = _run("--warm-up", None)["seconds"]
+        print(f"gallery hook: the compiled core loaded (or compiled) in {warm:.1f} s")
+        start = time.perf_counter()
     with concurrent.futures.ThreadPoolExecutor(WORKERS) as pool:
         futures = {uri: pool.submit(_run, kind, path) for kind, path, uri in jobs}
         for uri, future in futures.items():
@@ -231,6 +264,9 @@ def on_files(files, config):
     print(
         f"gallery hook: {len(scripts)} examples and {len(jobs) - len(scripts)} tutorials ran in {took:.1f} s"
     )
+    for _kind, _path, uri in jobs:
+        if _results[uri]["seconds"] is not None:
+            print(f"  {uri}: {_results[uri]['seconds']:.1f} s")
     for path in scripts:
         files.append(
             File.generated(
