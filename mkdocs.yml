@@ -46,6 +46,8 @@ plugins:
             separate_signature: true
             merge_init_into_class: true
             show_if_no_docstring: true
+            # a registry (PARAMETERS, RANGES) printed whole would fill pages; the docstrings say what each holds
+            show_attribute_values: false
             filters: public
 hooks:
   - docs/hooks/gallery.py
