@@ -9,7 +9,8 @@ the page count and the number of public names checked, and exits 1 naming what i
 * names: every name of :data:`PUBLIC_MODULES`' ``__all__``, and every public function and class
   defined in :data:`MODULES_WITHOUT_ALL`, is an object of the site's ``objects.inv`` (mkdocstrings'
   inventory), under the name it is exported by or where it is defined;
-* times: every gallery script ran in under :data:`SCRIPT_LIMIT_S` when the site was built.
+* times: every gallery script ran in under :data:`SCRIPT_LIMIT_S` when the site was built;
+* tutorials: each ran and drew at least one figure.
 """
 
 from __future__ import annotations
@@ -118,6 +119,12 @@ def slow_scripts(site: Path) -> dict[str, float]:
     return {name: seconds for name, seconds in times.items() if seconds >= SCRIPT_LIMIT_S}
 
 
+def tutorials_without_figures(site: Path) -> list[str]:
+    """Tutorials that ran but drew no figure (a tutorial shows its results as pictures)."""
+    outputs = json.loads((site / "tutorials" / "outputs.json").read_text(encoding="utf-8"))
+    return [uri for uri, output in outputs.items() if output["figures"] < 1]
+
+
 def main(argv: list[str]) -> int:
     site = Path(argv[0]) if argv else ROOT / "site"
     problems = []
@@ -130,6 +137,12 @@ def main(argv: list[str]) -> int:
     slow = slow_scripts(site)
     if slow:
         problems.append(f"gallery scripts at or over {SCRIPT_LIMIT_S:.0f} s: {slow}")
+    bare = tutorials_without_figures(site)
+    if bare:
+        problems.append(f"tutorials without a figure: {bare}")
+    bare = tutorials_without_figures(site)
+    if bare:
+        problems.append(f"tutorials without a figure: {bare}")
     times = json.loads((site / "gallery" / "timings.json").read_text(encoding="utf-8"))
     ran = (
         f"gallery scripts {min(times.values()):.1f}-{max(times.values()):.1f} s each" if times else "not run"

@@ -14,7 +14,8 @@ repository's files as a reader in a clone would; none of them writes files).  A 
 fails the build with its traceback (a tutorial that does not run is a broken page).
 ``python docs/hooks/gallery.py --script FILE`` and ``--tutorial FILE`` are those processes; they
 print one JSON object on standard output.  ``gallery/timings.json`` in the site records each
-script's time (docs/hooks/check_site.py checks it).
+script's time, ``tutorials/outputs.json`` each tutorial's time and figure count
+(docs/hooks/check_site.py checks them).
 
 They run on the clone's ``src/`` (``RINGWING_DOCS_SOURCE=installed``: on the installed ringwing).
 ``RINGWING_DOCS_RUN=0`` builds without running anything: the gallery's pages then say that they
@@ -237,6 +238,10 @@ def _home() -> str:
     return text.replace("](docs/", "](").replace("](examples)", "](gallery/index.md)")
 
 
+def _figure_count(result: dict) -> int:
+    return sum(len(block["figures"]) for block in result["blocks"])
+
+
 def on_files(files, config):
     """Run every script and tutorial (two at a time), add the gallery's pages and the home page."""
     from mkdocs.structure.files import File
@@ -282,6 +287,14 @@ def on_files(files, config):
         if _results[f"gallery/{path.stem}.md"]["seconds"] is not None
     }
     files.append(File.generated(config, "gallery/timings.json", content=json.dumps(timings, indent=1)))
+    tutorial_outputs = {
+        uri: {"seconds": result["seconds"], "figures": _figure_count(result)}
+        for uri, result in _results.items()
+        if uri.startswith(TUTORIAL_DIR) and result["seconds"] is not None
+    }
+    files.append(
+        File.generated(config, "tutorials/outputs.json", content=json.dumps(tutorial_outputs, indent=1))
+    )
     return files
 
 
