@@ -132,17 +132,12 @@ def main(argv: list[str]) -> int:
     if pages != expected:
         problems.append(f"pages missing: {sorted(expected - pages)}; unexpected: {sorted(pages - expected)}")
     missing = missing_names(site)
-    if missing:
-        problems.append(f"public names without a reference entry: {missing}")
-    slow = slow_scripts(site)
-    if slow:
-        problems.append(f"gallery scripts at or over {SCRIPT_LIMIT_S:.0f} s: {slow}")
-    bare = tutorials_without_figures(site)
-    if bare:
-        problems.append(f"tutorials without a figure: {bare}")
-    bare = tutorials_without_figures(site)
-    if bare:
-        problems.append(f"tutorials without a figure: {bare}")
+    checks = (
+        ("public names without a reference entry", missing),
+        (f"gallery scripts at or over {SCRIPT_LIMIT_S:.0f} s", slow_scripts(site)),
+        ("tutorials without a figure", tutorials_without_figures(site)),
+    )
+    problems += [f"{what}: {found}" for what, found in checks if found]
     times = json.loads((site / "gallery" / "timings.json").read_text(encoding="utf-8"))
     ran = (
         f"gallery scripts {min(times.values()):.1f}-{max(times.values()):.1f} s each" if times else "not run"
