@@ -200,6 +200,13 @@ class Ring:
     leading edge (its COM lies ahead of mid-chord), which a uniform shell ignores; the rigid
     body's departure from the gyroscopic model depends on ``I_t`` through the nutation's
     frequency ``I omega / I_t`` (docs/physics.md).
+
+    Examples
+    --------
+    >>> import ringwing as rw
+    >>> ring = rw.Ring.preset("xzylo-painted")
+    >>> ring.outer_diameter, round(ring.mass * 1e3, 2), round(ring.com_from_leading_edge * 1e3, 1)  # m, g, mm
+    (0.097, 23.97, 13.0)
     """
 
     outer_diameter: float
