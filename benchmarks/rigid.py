@@ -8,7 +8,10 @@ model's for the same launch, all measured in this process:
 * the paper's launch 1 (painted X-Zylo, k-omega-SST, rk45);
 * launch 1 thrown by hand with a 300 deg/s wobble (rigid only; the ratio is to launch 1's
   gyroscopic flight);
-* FrisPy's default disc throw with Hummel's model (Ultrastar, 14 m/s, 5 deg, 10 Hz).
+* FrisPy's default disc throw with Hummel's model (Ultrastar, 14 m/s, 5 deg, 10 Hz);
+* launch 1 with the rigid body at ``rtol = 1e-5`` (its landing then lies 0.06 mm from the
+  rtol = 1e-11 landing, where the default's lies 0.003 mm away: docs/physics.md, 'Cost'), against
+  the gyroscopic model at its default.
 """
 
 from __future__ import annotations
@@ -24,21 +27,20 @@ def main() -> None:
     launch1 = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5)
     frisbee = rw.Launch(speed=14.0, angle_deg=5.0, spin_hz=10.0, height=1.0, aoa_deg=5.0)
     cases = {
-        "launch 1, X-Zylo": ("xzylo-painted", launch1, launch1),
+        "launch 1, X-Zylo": ("xzylo-painted", launch1, launch1, {}),
         "launch 1 with a 300 deg/s wobble": (
-            "xzylo-painted",
-            launch1,
-            launch1.with_changes(aoa_rate_deg_s=300.0),
+            "xzylo-painted", launch1, launch1.with_changes(aoa_rate_deg_s=300.0), {}
         ),
-        "disc: Ultrastar, Hummel": (rw.Disc.ultrastar(), frisbee, frisbee),
-    }
+        "disc: Ultrastar, Hummel": (rw.Disc.ultrastar(), frisbee, frisbee, {}),
+        "launch 1, rigid at rtol 1e-5": ("xzylo-painted", launch1, launch1, {"rtol": 1e-5}),
+    }  # fmt: skip
     print(f"{'case':36s} {'gyroscopic':>12s} {'rigid':>12s} {'steps':>11s} {'ratio':>6s}")
     worst = 0.0
-    for name, (body, gyro_launch, rigid_launch) in cases.items():
+    for name, (body, gyro_launch, rigid_launch, rigid_options) in cases.items():
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             gyro = rw.Scenario.resolve(body, gyro_launch)
-            rigid = rw.Scenario.resolve(body, rigid_launch, dynamics="rigid")
+            rigid = rw.Scenario.resolve(body, rigid_launch, dynamics="rigid", **rigid_options)
             steps = (len(rw.simulate(gyro).t), len(rw.simulate(rigid).t))
             # alternate the two, so that a change of the machine's load falls on both
             times = {"gyro": [], "rigid": []}
