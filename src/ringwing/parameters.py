@@ -296,7 +296,7 @@ PARAMETERS = {
         Parameter(
             "aoa_rate", "aoa_rate_deg_s", "deg/s", "pitch rate of the axis at release (a wobble)",
             -_INF, _INF, launch_field="aoa_rate_deg_s", search=(-500.0, 500.0),
-            fit_bounds=(-3600.0, 3600.0), fit_step=10.0, flag="--aoa-rate",
+            fit_bounds=(-3600.0, 3600.0), fit_step=10.0, flag="--aoa-rate", field="aoa_rate",
         ),
         Parameter(
             "mass", "mass_kg", "kg", "ring mass", 0.0, _INF, body_field="mass", uncertainty=0.16e-3,

@@ -630,6 +630,73 @@ def _flight_limits(model, kernel) -> np.ndarray:
     return limits
 
 
+def flight_limits(model, kernel, *, gyroscopic: bool = True) -> np.ndarray:
+    """The along-flight checks' limits for a batch (:func:`ringwing.core.launch_check.departures`).
+
+    Empty for the reference parabola (``model`` None: nothing is checked); the full rigid body
+    (``gyroscopic=False``) is not followed for its spin.
+    """
+    from .core import launch_check as lc
+
+    if model is None:
+        return np.empty(0)
+    limits = _flight_limits(model, kernel).copy()
+    if not gyroscopic:
+        limits[lc.FLIGHT_GYROSCOPIC_RATIO] = math.inf
+    return limits
+
+
+def warn_departures(departed, model, values: dict, *, stacklevel: int = 2) -> dict:
+    """Warn, one line per quantity, where a batch's flights left the model's data along the flight.
+
+    ``departed`` (n, N_DEPARTURES) is the batch's first departure times
+    (:func:`ringwing.core.launch_check.departures`, NaN: none).  Each line says how many flights
+    left the data, the first of them (its index and varied ``values``) and when
+    (:class:`FlightValidityWarning`, as a single flight's :func:`check_along_flight`).
+
+    Returns
+    -------
+    dict
+        Quantity name -> the flights' first departure times, s (NaN: none), for the ones that
+        occur.
+    """
+    from .core import launch_check as lc
+
+    departed = np.asarray(departed, dtype=float)
+    n = departed.shape[0]
+    name = getattr(model, "name", "the model")
+    shown = {k: np.broadcast_to(np.asarray(v, dtype=float), (n,)) for k, v in values.items()}
+    table_range = _table_reynolds_range(model)
+    low, high = table_range if table_range is not None else (math.nan, math.nan)
+    what = {
+        lc.DEPART_REYNOLDS_LOW: ("speed", "reynolds_number_below", f"the airspeed falls until the "
+                                 f"Reynolds number is below {low:.4g}, where the coefficients of {name!r} "
+                                 f"hold (the paper's {PAPER_SPEED_RANGE[0]:g} to "
+                                 f"{PAPER_SPEED_RANGE[1]:g} m/s),"),
+        lc.DEPART_REYNOLDS_HIGH: ("speed", "reynolds_number_above", f"the airspeed rises until the "
+                                  f"Reynolds number is above {high:.4g}, where the coefficients of {name!r} "
+                                  "hold,"),
+        lc.DEPART_PRECESSION: ("spin_hz", "precession_ratio", "the spin decays until it is slow for the "
+                               f"gyroscopic model (precession above {GYROSCOPIC_RATIO:g} of the spin rate),"),
+        lc.DEPART_AOA: ("aoa_deg", "aoa", f"the angle of attack passes the end of the data of {name!r},"),
+    }  # fmt: skip
+    found = {}
+    for column, (field, quantity, words) in what.items():
+        times = departed[:, column]
+        left = np.isfinite(times)
+        if not left.any():
+            continue
+        found[quantity] = times
+        first = int(np.argmax(left))
+        label = ", ".join(f"{k}={show(v[first])}" for k, v in shown.items())
+        detail = (
+            f"{int(left.sum())} of {n} flights: {words} after their launch; the first, flight {first}"
+            f"{f' ({label})' if label else ''}, at {times[first]:{_TIME_FORMAT}} s (docs/validity.md)"
+        )
+        warnings.warn(FlightValidityWarning(field, detail), stacklevel=stacklevel + 1)
+    return found
+
+
 #: Digits of the times in the along-flight messages (the stored steps are some 0.05 s apart).
 _TIME_FORMAT = ".2f"
 

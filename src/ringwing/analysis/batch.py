@@ -35,13 +35,14 @@ from .._inputs import DEFAULT_MAX_STEPS, DEFAULT_T_MAX, integration_settings, st
 from .._version import __version__
 from ..core import layout as lay
 from ..core import summary as cs
+from ..core.launch_check import N_DEPARTURES
 from ..core.members import StackedKernel, check_members, check_stacked, single
 from ..core.rigid import gyroscopic_part
 from ..errors import InputError
 from ..flight import resolve_aero, resolve_ring
 from ..launch import Environment, Launch
 from ..scenario import DYNAMICS, check_rigid_steps, study_arguments
-from ..validity import check_batch
+from ..validity import check_batch, flight_limits, warn_departures
 
 # The result and the budget live in modules of their own; their names stay importable from here,
 # where studies and tests have found them.
@@ -127,6 +128,9 @@ def fly_task(task: dict) -> dict:
     numba.set_num_threads(max(1, min(threads, n)))
     summaries = np.empty((n, cs.N_SUMMARY))
     grid = np.empty((n, t_grid.shape[1], len(task["codes"])))
+    # a task of an older checkpointed study has no limits: its flights are not followed
+    limits = np.ascontiguousarray(task.get("flight_limits", np.empty(0)), dtype=float)
+    departed = np.full((n, N_DEPARTURES), np.nan)
     try:
         fly_batch(
             int(task["method"]),
@@ -144,6 +148,8 @@ def fly_task(task: dict) -> dict:
             task["codes"],
             summaries,
             grid,
+            limits,
+            departed,
         )
     finally:
         numba.set_num_threads(threads)
@@ -152,6 +158,7 @@ def fly_task(task: dict) -> dict:
     return {
         "summaries": summaries,
         "grid": grid,
+        "departures": departed,
         "members_digest": np.array(_members_digest(stacked, members)),
     }
 
@@ -340,6 +347,9 @@ def simulate_many(
     else:
         grid_rows = grid_t.reshape(1, -1)
     task_settings = {**settings, "method": lay.METHODS[method]}
+    # the along-flight checks' limits: every flight is followed as simulate() follows one
+    nominal_kernel = gravity_only_kernel() if model is None else model.kernel()
+    limits = flight_limits(model, nominal_kernel, gyroscopic=gyroscopic)
     if aero_values:
         family = model.family
         member_values, member_index = member_routing(aero_values, family_parameters, n)
@@ -363,6 +373,7 @@ def simulate_many(
             "headings": headings[part],
             "t_grid": grid_rows if grid_rows.shape[0] == 1 else grid_rows[part],
             "codes": codes,
+            "flight_limits": limits,
         }
         if family is None:
             task.update(kernel=shared, members=member_index[part])
@@ -444,11 +455,20 @@ def simulate_many(
     grid = (
         np.concatenate([np.asarray(r["grid"]) for r in results]) if results else np.empty((0, m, codes.size))
     )
+    # (a chunk checkpointed before the along-flight checks has none: its flights were not followed)
+    unfollowed = [np.full((len(r["summaries"]), N_DEPARTURES), np.nan) for r in results]
+    departed = np.concatenate(
+        [np.asarray(r.get("departures", none)) for r, none in zip(results, unfollowed, strict=True)]
+        or [np.empty((0, N_DEPARTURES))]
+    )
+    # where flights left the model's data after their launch: one warning per quantity
+    left_data = warn_departures(departed, model, values, stacklevel=2) if model is not None else {}
     shown = {name: np.broadcast_to(np.asarray(v, float), (n,)).copy() for name, v in values.items()}
     shown_family = {name: family_parameters[name] for name in aero_values}
     return BatchResult(
-        shown, summaries, grid_t, grid, codes, study, shown_family, offsets, body=_body_table(flown, geometry)
-    )
+        shown, summaries, grid_t, grid, codes, study, shown_family, offsets,
+        body=_body_table(flown, geometry), left_data=left_data,
+    )  # fmt: skip
 
 
 def _check_solving(model, values: dict, *, built_twice: bool, local: bool) -> None:
@@ -583,7 +603,7 @@ def _without_refused(refused: dict, values: dict, t_grid, time_offset, kwargs: d
     summaries[:, cs.S_STATUS] = REFUSED
     grid = np.full((n, grid_t.shape[-1], codes.size), np.nan)
     study = {"kind": "simulate_many", "ringwing_version": __version__}
-    family, body = {}, {}
+    family, body, left_data = {}, {}, {}
     if keep.size:
         subset = {k: np.asarray(v)[keep] if np.size(v) == n and np.ndim(v) else v for k, v in values.items()}
         rows = None if t_grid is None else (grid_t[keep] if grid_t.ndim == 2 else grid_t)
@@ -596,9 +616,14 @@ def _without_refused(refused: dict, values: dict, t_grid, time_offset, kwargs: d
         for column, kept in flown.body.items():
             body[column] = np.full(n, np.nan)
             body[column][keep] = kept
+        for quantity, kept in flown.left_data.items():
+            left_data[quantity] = np.full(n, np.nan)
+            left_data[quantity][keep] = kept
     study["refused"] = len(refused)
     shown = {name: np.broadcast_to(np.asarray(v, float), (n,)).copy() for name, v in values.items()}
-    return BatchResult(shown, summaries, grid_t, grid, codes, study, family, offsets, dict(refused), body)
+    return BatchResult(
+        shown, summaries, grid_t, grid, codes, study, family, offsets, dict(refused), body, left_data
+    )  # fmt: skip
 
 
 __all__ = [

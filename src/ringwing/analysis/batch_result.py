@@ -127,6 +127,10 @@ class BatchResult:
     #: the body each flight flew when it follows a geometry the aerodynamic family varies
     #: (:data:`.parameters.BODY_COLUMNS` -> array of length n; NaN for a refused flight), else empty
     body: dict = dataclasses.field(default_factory=dict)
+    #: where flights left the model's data after their launch, as :func:`ringwing.simulate`'s
+    #: along-flight checks find it (docs/validity.md): quantity -> each flight's first time, s
+    #: (NaN for a flight that stayed inside), for the quantities some flight left
+    left_data: dict = dataclasses.field(default_factory=dict)
 
     @property
     def n(self) -> int:

@@ -186,6 +186,7 @@ _LAUNCH_DEFAULTS = {
     "aoa": ("initial angle of attack", 0.0),
     "heading": ("heading", 0.0),
     "roll": ("roll about the velocity", 0.0),
+    "aoa_rate": ("pitch rate of the axis at release (a wobble; the rigid body only)", 0.0),
 }
 _LAUNCH_PARAMETERS = tuple(p for p in PARAMETERS.values() if p.field in _LAUNCH_DEFAULTS)
 #: The launch fields; unit and domain are the parameter registry's (:mod:`ringwing.parameters`).

@@ -29,6 +29,7 @@ from ._cache import njit
 from .aerokernel import AeroKernel
 from .integrators import integrate_diagnosed
 from .interpolation import diagnostics, resample
+from .launch_check import departures
 from .summary import summarize
 
 #: Sampling code of the aloft mask: 1.0 where the sample lies inside the flight (from its
@@ -75,6 +76,8 @@ def fly_batch(
     codes,
     summaries,
     grid,
+    flight_limits,
+    departed,
 ):
     """Integrate and summarise every row, each with its member kernel, into ``summaries`` and ``grid``.
 
@@ -111,6 +114,12 @@ def fly_batch(
         Filled with each flight's summary.
     grid : ndarray, shape (n, m, k)
         Filled with the sampled quantities (untouched where ``m`` or ``k`` is 0).
+    flight_limits : ndarray, shape (N_FLIGHT_LIMITS,) or (0,)
+        The limits of the along-flight checks (:func:`launch_check.departures`); empty: none
+        (the reference parabola).
+    departed : ndarray, shape (n, N_DEPARTURES)
+        Filled with each flight's first departures from the model's data (NaN: none), when
+        ``flight_limits`` is not empty.
     """
     breaks = stacked.breaks
     cl_coef = stacked.cl_coef
@@ -135,5 +144,8 @@ def fly_batch(
             method, y0s[i], params[i], kernel, dt, rtol, max_step, t_max, max_steps
         )
         summarize(t, y, f, d, status, params[i], kernel, headings[i], summaries[i])
+        if flight_limits.shape[0] > 0:
+            row = departed[i]
+            departures(t, d, params[i], breaks, cl_coef[k], spin_poly[k], scalars[k], flight_limits, row)
         if codes.shape[0] > 0 and t_grid.shape[1] > 0:
             _sample(t, y, f, params[i], kernel, t_grid[rows[i]], codes, grid[i])

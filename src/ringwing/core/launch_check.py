@@ -208,3 +208,49 @@ def quiet_flight(diagnostics, params, breaks, cl_coef, spin_poly, scalars, limit
         if not _clear_below(ratio, limits[FLIGHT_GYROSCOPIC_RATIO]):
             return False
     return True
+
+
+#: Columns of :func:`departures`: the Reynolds number below and above the table's range, the
+#: precession ratio above its limit, the angle of attack beyond the table's data.
+DEPART_REYNOLDS_LOW, DEPART_REYNOLDS_HIGH, DEPART_PRECESSION, DEPART_AOA = 0, 1, 2, 3
+N_DEPARTURES = 4
+
+
+@njit(cache=True)
+def departures(t, diagnostics, params, breaks, cl_coef, spin_poly, scalars, limits, out):
+    """The first time, s, at which each along-flight check fires after the release, into ``out``.
+
+    The checks of :func:`ringwing.validity.check_along_flight`, exactly (no margin, as the numpy
+    checks that word the messages): ``out[DEPART_*]`` is the first stored time at which its
+    quantity is outside its range, not counting a run that starts at the release (the launch
+    check's), NaN where it never is.  For a batch (:func:`ringwing.core.batch.fly_batch`), which
+    keeps no steps.
+    """
+    low, high = limits[FLIGHT_REYNOLDS_LOW], limits[FLIGHT_REYNOLDS_HIGH]
+    length = limits[FLIGHT_REFERENCE_LENGTH]
+    reynolds_on = math.isfinite(low) and math.isfinite(length)
+    spin_max = scalars[ak.SPIN_MAX]
+    half_rho_area = 0.5 * params[lay.RHO] * scalars[ak.REFERENCE_AREA]
+    for k in range(N_DEPARTURES):
+        out[k] = math.nan
+    leading = np.ones(N_DEPARTURES, dtype=np.bool_)  # still in a run that started at the release
+    bad = np.zeros(N_DEPARTURES, dtype=np.bool_)
+    for i in range(diagnostics.shape[0]):
+        d = diagnostics[i]
+        speed, omega, aoa = d[lay.D_SPEED], d[lay.D_OMEGA], d[lay.D_AOA]
+        reynolds = speed * (length / params[lay.NU])
+        bad[DEPART_REYNOLDS_LOW] = reynolds_on and reynolds < low
+        bad[DEPART_REYNOLDS_HIGH] = reynolds_on and reynolds > high
+        cl_slope = _piece_value_and_slope(cl_coef, breaks, min(aoa, breaks[-1]))[1]
+        factor = _spin_factor(spin_poly, ak.SPIN_CL, min(omega, spin_max))
+        slope = abs(cl_slope * factor * params[lay.CL_SCALE])
+        ratio = half_rho_area * speed * speed * slope * abs(d[lay.D_ARM])
+        divisor = params[lay.SPIN_INERTIA] * omega * omega
+        ratio = ratio / divisor if divisor > 0.0 else (math.inf if ratio > 0.0 else math.nan)
+        bad[DEPART_PRECESSION] = ratio > limits[FLIGHT_GYROSCOPIC_RATIO]
+        bad[DEPART_AOA] = aoa > limits[FLIGHT_AOA_END]
+        for k in range(N_DEPARTURES):
+            if not bad[k]:
+                leading[k] = False
+            elif not leading[k] and math.isnan(out[k]):
+                out[k] = t[i]

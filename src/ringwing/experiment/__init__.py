@@ -17,6 +17,8 @@ See docs/experiment.md.
 Only numpy and the standard library load with this package; pandas and scipy load on use.
 """
 
+from typing import TYPE_CHECKING
+
 from .camera_model import Footage, film
 from .combine import Combined, combine
 from .compare import Comparison, compare
@@ -47,6 +49,11 @@ from .trajectory_fit import TrajectoryFit, fit_throws
 
 #: Loaded on first use (they import :mod:`.calibration`, which ``python -m`` runs as a script).
 _LAZY = {"predict": "predict_launch", "Prediction": "predictive", "cross_validate": "crossval"}
+
+if TYPE_CHECKING:  # the lazy names as static tools (type checkers, the API reference) see them
+    from .crossval import cross_validate as cross_validate
+    from .predict_launch import predict as predict
+    from .predictive import Prediction as Prediction
 
 
 def __getattr__(name):

@@ -85,7 +85,7 @@ def launches_by_name(names, path=None) -> list:
     return [known[n] for n in names]
 
 
-def _launch_values(launches, points: int) -> dict:
+def launch_values(launches, points: int) -> dict:
     """simulate_many values of the launches, repeated for ``points`` parameter points (point-major)."""
     return {
         name: np.tile([getattr(m, value) for m in launches], points)
@@ -95,7 +95,7 @@ def _launch_values(launches, points: int) -> dict:
 
 def _predict(simulate, launches, scales: dict) -> np.ndarray:
     """Distance and time aloft of each launch, shape (len(launches), 2)."""
-    values = _launch_values(launches, 1)
+    values = launch_values(launches, 1)
     values.update({k: np.full(len(launches), v) for k, v in scales.items()})
     batch = simulate(values=values)
     return np.stack([batch.column(q) for q in QUANTITIES], axis=1)
@@ -106,7 +106,7 @@ def effective_sigmas(simulate, launches, scales: dict) -> np.ndarray:
     n = len(launches)
     measured = np.array([[getattr(m, QUANTITIES[q][1]) for q in QUANTITIES] for m in launches])
     points = 1 + len(LAUNCH_TERMS)
-    values = _launch_values(launches, points)
+    values = launch_values(launches, points)
     for j, (name, (_, sigma)) in enumerate(LAUNCH_TERMS.items(), start=1):  # point j moves value j
         values[name][j * n : (j + 1) * n] += PROPAGATION_STEP * np.array(
             [getattr(m, sigma) for m in launches]
@@ -132,7 +132,7 @@ class LaunchTableProblem:
         self.last_refusal = None
 
     def batch(self, points: np.ndarray) -> dict:
-        values = _launch_values(self.launches, len(points))
+        values = launch_values(self.launches, len(points))
         for j, spec in enumerate(s for s in self.specs if not s.fixed):
             values[spec.name] = np.repeat(points[:, j], len(self.launches))
         return {"values": values}

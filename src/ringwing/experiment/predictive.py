@@ -10,8 +10,12 @@ each term's derivatives taken by finite differences in one batch of flights):
 * ``launch``: the launch values' uncertainties (speed, angle, spin, height), as in
   :func:`.calibration.effective_sigmas`;
 * ``table``: the family of tables (:class:`ringwing.aero.family.TableFamily`): every shape
-  parameter uniform over its admissible range, as Monte Carlo draws members
-  (:data:`ringwing.analysis.uncertainty.TABLE_TERM`), variance ``(f(high) - f(low))^2 / 12`` each;
+  parameter of the study term ``table`` uniform over its admissible range, as Monte Carlo draws
+  members (:data:`ringwing.analysis.uncertainty.TABLE_TERM`), variance ``(f(high) - f(low))^2 /
+  12`` each.  The family's open-issue dimensions (``reynolds_share``, ``spin_scale``,
+  :data:`ringwing.analysis.uncertainty.OPEN_ISSUES_TERM`) are not carried: their effect is
+  one-sided (both ends of ``reynolds_share`` are one member), which a first-order Gaussian cannot
+  hold (issue 19 leaves this open);
 * ``calibration``: the fitted scales' full covariance, ``J C J^T``;
 * ``discrepancy``: what the training residuals show beyond the terms above, a relative sigma
   ``tau`` per quantity (distance, time aloft) from the Paule-Mandel moment equation
@@ -42,7 +46,7 @@ from functools import partial
 import numpy as np
 
 from ..validity import ValidityWarning
-from .calibration import LAUNCH_TERMS, PROPAGATION_STEP, QUANTITIES, LaunchTableProblem, _launch_values
+from .calibration import LAUNCH_TERMS, PROPAGATION_STEP, QUANTITIES, LaunchTableProblem, launch_values
 from .fit import FitParameter, solve
 
 #: The table whose scales are fitted (the lead may switch the default; every function takes it).
@@ -90,7 +94,13 @@ def _setup(base_model: str, ring: str) -> _Setup:
             warnings.simplefilter("ignore", ValidityWarning)
             return flights(**kwargs)
 
-    return _Setup(base_model, ring, simulate, aero_parameters(model))
+    # the shape parameters of the study term `table`; not the family's open-issue dimensions (the
+    # Reynolds number and the spin corrections' scale): their two ends are one member, whose
+    # effect is one-sided, so the first-order variance (f(high) - f(low))^2 / 12 would be 0 while
+    # a Monte Carlo of the same terms shifts the prediction by about 0.8 m (launch 2, 2000 draws)
+    open_issues = set(getattr(getattr(model, "family", None), "open_issue_parameters", ()))
+    family = {name: p for name, p in aero_parameters(model).items() if name not in open_issues}
+    return _Setup(base_model, ring, simulate, family)
 
 
 def _one_ring(launches) -> str:
@@ -126,7 +136,7 @@ def variance_terms(setup: _Setup, launches, scales: dict) -> Terms:
     blocks += [("launch", name, None) for name in LAUNCH_TERMS]
     blocks += [("table", name, end) for name in setup.family for end in ("low", "high")]
     blocks += [("scale", name, None) for name in names]
-    values = _launch_values(launches, len(blocks))
+    values = launch_values(launches, len(blocks))
     values.update({k: np.full(n * len(blocks), float(v)) for k, v in scales.items()})
     for name, p in setup.family.items():
         values[name] = np.full(n * len(blocks), float(p.nominal))
