@@ -221,3 +221,13 @@ def test_the_rigid_body_is_not_warned_of_a_slow_spin():
         rw.simulate(RING, slow, dynamics="rigid")
         simulate_many(RING, slow, values={"spin": [4.0, 5.0]}, dynamics="rigid")
     assert not any("gyroscopic model" in str(w.message) for w in rigid)
+
+
+def test_without_aerodynamics_the_rigid_disc_flies_the_parabola():
+    """No air, no wobble: the rigid body's axis stays, and it lands where the gyroscopic one does (1e-9 m)."""
+    disc = rw.Disc.ultrastar()
+    launch = rw.Launch(speed=14.0, angle_deg=10.0, spin_hz=10.0, height=1.5, aoa_deg=5.0)
+    gyro = rw.simulate(disc, launch, aero="none").summary()
+    rigid = fly(launch, body=disc, aero="none").summary()
+    assert rigid["landing_x_m"] == pytest.approx(gyro["landing_x_m"], abs=1e-9)
+    assert rigid["time_aloft_s"] == pytest.approx(gyro["time_aloft_s"], abs=1e-9)

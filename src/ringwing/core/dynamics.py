@@ -267,7 +267,8 @@ def rigid_rhs(y, p, kernel, dydt, diag):
     )  # fmt: skip
     if status != lay.OK:
         return status
-    if extras and (p[lay.ROLL_DAMPING] != 0.0 or p[lay.PITCH_DAMPING] != 0.0 or p[lay.SPIN_ROLL] != 0.0):
+    damped = extras and (p[lay.ROLL_DAMPING] != 0.0 or p[lay.PITCH_DAMPING] != 0.0 or p[lay.SPIN_ROLL] != 0.0)
+    if damped and p[lay.AERO_ON] != 0.0 and speed > 0.0:  # (the parabola, and no air: no torque)
         mx, my, mz = rigid.disc_rate_damping(axx, axy, axz, vx, vy, vz, speed, wx, wy, wz, spin, p, kernel)
         dydt[lay.LX] += mx
         dydt[lay.LY] += my
