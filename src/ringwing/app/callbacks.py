@@ -26,9 +26,11 @@ from .inputs import (
     NO_COMPARISON,
     RING_ONLY,
     is_disc,
+    model_options,
     read_form,
     ring_texts,
     wind_fields_applying,
+    wobble_applies,
 )
 from .observations import read_observations
 
@@ -61,6 +63,29 @@ def body_controls(preset: str | None) -> tuple[bool, ...]:
     for any other body (``--disc-mass`` applies to a ``--disc FILE``; the ultrastar is 175 g)."""
     disc = is_disc({"preset": preset})
     return (disc,) * len(RING_ONLY) + (preset != DISC_FILE,) * len(DISC_FILE_ONLY)
+
+
+def compare_choices(preset: str | None, current: str | None) -> tuple[list[dict], str]:
+    """The second models the body chosen offers, and the choice kept (``current`` if offered).
+
+    A ring offers the ring's models (:func:`~.inputs.model_options`); a disc the disc's
+    (:data:`~.models.DISC_COMPARISONS`).  A choice the new body does not offer becomes "no second model".
+    """
+    from .models import DISC_COMPARISONS
+
+    if is_disc({"preset": preset}):
+        models = [{"label": label, "value": value} for value, label in DISC_COMPARISONS.items()]
+    else:
+        models = model_options()
+    options = [{"label": "no second model", "value": NO_COMPARISON}, *models]
+    offered = {option["value"] for option in options}
+    return options, current if current in offered else NO_COMPARISON
+
+
+def wobble_field(dynamics: str | None, wobble: str | None) -> bool:
+    """True when the wobble field is disabled: with the gyroscopic model while it reads 0
+    (:func:`~.inputs.wobble_applies`)."""
+    return not wobble_applies({"dynamics": dynamics, "aoa_rate": wobble})
 
 
 def step_fields(method: str | None) -> tuple[bool, bool]:
@@ -145,29 +170,34 @@ def apply_inputs(
     return KEEP, messages
 
 
-def _compare(spec: dict, name: str | None, notices: list):
+def _compare(spec: dict, name: str | None, notices: list, disc_file: dict | None = None):
     if not name or name == NO_COMPARISON:
         return None
+    from .models import DISC_COMPARISONS
+
+    label = DISC_COMPARISONS.get(name, name)
     try:
-        flight, summary, more = compute.compare(spec, name)
+        flight, summary, more = compute.compare(spec, name, disc_file)
     except (FieldError, ValueError) as exc:
-        notices.append(f"second model {name}: {exc}")
+        notices.append(f"second model {label}: {exc}")
         return None
-    notices.extend(f"second model {name}: {m}" for m in more)
+    notices.extend(f"second model {label}: {m}" for m in more)
     return flight, summary
 
 
-def _view(spec, x, y, compare_name, parabola, observations, notices):
+def _view(spec, x, y, compare_name, parabola, observations, notices, disc_file=None):
     exploration = compute.explore(spec)
     notices.extend(exploration.notices)
-    other = _compare(spec, compare_name, notices)
+    other = _compare(spec, compare_name, notices, disc_file)
     curve = exploration.flight.parabola() if parabola else None
     view = views.main_view(exploration, x, y, compare=other, parabola=curve, observations=observations)
     return exploration, other, view
 
 
-def draw(spec, x, y, compare_name=None, parabola=True, observations=None) -> dict:
+def draw(spec, x, y, compare_name=None, parabola=True, observations=None, disc_file=None) -> dict:
     """The main plot of a stored spec: ``y`` against ``x``, and the notices.
+
+    ``disc_file`` is the stored uploaded disc file, for a disc's second model of that file.
 
     Returns
     -------
@@ -181,13 +211,13 @@ def draw(spec, x, y, compare_name=None, parabola=True, observations=None) -> dic
         return {"figure": KEEP, "notices": KEEP}
     notices: list[str] = []
     try:
-        _, _, view = _view(spec, x, y, compare_name, parabola, observations, notices)
+        _, _, view = _view(spec, x, y, compare_name, parabola, observations, notices, disc_file)
     except (FieldError, ValueError) as exc:  # a spec stored by another version of the page, say
         return {"figure": KEEP, "notices": [str(exc)]}
     return {"figure": figure(view), "notices": list(dict.fromkeys(notices))}
 
 
-def draw_flight(spec, compare_name=None) -> dict:
+def draw_flight(spec, compare_name=None, disc_file=None) -> dict:
     """What does not depend on the plot's axes: the 3-D view and the summary table.
 
     Apart from :func:`draw`, so that choosing other axes redraws only the main plot.
@@ -206,7 +236,7 @@ def draw_flight(spec, compare_name=None) -> dict:
         exploration = compute.explore(spec)
     except (FieldError, ValueError):  # draw() says why
         return {"figure_3d": KEEP, "summary": KEEP}
-    other = _compare(spec, compare_name, [])
+    other = _compare(spec, compare_name, [], disc_file)
     return {
         "figure_3d": figure_3d(views.trajectory_3d(exploration, other)),
         "summary": views.summary_rows(exploration, other, compute.prediction(spec)),
@@ -280,13 +310,13 @@ def download_csv(spec) -> object:
     return {"content": text, "filename": "ringwing-flight.csv", "type": "text/csv", "base64": False}
 
 
-def download_png(spec, x, y, compare_name=None, parabola=True, observations=None) -> object:
+def download_png(spec, x, y, compare_name=None, parabola=True, observations=None, disc_file=None) -> object:
     """The main plot as a PNG (matplotlib, see :mod:`.png`), for ``dcc.Download``."""
     from .png import png_bytes
 
     if spec is None:
         return KEEP
-    _, _, view = _view(spec, x, y, compare_name, parabola, observations, [])
+    _, _, view = _view(spec, x, y, compare_name, parabola, observations, [], disc_file)
     content = base64.b64encode(png_bytes(view)).decode("ascii")
     return {"content": content, "filename": f"ringwing-{y}-{x}.png", "type": "image/png", "base64": True}
 
@@ -320,6 +350,7 @@ __all__ = [
     "KEEP",
     "apply_inputs",
     "body_controls",
+    "compare_choices",
     "download_csv",
     "download_png",
     "draw",
@@ -331,4 +362,5 @@ __all__ = [
     "upload_observations",
     "upload_table",
     "wind_fields",
+    "wobble_field",
 ]

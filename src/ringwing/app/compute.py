@@ -27,8 +27,8 @@ import warnings
 import numpy as np
 
 from .fields import FieldError
-from .inputs import ADAPTIVE, field_of, wind_of
-from .models import model_for
+from .inputs import ADAPTIVE, GYROSCOPIC, field_of, wind_of
+from .models import DISC_COMPARISONS, DISC_FILE_MODEL, disc_comparison, model_for
 
 #: Step of the corridor's common time grid, s (the paper's plots: 0.01 s).
 OUTPUT_DT = 0.01
@@ -119,10 +119,15 @@ def environment(spec: dict):
     return Environment(wind=wind_of(spec.get("wind")))
 
 
+def dynamics(spec: dict) -> str:
+    """The flight model of a spec (``"gyroscopic"`` for a spec stored before the choice)."""
+    return spec.get("dynamics") or GYROSCOPIC
+
+
 def settings(spec: dict) -> dict:
-    """The integration keywords of ``simulate`` (and the batches): ``method`` and ``dt`` or ``rtol``."""
+    """The keywords of ``simulate`` (and the batches): ``method``, ``dt`` or ``rtol``, and ``dynamics``."""
     step = {"rtol": spec["rtol"]} if spec["method"] == ADAPTIVE else {"dt": spec["dt"]}
-    return {"method": spec["method"], **step}
+    return {"method": spec["method"], **step, "dynamics": dynamics(spec)}
 
 
 @contextlib.contextmanager
@@ -157,11 +162,16 @@ def _model(aero: dict | None, body, notices: list):
     return model
 
 
-def _fly(spec: dict, aero: dict | None, notices: list):
+def _fly(spec: dict, aero: dict | None, notices: list, disc_file: dict | None = None):
+    """The flight of ``spec`` with the model of ``aero``; for a disc with ``aero`` one of
+    :data:`~.models.DISC_COMPARISONS`, the disc with that model, ``disc.with_changes(aero=...)``
+    (a disc's model carries its damping terms into the body)."""
     from ..flight import simulate
 
     ring, launch = objects(spec)
     with _library_calls(notices):
+        if spec.get("disc") and aero is not None:
+            ring = ring.with_changes(aero=disc_comparison(aero["name"], ring, disc_file))
         model = _model(aero, ring, notices)
         flight = simulate(ring, launch, aero=model, env=environment(spec), **settings(spec))
         return flight, flight.summary(), model
@@ -209,28 +219,41 @@ def explore(spec: dict) -> Exploration:
 
 
 @functools.lru_cache(maxsize=MEMO_SIZE)
-def _compare(key: str, name: str):
+def _compare(key: str, name: str, disc_file_key: str | None):
     spec = json.loads(key)
     notices: list[str] = []
-    flight, summary, _ = _fly(spec, {"name": name}, notices)
+    disc_file = None if disc_file_key is None else json.loads(disc_file_key)
+    flight, summary, _ = _fly(spec, {"name": name}, notices, disc_file)
     return flight, summary, tuple(dict.fromkeys(notices))
 
 
-def compare(spec: dict, name: str):
-    """The nominal flight of ``spec`` with another aero model ``name``: ``(flight, summary, notices)``.
+def compare(spec: dict, name: str, disc_file: dict | None = None):
+    """The nominal flight of ``spec`` with another model ``name``: ``(flight, summary, notices)``.
+
+    For a ring, one of the ring's models (:func:`~.inputs.model_names`); for a disc, one of
+    :data:`~.models.DISC_COMPARISONS` (Hummel's, Hummel's with its rate terms, or the model of
+    the uploaded disc file ``disc_file``), flown as ``simulate(disc.with_changes(aero=model), ...)``.
 
     Raises
     ------
     FieldError
-        On the ``compare`` field for a disc: the models offered are a ring's, and a disc
-        flies its own.
+        On the ``compare`` field for a ring's model with a disc, or a disc's with a ring; for the
+        uploaded file's model with no file, or a file the reader refuses.
     """
-    if spec.get("disc"):
+    if spec.get("disc") and name not in DISC_COMPARISONS:
         raise FieldError(
-            "compare", f"{name} is a ring's model; the disc flies its own, choose no second model"
+            "compare",
+            f"{name} is a ring's model; the disc flies its own, choose no second model or one of "
+            f"the disc's: {', '.join(DISC_COMPARISONS.values())}",
+        )
+    if not spec.get("disc") and name in DISC_COMPARISONS:
+        raise FieldError(
+            "compare", f"{DISC_COMPARISONS[name]} is a disc's model; choose no second model or a ring's"
         )
     flying = {k: v for k, v in spec.items() if k not in ("aero", "uncertainties")}
-    return _compare(canonical(flying), name)
+    uses_file = spec.get("disc") and name == DISC_FILE_MODEL
+    file_key = json.dumps(disc_file, sort_keys=True) if uses_file and disc_file else None
+    return _compare(canonical(flying), name, file_key)
 
 
 @functools.lru_cache(maxsize=MEMO_SIZE)
@@ -260,7 +283,11 @@ def _study(key: str) -> Study:
             **settings(spec),
         )
         # in the same air: a uniform wind moves no parabola (no aerodynamics), but nothing is left out
-        parabola = simulate_many(ring, launch, "none", env, values={"angle": STUDY_ANGLES}, progress=False)
+        # with the spec's dynamics: a launch with a wobble flies with the rigid body only
+        parabola = simulate_many(
+            ring, launch, "none", env, values={"angle": STUDY_ANGLES}, progress=False,
+            dynamics=dynamics(spec),
+        )  # fmt: skip
     table = pd.DataFrame(
         {
             "angle_deg": STUDY_ANGLES,
@@ -312,6 +339,8 @@ def _prediction(key: str):
     spec = json.loads(key)
     if spec.get("disc") or (spec.get("ring") or {}).get("name") != PREDICTIVE_RING or spec.get("wind"):
         return None
+    if dynamics(spec) != GYROSCOPIC:  # fitted with the paper's model, the one those flights flew
+        return None
     _, launch = objects(spec)
     if launch.aoa_deg != 0.0 or launch.roll_deg != 0.0:
         return None
@@ -328,7 +357,8 @@ def prediction(spec: dict):
 
     Fitted on the 8 measured flights of the paper's tables (the painted X-Zylo leaving the launcher
     at AoA 0 in still air), with the spec's launch-value uncertainties (the paper's for launch 1
-    where the form gives none); None for another body, a wind, or an initial AoA or roll.
+    where the form gives none); None for another body, a wind, an initial AoA or roll, or the
+    rigid body (the fit flies the paper's gyroscopic model).
     """
     return _prediction(canonical({k: v for k, v in spec.items() if k not in ("aero", "compare")}))
 
@@ -350,6 +380,7 @@ __all__ = [
     "Study",
     "canonical",
     "compare",
+    "dynamics",
     "environment",
     "explore",
     "objects",

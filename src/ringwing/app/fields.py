@@ -306,6 +306,11 @@ UNCERTAIN_PARAMETERS = {
 #: (default 0.175, as the command line's and ``Disc.from_shotshaper``'s).
 DISC_MASS_FIELD = NumberField("disc_mass", "mass of the disc file", "kg", 0.175, low=0.0)
 
+#: A hand throw's wobble: the rate at which the axis pitches at release, deg/s
+#: (:attr:`ringwing.Launch.aoa_rate_deg_s`, the registry's ``aoa_rate``; default 0).  Only the full
+#: rigid body flies one; the Launch checks that it is at most the spin's rate.
+WOBBLE_FIELD = NumberField(PARAMETERS["aoa_rate"].name, "wobble at release", PARAMETERS["aoa_rate"].unit, 0.0)
+
 #: The step of a fixed-step method and the tolerance of rk45 (the library's defaults).
 INTEGRATION_FIELDS = (
     NumberField("dt", "time step", "s", 1e-3, low=0.0),
@@ -320,6 +325,7 @@ NUMBER_FIELDS = {
     for f in (
         *RING_FIELDS,
         *LAUNCH_FIELDS,
+        WOBBLE_FIELD,
         *UNCERTAINTY_FIELDS,
         *WIND_FIELDS,
         *WIND_UNCERTAINTY_FIELDS,
@@ -350,6 +356,7 @@ __all__ = [
     "WIND_ATTRIBUTES",
     "WIND_FIELDS",
     "WIND_UNCERTAINTY_FIELDS",
+    "WOBBLE_FIELD",
     "FieldError",
     "NumberField",
     "format_number",

@@ -31,6 +31,7 @@ from .fields import (
     UNCERTAINTY_FIELDS,
     WIND_ATTRIBUTES,
     WIND_UNCERTAINTY_FIELDS,
+    WOBBLE_FIELD,
     FieldError,
 )
 
@@ -39,6 +40,8 @@ UPLOADED_TABLE = "uploaded table"
 #: The compare choice for no second model.
 NO_COMPARISON = "none"
 ADAPTIVE = "rk45"
+#: The flight model of ``simulate(..., dynamics=...)``: the paper's gyroscopic approximation, the default.
+GYROSCOPIC = "gyroscopic"
 #: Choice fields of the form (drop-downs), each with its default.
 CHOICES = {
     "preset": "xzylo-painted",
@@ -46,6 +49,7 @@ CHOICES = {
     "aero": "k-omega-sst",
     "wind_profile": "uniform",
     "method": ADAPTIVE,
+    "dynamics": GYROSCOPIC,
 }
 #: The uncertainties of the ring, the air and the CFD that the paper gives, added when asked.
 PAPER_TERMS = ("mass", "com", "thickness", "gravity", "shear", "cl", "cd", "cop")
@@ -75,6 +79,8 @@ _LIBRARY_NAMES = {
     "table": "aero",
     "aero": "aero",
     "path": "preset",
+    "aoa_rate_deg_s": WOBBLE_FIELD.name,
+    "dynamics": "dynamics",
 }
 _UNCERTAINTY_OF = re.compile(r"^uncertainty of (\w+)")
 _NAME = re.compile(r"^(\w+)(?:\[[^\]]*\])?:")
@@ -147,13 +153,27 @@ def _ring(form: dict, messages: dict) -> dict | None:
     return {"name": "custom", **ring}
 
 
+def wobble_applies(form: dict) -> bool:
+    """True when the wobble field (:data:`~.fields.WOBBLE_FIELD`) is read for ``form``.
+
+    With the full rigid body, always.  With the gyroscopic model a wobble cannot fly: the field
+    is greyed out and not read while it reads 0, and read otherwise, so that the library's
+    refusal of a wobble without the rigid body stands beside it (and it can be set back to 0).
+    """
+    rigid = (form.get("dynamics") or CHOICES["dynamics"]) != GYROSCOPIC
+    return rigid or not _is_zero(WOBBLE_FIELD, form.get(WOBBLE_FIELD.name))
+
+
 def _launch(form: dict, messages: dict) -> dict | None:
     from ..launch import Launch
 
-    values = _read_numbers(form, LAUNCH_FIELDS, messages)
-    if len(values) < len(LAUNCH_FIELDS):
+    fields = (*LAUNCH_FIELDS, WOBBLE_FIELD) if wobble_applies(form) else LAUNCH_FIELDS
+    values = _read_numbers(form, fields, messages)
+    if len(values) < len(fields):
         return None
-    launch = {LAUNCH_ATTRIBUTES[n][0]: v for n, v in values.items()}
+    launch = {LAUNCH_ATTRIBUTES[n][0]: v for n, v in values.items() if n in LAUNCH_ATTRIBUTES}
+    if WOBBLE_FIELD.name in values:
+        launch["aoa_rate_deg_s"] = values[WOBBLE_FIELD.name]
     launch["spin_direction"] = form.get("spin_direction") or CHOICES["spin_direction"]
     try:
         Launch(**launch)
@@ -313,13 +333,17 @@ def _disc(form: dict, disc_file: dict | None, messages: dict) -> dict | None:
 
 def _integration(form: dict, messages: dict) -> dict:
     from ..core import layout as lay
+    from ..scenario import DYNAMICS
 
+    dynamics = form.get("dynamics") or GYROSCOPIC
+    if dynamics not in DYNAMICS:
+        messages["dynamics"] = f"{dynamics!r} is not a flight model; choose one of {', '.join(DYNAMICS)}"
     method = form.get("method") or ADAPTIVE
     if method not in lay.METHODS:
         messages["method"] = f"{method!r} is not an integrator; choose one of {', '.join(lay.METHODS)}"
         return {}
     used = [f for f in INTEGRATION_FIELDS if f.name == ("rtol" if method == ADAPTIVE else "dt")]
-    return {"method": method, **_read_numbers(form, used, messages)}
+    return {"method": method, **_read_numbers(form, used, messages), "dynamics": dynamics}
 
 
 def read_form(
@@ -348,8 +372,10 @@ def read_form(
         flies its own model, so ``aero`` is None and the paper's terms are left out), ``launch``,
         ``wind`` (the keywords of :class:`ringwing.Wind`, with ``gusts``
         those of :class:`ringwing.Gusts` or None; the whole entry None for still air),
-        ``uncertainties``, ``aero``, ``method`` and ``dt`` or ``rtol``, as plain values; None
-        when any field is wrong.
+        ``uncertainties``, ``aero``, ``method`` and ``dt`` or ``rtol``, and ``dynamics``
+        (``simulate``'s: ``"gyroscopic"`` or ``"rigid"``; the launch's ``aoa_rate_deg_s`` is the
+        wobble field's when it is read, :func:`wobble_applies`), as plain values; None when any
+        field is wrong.
     messages : dict
         Field name -> what is wrong with it (empty when ``spec`` is given).
     """
@@ -376,6 +402,7 @@ __all__ = [
     "DISCS",
     "DISC_FILE",
     "DISC_FILE_ONLY",
+    "GYROSCOPIC",
     "NO_COMPARISON",
     "PAPER_TERMS",
     "RING_ONLY",
@@ -387,4 +414,5 @@ __all__ = [
     "ring_texts",
     "wind_fields_applying",
     "wind_of",
+    "wobble_applies",
 ]

@@ -24,6 +24,7 @@ from .fields import (
     UNCERTAINTY_FIELDS,
     WIND_FIELDS,
     WIND_UNCERTAINTY_FIELDS,
+    WOBBLE_FIELD,
 )
 from .figures import CONFIG, empty
 from .inputs import (
@@ -45,9 +46,11 @@ MESSAGE_FIELDS = (
     *(f.name for f in (*RING_FIELDS, *LAUNCH_FIELDS, *UNCERTAINTY_FIELDS, *INTEGRATION_FIELDS)),
     *(f.name for f in (*WIND_FIELDS, *WIND_UNCERTAINTY_FIELDS)),
     DISC_MASS_FIELD.name,
+    WOBBLE_FIELD.name,
     "preset",
     "aero",
     "method",
+    "dynamics",
     "spin_direction",
     "wind_profile",
 )
@@ -165,9 +168,10 @@ def _ring_section():
                 "A ring preset fills in the ring's fields; edit them for a custom ring. A disc flies "
                 "with its own geometry and its own model (docs/discs.md), as ringwing simulate --disc "
                 "flies it: the ring's fields, the aerodynamic model, the table and the paper's ring "
-                "and CFD uncertainties are greyed out and not read, and a second model (a ring's) "
-                "is not flown. A shotshaper disc file gives no mass: the mass field applies to it "
-                "(--disc-mass; the ultrastar is 175 g).",
+                "and CFD uncertainties are greyed out and not read, and the second model offers the "
+                "disc's models (Hummel's, Hummel's with its rate terms, the uploaded file's). A "
+                "shotshaper disc file gives no mass: the mass field applies to it (--disc-mass; the "
+                "ultrastar is 175 g).",
                 className="hint",
             ),
         ]
@@ -184,6 +188,7 @@ def _launch_section():
         [
             html.Legend("Launch (value \u00b1 one sigma)"),
             *[_launch_row(f, uncertainties[f.name]) for f in LAUNCH_FIELDS],
+            _row(WOBBLE_FIELD, "rigid body", disabled=True),
             _choice("spin_direction", "spin direction", directions, CHOICES["spin_direction"]),
             _check("paper_terms", PAPER_TERMS_LABEL, True),
         ]
@@ -251,6 +256,13 @@ def _aero_section():
     )
 
 
+#: The flight models (``simulate``'s ``dynamics``), as the drop-down offers them.
+DYNAMICS_OPTIONS = [
+    {"label": "gyroscopic (the paper's)", "value": "gyroscopic"},
+    {"label": "rigid (full rigid body)", "value": "rigid"},
+]
+
+
 def _integration_section():
     from ..core import layout as lay
 
@@ -258,8 +270,16 @@ def _integration_section():
     return html.Fieldset(
         [
             html.Legend("Integration"),
+            _choice("dynamics", "dynamics", DYNAMICS_OPTIONS, CHOICES["dynamics"]),
             _choice("method", "integrator", methods, CHOICES["method"]),
             *[_row(f) for f in INTEGRATION_FIELDS],
+            html.P(
+                "dynamics: gyroscopic, the paper's model (the angular momentum kept on the axis), or "
+                "rigid, the full rigid body (a quaternion and Euler's equations; docs/physics.md), "
+                "which nutates and flies a hand throw's wobble at release (the launch's wobble "
+                "field, deg/s, greyed out with the gyroscopic model).",
+                className="hint",
+            ),
         ]
     )
 

@@ -97,6 +97,53 @@ def disc_of(disc: dict):
             raise InputError("path", f"{Path(filename).name}: {message}") from None
 
 
+#: The second-model choice of the uploaded disc file's model.
+DISC_FILE_MODEL = "disc:file"
+#: The second models a disc offers (the choice's value -> what it is): Hummel's linear model for
+#: the disc's diameter, the same with its rate terms, and the model of the uploaded disc file.
+DISC_COMPARISONS = {
+    "disc:hummel": "hummel-2003 (Hummel's linear model)",
+    "disc:hummel-rate-terms": "hummel-2003 with its rate terms",
+    DISC_FILE_MODEL: "the uploaded disc file's model",
+}
+#: The summary's and the legend's name of Hummel's model with its rate terms (the library names
+#: both ``hummel-2003``).
+RATE_TERMS_NAME = "hummel-2003 (rate terms)"
+
+
+def disc_comparison(name: str, disc, disc_file: dict | None):
+    """The :class:`~ringwing.aero.disc.DiscAero` of a disc's second-model choice ``name``.
+
+    ``DiscAero.hummel(disc.diameter)``, with ``rate_terms=True`` for the rate terms, or
+    ``DiscAero.from_shotshaper`` of the uploaded file ``disc_file`` (``text``, ``filename``).
+
+    Raises
+    ------
+    FieldError
+        On ``compare``: the file's model with no file uploaded, or a file the reader refuses
+        (in the reader's words, naming the upload).
+    """
+    from ..aero.disc import DiscAero
+
+    if name == "disc:hummel":
+        return DiscAero.hummel(disc.diameter)
+    if name == "disc:hummel-rate-terms":
+        model = DiscAero.hummel(disc.diameter, rate_terms=True)
+        model.name = RATE_TERMS_NAME  # a name of its own in the summary; the numbers are the library's
+        return model
+    if not disc_file:
+        raise FieldError("compare", "upload a shotshaper disc file first (under Body)")
+    filename = disc_file["filename"]
+    with as_file(filename, disc_file["text"].encode("utf-8")) as path:
+        try:
+            return DiscAero.from_shotshaper(path)
+        except (InputError, ValueError, KeyError, TypeError, IndexError) as exc:
+            words = exc.words("", DISC_REMEDIES) if isinstance(exc, InputError) else str(exc)
+            message = in_upload_words(words or type(exc).__name__, path, filename)
+            name = Path(filename).name
+            raise FieldError("compare", message if name in message else f"{name}: {message}") from None
+
+
 def _resolve(aero: dict, ring):
     from ..aero import get_model
     from ..flight import fit_to_ring
@@ -139,4 +186,14 @@ def model_for(aero: dict, ring) -> tuple[object, tuple[str, ...]]:
     return resolved
 
 
-__all__ = ["CACHE_SIZE", "disc_of", "model_for", "read_table", "table_key"]
+__all__ = [
+    "CACHE_SIZE",
+    "DISC_COMPARISONS",
+    "DISC_FILE_MODEL",
+    "RATE_TERMS_NAME",
+    "disc_comparison",
+    "disc_of",
+    "model_for",
+    "read_table",
+    "table_key",
+]

@@ -18,6 +18,7 @@ from .fields import (
     UNCERTAINTY_FIELDS,
     WIND_FIELDS,
     WIND_UNCERTAINTY_FIELDS,
+    WOBBLE_FIELD,
 )
 from .inputs import CHOICES
 from .layout import CHECK_BOXES, MESSAGE_FIELDS, check_options
@@ -28,6 +29,7 @@ FORM_FIELDS = tuple(
     for f in (
         *RING_FIELDS,
         *LAUNCH_FIELDS,
+        WOBBLE_FIELD,
         *UNCERTAINTY_FIELDS,
         *WIND_FIELDS,
         *WIND_UNCERTAINTY_FIELDS,
@@ -80,6 +82,22 @@ def register(app) -> None:
             for name, off in zip(cb.BODY_DEPENDENT, cb.body_controls(preset), strict=True)
         ]
 
+    @app.callback(
+        Output("compare", "options"),
+        Output("compare", "value"),
+        Input("preset", "value"),
+        State("compare", "value"),
+    )
+    def _compare_choices(preset, current):
+        options, value = cb.compare_choices(preset, current)
+        return options, no_update if value == current else value
+
+    @app.callback(
+        Output(WOBBLE_FIELD.name, "disabled"), Input("dynamics", "value"), Input(WOBBLE_FIELD.name, "value")
+    )
+    def _wobble(dynamics, wobble):
+        return cb.wobble_field(dynamics, wobble)
+
     @app.callback(Output("dt", "disabled"), Output("rtol", "disabled"), Input("method", "value"))
     def _steps(method):
         return cb.step_fields(method)
@@ -125,9 +143,10 @@ def register(app) -> None:
         Input("compare", "value"),
         Input("parabola", "value"),
         Input("observed", "data"),
+        Input("disc-file", "data"),
     )
-    def _draw(spec, x, y, compare, parabola, observed):
-        shown = cb.draw(spec, x, y, compare, _checked(parabola), observed)
+    def _draw(spec, x, y, compare, parabola, observed, disc_file):
+        shown = cb.draw(spec, x, y, compare, _checked(parabola), observed, disc_file)
         notices = shown["notices"]
         return _out(shown["figure"]), no_update if notices is cb.KEEP else _notes(notices)
 
@@ -136,9 +155,10 @@ def register(app) -> None:
         Output("summary", "children"),
         Input("spec", "data"),
         Input("compare", "value"),
+        Input("disc-file", "data"),
     )
-    def _flight(spec, compare):
-        shown = cb.draw_flight(spec, compare)
+    def _flight(spec, compare, disc_file):
+        shown = cb.draw_flight(spec, compare, disc_file)
         summary = shown["summary"]
         return _out(shown["figure_3d"]), no_update if summary is cb.KEEP else summary_table(summary)
 
@@ -218,10 +238,11 @@ def register(app) -> None:
         State("compare", "value"),
         State("parabola", "value"),
         State("observed", "data"),
+        State("disc-file", "data"),
         prevent_initial_call=True,
     )
-    def _png(_, spec, x, y, compare, parabola, observed):
-        return _out(cb.download_png(spec, x, y, compare, _checked(parabola), observed))
+    def _png(_, spec, x, y, compare, parabola, observed, disc_file):
+        return _out(cb.download_png(spec, x, y, compare, _checked(parabola), observed, disc_file))
 
     @app.callback(
         Output("study-graph", "figure"),
