@@ -275,7 +275,8 @@ def _integration_section():
             *[_row(f) for f in INTEGRATION_FIELDS],
             html.P(
                 "dynamics: gyroscopic, the paper's model (the angular momentum kept on the axis), or "
-                "rigid, the full rigid body (a quaternion and Euler's equations; docs/physics.md), "
+                "rigid, the full rigid body (a quaternion and Euler's equations; docs/physics.md, "
+                "'The full rigid body'), "
                 "which nutates and flies a hand throw's wobble at release (the launch's wobble "
                 "field, deg/s, greyed out with the gyroscopic model).",
                 className="hint",
