@@ -107,6 +107,18 @@ def test_a_wobble_faster_than_the_spin_is_the_launch_s_message():
     assert "faster than the spin" in messages["aoa_rate"]
 
 
+def test_an_integrator_the_rigid_body_cannot_take_is_the_library_s_message_on_it():
+    """Euler and AB2 make the nutation grow at every step: refused, and flown with the last good one."""
+    rigid, _ = explored(dynamics="rigid")
+    for method in ("euler", "ab2"):
+        words = _library_refusal(LAUNCH1, method=method, dynamics="rigid")
+        assert "nutation" in words
+        kept, messages = cb.apply_inputs(form(dynamics="rigid", method=method))
+        assert kept is cb.KEEP and messages == {"method": words}
+        flown, messages = cb.apply_inputs(form(dynamics="rigid", method=method), last=rigid)
+        assert messages == {"method": words} and flown["method"] == "rk45"  # its last good value
+
+
 def test_bad_wobble_texts_and_choices_get_their_messages():
     for changes, field, words in [
         ({"dynamics": "rigid", "aoa_rate": "wobbly"}, "aoa_rate", "'wobbly' is not a number"),
