@@ -137,6 +137,9 @@ def test_the_wobble_field_is_greyed_out_with_the_gyroscopic_model_while_it_is_0(
     assert not cb.wobble_field("gyroscopic", "200") and not cb.wobble_field("gyroscopic", "abc")
 
 
+# at 30 deg the wobbling ring slows below the table's Reynolds range: the study says so as a
+# notice, and the flights called alone here warn of it
+@pytest.mark.filterwarnings("ignore::ringwing.validity.FlightValidityWarning")
 def test_the_launch_angle_study_flies_the_rigid_body():
     spec, _ = explored(
         dynamics="rigid", aoa_rate=str(WOBBLE), paper_terms=False, speed_pm="0", angle_pm="0", spin_pm="0",
