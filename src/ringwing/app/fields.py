@@ -186,7 +186,6 @@ _LAUNCH_DEFAULTS = {
     "aoa": ("initial angle of attack", 0.0),
     "heading": ("heading", 0.0),
     "roll": ("roll about the velocity", 0.0),
-    "aoa_rate": ("pitch rate of the axis at release (a wobble; the rigid body only)", 0.0),
 }
 _LAUNCH_PARAMETERS = tuple(p for p in PARAMETERS.values() if p.field in _LAUNCH_DEFAULTS)
 #: The launch fields; unit and domain are the parameter registry's (:mod:`ringwing.parameters`).
@@ -204,7 +203,10 @@ LAUNCH_FIELDS = tuple(
     for p in _LAUNCH_PARAMETERS
 )
 #: Launch field -> (Launch attribute, name of the study parameter).
-LAUNCH_ATTRIBUTES = {p.field: (p.launch_field, p.name) for p in _LAUNCH_PARAMETERS}
+#: Every launch parameter with an explorer field: the launch form's and the wobble (WOBBLE_FIELD).
+LAUNCH_ATTRIBUTES = {
+    p.field: (p.launch_field, p.name) for p in PARAMETERS.values() if p.launch_field and p.field
+}
 #: Suffix of the uncertainty field of a launch value.
 PLUS_MINUS = "_pm"
 #: The uncertainty (one sigma, same unit) of each launch value: the paper's for launch 1.
