@@ -73,3 +73,71 @@ def test_examples_are_eight_to_twelve_scripts_each_with_a_title():
     for path in scripts:
         first_line = path.read_text().split("\n", 1)[0]
         assert first_line.startswith('"""') and len(first_line) > 6, path.name
+
+
+# ------------------------------------------------ cross-references (docs/hooks/sphinx_roles.py)
+
+
+def _load_hook(name):
+    pytest.importorskip("mkdocs", reason="the docs extra: pip install '.[docs]'")
+    spec = importlib.util.spec_from_file_location(name, ROOT / "docs" / "hooks" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+OBJECTS = {
+    "ringwing.analysis.simulate_many",
+    "ringwing.analysis.combine",
+    "ringwing.Ring",
+    "ringwing.Ring.preset",
+    "ringwing.experiment.video.locate.locate",
+}
+
+
+@pytest.mark.parametrize(
+    ("role", "target", "module", "cls", "expected"),
+    [
+        # Sphinx's PythonDomain.find_obj, search mode 0: the name, class.name, module.name, module.class.name
+        ("func", "simulate_many", "ringwing.analysis", None, "ringwing.analysis.simulate_many"),
+        ("func", "ringwing.analysis.simulate_many", "ringwing.core", None, "ringwing.analysis.simulate_many"),
+        ("meth", "preset", "ringwing", "Ring", "ringwing.Ring.preset"),
+        ("meth", "Ring.preset", "ringwing", None, "ringwing.Ring.preset"),
+        ("func", "simulate_many", "ringwing.core", None, None),
+        # a module only by its full name ...
+        ("mod", "combine", "ringwing.analysis", None, None),
+        # ... or, with a leading dot (search mode 1), relative to the module, then by its ending
+        ("mod", ".combine", "ringwing.analysis", None, "ringwing.analysis.combine"),
+        (
+            "func",
+            ".locate.locate",
+            "ringwing.experiment.video",
+            None,
+            "ringwing.experiment.video.locate.locate",
+        ),
+        ("func", ".locate", "ringwing.app", None, "ringwing.experiment.video.locate.locate"),
+        ("func", ".nowhere", "ringwing.analysis", None, None),
+    ],
+)
+def test_roles_resolve_as_sphinx_resolves_them(role, target, module, cls, expected):
+    roles = _load_hook("sphinx_roles")
+    assert roles.resolve(role, target, module, cls, OBJECTS) == expected
+
+
+def test_a_role_naming_nothing_is_broken_and_one_naming_code_is_not():
+    roles = _load_hook("sphinx_roles")
+    assert roles.in_code("ringwing.core.layout.QW") and roles.in_code("ringwing.core.layout")
+    assert not roles.in_code("ringwing.core.layout.NOT_THERE") and not roles.in_code("ringwing.no_module")
+
+    class Page:
+        class file:
+            src_uri = "reference/analysis.md"
+
+    owner = "ringwing.analysis.corridor"  # documented in ringwing.analysis, defined in .uncertainty
+    linked, coded, source = roles._resolve_everywhere("func", "simulate_many", owner, Page, OBJECTS)
+    assert linked == "ringwing.analysis.simulate_many" and source.endswith("uncertainty.py")
+    # draws_for_percentile: a function of ringwing.analysis.uncertainty without a reference entry
+    linked, coded, _ = roles._resolve_everywhere("func", "draws_for_percentile", owner, Page, OBJECTS)
+    assert linked is None and coded == "ringwing.analysis.uncertainty.draws_for_percentile"
+    assert roles._resolve_everywhere("class", "ValueError", owner, Page, OBJECTS)[1] == "builtins.ValueError"
+    assert roles._resolve_everywhere("func", "simulate_mnay", owner, Page, OBJECTS)[:2] == (None, None)

@@ -174,7 +174,8 @@ class Disc:
         """A disc from a shotshaper disc file, as ``shotshaper.projectile.DiscGolfDisc(name, mass)`` makes it.
 
         shotshaper keeps the inertias per unit mass (``J_xy``, ``J_z``, m^2) and multiplies them
-        by ``mass``; its tables are interpolated linearly (:meth:`DiscAero.from_shotshaper`).
+        by ``mass``; its tables are interpolated linearly
+        (:meth:`~ringwing.aero.disc.DiscAero.from_shotshaper`).
         Its files give no rim depth: ``rim_depth`` (default 20 mm, a disc-golf driver's).
         ``extrapolate="clamp"`` takes a file whose angles stop short of +-90 deg.
         """

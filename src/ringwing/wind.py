@@ -114,7 +114,7 @@ class Gusts:
         return (self.intensity, self.intensity, self.vertical_intensity)
 
     def modes_array(self, seed: int | None = None, intensity: float | None = None) -> np.ndarray:
-        """The modes as the entries after a parameter row (:func:`ringwing.core.wind.gust_modes`)."""
+        """The modes as the entries after a parameter row (:func:`ringwing.core.gusts.gust_modes`)."""
         gusts = self if seed is None and intensity is None else replace(
             self, seed=self.seed if seed is None else seed,
             intensity=self.intensity if intensity is None else intensity,

@@ -86,7 +86,8 @@ def launch_values(plane_data, camera, *, n: int = 5, speed_factor=1.0,
     Parameters
     ----------
     plane_data : pandas.DataFrame
-        ``t_s``, ``x_m``, ``z_m`` in time order (:meth:`Observation.plane_data`, corrected or not).
+        ``t_s``, ``x_m``, ``z_m`` in time order
+        (:meth:`~ringwing.experiment.Observation.plane_data`, corrected or not).
     camera : Camera
         An xz camera; its scale rates give the default systematic uncertainties.
     n : int

@@ -237,7 +237,7 @@ def read_trk(path, *, length_unit: str | None = None, drop_invalid: bool = False
         A project that was never calibrated (no coordinate system, or Tracker's default scale of
         1 pixel per unit on both axes) holds pixels, not lengths: ``"error"`` refuses it,
         ``"pixels"`` reads it (its "world" positions are the image's pixels, y up; for readers that
-        want pixels, such as :func:`~ringwing.experiment.camera.read_pixel_track`).
+        want pixels, such as :func:`~ringwing.experiment.camera.tracks.read_pixel_track`).
 
     Returns
     -------

@@ -105,7 +105,7 @@ def plot_trajectories(flights, path=None, *, parabola: bool = True, measured=Non
         ``.pdf``, ``.svg``...: :func:`figure_formats`); it is returned either way.
     parabola : bool
         Also draw the reference parabola of the first flight
-        (:meth:`Flight.parabola`).
+        (:meth:`~ringwing.Flight.parabola`).
     measured : dict, optional
         ``{"distance_m": ..., "time_aloft_s": ...}`` to mark the measured landing.
     title : str, optional

@@ -183,7 +183,7 @@ def plot_all_results(
         Where to save the figure, in the format of its suffix
         (:func:`~ringwing.plotting.save_figure`).
     parabola : pandas.DataFrame, optional
-        The no-aerodynamics flight (:meth:`Flight.parabola`); default the
+        The no-aerodynamics flight (:meth:`~ringwing.Flight.parabola`); default the
         first Flight's own.  Drawn on the panels where it is not zero.
     observed : Observed or list of Observed, optional
         Observed data with error bars (:class:`~ringwing.plotting.Observed`),

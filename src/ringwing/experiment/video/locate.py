@@ -163,7 +163,7 @@ def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=
     frame : Frame
         The decoded frame.
     background : MedianBackground or SubtractorBackground
-        Its :meth:`difference` gives ``(dY, dC)`` over the window.
+        Its :meth:`~.background.MedianBackground.difference` gives ``(dY, dC)`` over the window.
     window : Region
         Where to look (even corners, inside the background's region).
     thresholds : Thresholds
