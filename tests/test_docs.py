@@ -141,3 +141,55 @@ def test_a_role_naming_nothing_is_broken_and_one_naming_code_is_not():
     assert linked is None and coded == "ringwing.analysis.uncertainty.draws_for_percentile"
     assert roles._resolve_everywhere("class", "ValueError", owner, Page, OBJECTS)[1] == "builtins.ValueError"
     assert roles._resolve_everywhere("func", "simulate_mnay", owner, Page, OBJECTS)[:2] == (None, None)
+
+
+# ------------------------------------------------ units in the reference (docs/hooks/check_site.py)
+
+
+def test_every_documented_quantity_of_the_public_api_states_its_unit():
+    pytest.importorskip("griffe", reason="the docs extra: pip install '.[docs]'")
+    quantities = check_site.documented_quantities()
+    names = {(path, name) for path, name, _kind, _text in quantities}
+    assert ("ringwing.flight.simulate", "rtol") in names and ("ringwing.launch.Launch", "speed") in names
+    assert len(quantities) > 150
+    assert check_site.quantities_without_units(quantities) == []
+
+
+def test_a_quantity_without_a_unit_is_reported():
+    griffe = pytest.importorskip("griffe", reason="the docs extra: pip install '.[docs]'")
+    code = '''
+def throw(height, height_m, speed, cl, fraction, seed, spin):
+    """Throw.
+
+    Parameters
+    ----------
+    height : float
+        Height of the release.
+    height_m : float
+        Height of the release.
+    speed : float
+        Speed of the release, m/s.
+    cl : ndarray
+        Lift coefficient.
+    fraction : float
+        Of the maximum.
+    seed : int
+        The seed (an int: not a quantity).
+    spin : float
+        As for :func:`ringwing.simulate`.
+
+    Returns
+    -------
+    float
+        The distance.
+    """
+'''
+    module = griffe.visit("throws", filepath=Path("throws.py"), code=code, docstring_parser="numpy")
+    quantities = check_site.documented_quantities({"throws.throw": module["throw"]})
+    assert [name for _path, name, _kind, _text in quantities] == [
+        "height", "height_m", "speed", "cl", "fraction", "spin", "return",
+    ]  # fmt: skip
+    assert check_site.quantities_without_units(quantities) == [
+        "throws.throw: height (float)",
+        "throws.throw: return (float)",
+    ]

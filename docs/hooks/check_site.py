@@ -10,7 +10,9 @@ the page count and the number of public names checked, and exits 1 naming what i
   defined in :data:`MODULES_WITHOUT_ALL`, is an object of the site's ``objects.inv`` (mkdocstrings'
   inventory), under the name it is exported by or where it is defined;
 * times: every gallery script ran in under :data:`SCRIPT_LIMIT_S` when the site was built;
-* tutorials: each ran and drew at least one figure.
+* tutorials: each ran and drew at least one figure;
+* units: every parameter and return value of the public API documented as a number or an array
+  (``float``, ``ndarray``, ``array_like`` ...) states its unit (:func:`quantities_without_units`).
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ from __future__ import annotations
 import importlib
 import inspect
 import json
+import re
 import sys
 import zlib
 from pathlib import Path
@@ -91,6 +94,79 @@ def missing_names(site: Path) -> list[str]:
     ]
 
 
+#: A documented type that is a physical quantity or an array of them.
+NUMERIC_TYPE = re.compile(
+    r"\b(float|floats|ndarray|array|arrays|array_like|array-like|number|real|scalar)\b", re.I
+)
+#: A name that carries its unit (``height_m``, ``spin_hz``), as the project's standards name them.
+UNIT_IN_NAME = re.compile(r"_(m|s|ms|mm|cm|deg|rad|hz|px|kg|n|pa|m2|m3|mps|per_s)$", re.I)
+#: A unit in the description: SI and its derived units, deg, Hz and px at the edges, spelt out or not.
+UNIT = re.compile(
+    r"(?<![\w'`])(m|s|kg|g|rad|deg|°|Hz|N|Pa|px|mm|cm|ms|fps|J|W|K|SI|m/s|m/s\^?2|m\^[23]|m\^2/s|"
+    r"kg/m\^3|kg m\^2|N m|rad/s|deg/s|1/s|s\^-1|1/m|metres?|meters?|seconds?|degrees?|radians?|"
+    r"pixels?|hertz|newtons?|levels?)(?![\w'])"
+)
+#: Or the description says that the quantity has no unit, or where its unit is stated.
+DIMENSIONLESS = re.compile(
+    r"\b(dimensionless|unitless|no unit|fractions?|ratios?|coefficients?|factors?|multipliers?|counts?|"
+    r"number of|how many|index|indices|probability|probabilities|confidence|percent|share|relative|"
+    r"reynolds|mach|weights?|1|same units?|units? of)\b|%|as for :\w+:",
+    re.I,
+)
+
+
+def _griffe_objects():
+    """The griffe objects of the public names and of the public classes' public methods."""
+    import griffe
+
+    package = griffe.load("ringwing", search_paths=[str(ROOT / "src")], docstring_parser="numpy")
+    objects = {}
+    for name, value in public_names().items():
+        for path in (_where_defined(value), name):
+            try:
+                found = package[path.removeprefix("ringwing.")] if path else None
+            except (KeyError, griffe.AliasResolutionError):
+                continue
+            if found is None:
+                continue
+            objects[found.path] = found
+            if found.is_class:
+                for member_name, member in found.members.items():
+                    if not member_name.startswith("_") and not member.is_alias and member.is_function:
+                        objects[member.path] = member
+            break
+    return objects
+
+
+def documented_quantities(objects=None) -> list[tuple[str, str, str, str]]:
+    """``(object, parameter or "return", type, description)`` of each numeric parameter and return."""
+    objects = _griffe_objects() if objects is None else objects
+    quantities = []
+    for path, obj in sorted(objects.items()):
+        if obj.docstring is None:
+            continue
+        for section in obj.docstring.parse(parser="numpy"):
+            if section.kind.value not in ("parameters", "other parameters", "returns", "yields"):
+                continue
+            for item in section.value:
+                kind = str(item.annotation or "")
+                if NUMERIC_TYPE.search(kind):
+                    name = item.name if section.kind.value.endswith("parameters") else item.name or "return"
+                    quantities.append((path, name, kind, item.description or ""))
+    return quantities
+
+
+def quantities_without_units(quantities=None) -> list[str]:
+    """The documented quantities whose name and description state no unit and no 'dimensionless'."""
+    quantities = documented_quantities() if quantities is None else quantities
+    return [
+        f"{path}: {name} ({kind})"
+        for path, name, kind, text in quantities
+        if not (UNIT_IN_NAME.search(name) or DIMENSIONLESS.search(name.replace("_", " ")))
+        and not (UNIT.search(text) or DIMENSIONLESS.search(text))
+    ]
+
+
 def expected_pages() -> set[str]:
     """The pages the site must have, as URL paths (``physics/``, ``gallery/corridor/``)."""
     pages = set()
@@ -132,17 +208,22 @@ def main(argv: list[str]) -> int:
     if pages != expected:
         problems.append(f"pages missing: {sorted(expected - pages)}; unexpected: {sorted(pages - expected)}")
     missing = missing_names(site)
+    quantities = documented_quantities()
     checks = (
         ("public names without a reference entry", missing),
         (f"gallery scripts at or over {SCRIPT_LIMIT_S:.0f} s", slow_scripts(site)),
         ("tutorials without a figure", tutorials_without_figures(site)),
+        ("documented quantities without a unit", quantities_without_units(quantities)),
     )
     problems += [f"{what}: {found}" for what, found in checks if found]
     times = json.loads((site / "gallery" / "timings.json").read_text(encoding="utf-8"))
     ran = (
         f"gallery scripts {min(times.values()):.1f}-{max(times.values()):.1f} s each" if times else "not run"
     )
-    print(f"{len(pages)} pages; {len(public_names())} public names checked in the reference; {ran}")
+    print(
+        f"{len(pages)} pages; {len(public_names())} public names checked in the reference; "
+        f"{len(quantities)} documented quantities checked for units; {ran}"
+    )
     for problem in problems:
         print(problem, file=sys.stderr)
     return 1 if problems else 0

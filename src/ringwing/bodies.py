@@ -183,7 +183,8 @@ class Ring:
     thickness_trailing_edge : float, optional
         Wall thickness at the trailing edge, m (informative).
     magnus_coef, cop_offset, cop_offset_side : float
-        The missing terms of :class:`Body`, 0 by default.
+        The missing terms of :class:`Body`, 0 by default: the Magnus coefficient (dimensionless)
+        and the centre of pressure's two offsets, m.
     name : str
         A label.
 

@@ -337,9 +337,9 @@ def check_flights(
     Parameters
     ----------
     y0s : ndarray, shape (n, 9)
-        Launch states.
+        Launch states, SI (in the order of :mod:`ringwing.core.layout`).
     params : ndarray, shape (n, N_PARAMS)
-        Flight parameters (:mod:`ringwing.core.layout`).
+        Flight parameters, SI (:mod:`ringwing.core.layout`).
     kernel : AeroKernel
         The aerodynamic kernel (the nominal member of a family).
     model : object or None
@@ -678,8 +678,9 @@ def check_along_flight(
     t : ndarray, shape (n,)
         Stored times, s.
     diagnostics : ndarray, shape (n, N_DIAG)
-        The flight's diagnostics (:mod:`ringwing.core.layout`).
+        The flight's diagnostics, SI (:mod:`ringwing.core.layout`).
     params : ndarray, shape (N_PARAMS,)
+        Flight parameters, SI (:mod:`ringwing.core.layout`).
     kernel : AeroKernel
     model : object or None
         The aerodynamic model (None: the reference parabola, nothing is checked).

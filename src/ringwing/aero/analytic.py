@@ -234,7 +234,8 @@ class RingWingTheory(AeroModel):
         (default 0.25, the quarter chord of thin-aerofoil theory; the
         theories do not give one).
     spin_poly : array_like, shape (3, 4), optional
-        Spin corrections (default none).
+        Spin corrections (default none): polynomial coefficients in the spin rate (rad/s)
+        of a dimensionless factor, as for :class:`~ringwing.aero.table.AeroTable`.
     aoa_max : float, optional
         Largest angle (rad) the kernel covers (default pi/2; the theories are
         small-angle results, this only lets a flight run).

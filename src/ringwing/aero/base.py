@@ -228,6 +228,7 @@ class AeroModel(ABC):
         Returns
         -------
         ndarray or float
+            The lift coefficient (dimensionless).
         """
         a = self._check_aoa(aoa)
         return self._cl(a) * self._spin_factor(SPIN_CL, spin)
@@ -252,6 +253,7 @@ class AeroModel(ABC):
         Returns
         -------
         ndarray or float
+            The drag coefficient (dimensionless).
         """
         a = self._check_aoa(aoa)
         value = self._cd(a)

@@ -298,14 +298,17 @@ class AeroTable(AeroModel):
     reference_length : float
         Reference length (m): the mean chord.
     reynolds_number, reference_velocity : float, optional
-        Conditions of the data (metadata; the coefficients are used at every
-        speed, as in the paper).
+        Conditions of the data: the Reynolds number (dimensionless) and the
+        velocity, m/s (metadata; the coefficients are used at every speed, as in
+        the paper).
     turbulence_model : str, optional
         Turbulence model of the CFD (metadata).
     provenance : str, optional
         Where the numbers come from (multi-line allowed).
     spin_poly : array_like, shape (3, 4), optional
-        Multiplicative spin corrections (see :mod:`ringwing.aero.base`).
+        Multiplicative spin corrections (see :mod:`ringwing.aero.base`): per row (C_L, C_D, COP)
+        the coefficients c0..c3 of a dimensionless factor ``c0 + c1 w + c2 w^2 + c3 w^3`` in the
+        spin rate ``w`` (rad/s).
     extrapolate : {"error", "clamp"}, optional
         What :meth:`kernel` does if the table does not cover 0 to 90 deg:
         raise a :class:`ValueError` (default) or extend the end values as

@@ -129,7 +129,7 @@ def optimize(
     uncertainties : dict, optional
         Default the paper's; ``{}`` for no uncertainty.
     fraction : float
-        Of the maximum, for the operating interval.
+        Of the maximum, for the operating interval (dimensionless, e.g. 0.9).
     grid_points : int
         Points of the first, coarse search.
 

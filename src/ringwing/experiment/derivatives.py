@@ -70,9 +70,9 @@ def savgol_derivative(t, values, sigma=None, *, deriv: int = 1, window: int | No
     t : array
         Sample times (s), evenly spaced.
     values : array
-        The positions (or any quantity).
+        The positions, m (or any quantity, in its unit).
     sigma : float or array, optional
-        Their uncertainties; ``None`` gives no uncertainty.
+        Their uncertainties, in the unit of ``values``; ``None`` gives no uncertainty.
     deriv : {1, 2}
         Velocity or acceleration.
     window, polyorder : int, optional
@@ -83,6 +83,8 @@ def savgol_derivative(t, values, sigma=None, *, deriv: int = 1, window: int | No
     Returns
     -------
     derivative, sigma_derivative : array, array or None
+        The derivative and its uncertainty, in the unit of ``values`` per s (``deriv=1``) or
+        per s^2 (``deriv=2``).
 
     Raises
     ------

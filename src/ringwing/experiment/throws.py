@@ -286,7 +286,8 @@ def channels_from_table(table, *, axes=None, sigma=None, label: str = "observed"
     axes : list of str, optional
         Default every axis the table has.
     sigma : float, optional
-        For an axis without a ``sigma_`` column; without either, a ValueError names the column.
+        The uncertainty (m) for an axis without a ``sigma_`` column; without either, a
+        ValueError names the column.
     """
     from .observed import observed_table
 

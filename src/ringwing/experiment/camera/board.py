@@ -89,7 +89,7 @@ def find_corners(gray: np.ndarray, board: Board) -> np.ndarray | None:
     Parameters
     ----------
     gray : numpy.ndarray
-        (height, width) ``uint8``: a grey image or a video frame's luma.
+        (height, width) ``uint8``: a grey image or a video frame's luma, in 8-bit levels.
     board : Board
     """
     from ..video._deps import require

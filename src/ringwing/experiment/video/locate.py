@@ -168,7 +168,7 @@ def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=
         Where to look (even corners, inside the background's region).
     thresholds : Thresholds
     colour : array of 2 floats, optional
-        The colour prior's (Cb, Cr) direction (:func:`chroma_of`).
+        The colour prior's (Cb, Cr) direction (:func:`chroma_of`), a dimensionless unit vector.
     min_area : int
         Fewest pixels of a candidate.
     faint : bool
