@@ -1,4 +1,4 @@
-"""Regenerate the figures in docs/: ``python docs/figures.py`` (after installing ringwing).
+"""Regenerate the figures in docs/: ``python docs/figures.py [OUT_DIR]`` (after installing ringwing).
 
 ``docs/figures/*.png`` are the paper's figure set as ``ringwing figures`` writes it (docs/figures.md),
 here with the shipped synthetic observation of launch 1 (``ringwing/data/launch1_synthetic_*``:
@@ -9,6 +9,7 @@ by :mod:`ringwing.experiment` as docs/experiment.md describes.  ``launch1.png`` 
 """
 
 import json
+import sys
 from importlib import resources
 from pathlib import Path
 
@@ -27,6 +28,11 @@ DATA = resources.files("ringwing").joinpath("data")
 RING_DIAMETER_M = 0.097
 #: Figures of the set that docs/studies.md shows under their older names.
 STUDY_NAMES = {"launch-angle": "launch_angle_study", "initial-aoa": "initial_aoa_study"}
+#: Seed of numpy's global generator, for the Sobol figure's bootstrap intervals: ``ringwing figures``
+#: asks for Sobol seed 0, which SALib 1.6's ``sobol.analyze`` takes for no seed (``if seed:``) and
+#: bootstraps with ``np.random.randint``; seeded here, docs/check_figures.py can redraw the figure
+#: exactly (the indices themselves are seeded either way).
+BOOTSTRAP_SEED = 0
 
 
 def _observation(setup: dict, key: str) -> ex.Observation:
@@ -60,28 +66,34 @@ def synthetic_observed() -> list:
     return [wide, close]
 
 
-def main() -> None:
-    FIGURE_DIR.mkdir(exist_ok=True)
+def main(argv=None) -> int:
+    """Write the figures into docs/, or into the folder given (docs/check_figures.py compares them)."""
+    argv = sys.argv[1:] if argv is None else argv
+    out = Path(argv[0]) if argv else HERE
+    figure_dir = out / FIGURE_DIR.relative_to(HERE)
+    figure_dir.mkdir(parents=True, exist_ok=True)
     written = []
+    np.random.seed(BOOTSTRAP_SEED)  # noqa: NPY002 (the global generator is the one SALib draws from)
     for name, fig in figure_set(observed=synthetic_observed()):
-        path = plotting.save_figure(fig, FIGURE_DIR / f"{name}.png")
+        path = plotting.save_figure(fig, figure_dir / f"{name}.png")
         written.append(path)
         if name in STUDY_NAMES:
-            written.append(plotting.save_figure(fig, HERE / f"{STUDY_NAMES[name]}.png"))
+            written.append(plotting.save_figure(fig, out / f"{STUDY_NAMES[name]}.png"))
         plt.close(fig)
     launch = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5, height=1.40)
     flights = {
         model: rw.simulate("xzylo-painted", launch, aero=model) for model in ("k-omega-sst", "transition-sst")
     }
     plotting.plot_trajectories(
-        flights, HERE / "launch1.png", measured={"distance_m": 38.9, "time_aloft_s": 4.33},
+        flights, out / "launch1.png", measured={"distance_m": 38.9, "time_aloft_s": 4.33},
         title="Launch 1 of the paper, both turbulence models",
     )  # fmt: skip
-    plotting.plot_corridor(analysis.corridor("xzylo-painted", launch), HERE / "corridor.png")
-    written += [HERE / "launch1.png", HERE / "corridor.png"]
+    plotting.plot_corridor(analysis.corridor("xzylo-painted", launch), out / "corridor.png")
+    written += [out / "launch1.png", out / "corridor.png"]
     for path in written:
-        print(f"wrote {path.relative_to(HERE.parent)}")
+        print(f"wrote {path}")
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())

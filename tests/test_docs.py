@@ -193,3 +193,50 @@ def throw(height, height_m, speed, cl, fraction, seed, spin):
         "throws.throw: height (float)",
         "throws.throw: return (float)",
     ]
+
+
+# ------------------------------------------------ the figures shipped in docs/ (docs/check_figures.py)
+
+
+def _check_figures():
+    spec = importlib.util.spec_from_file_location("check_figures", ROOT / "docs" / "check_figures.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_every_shipped_figure_has_a_maker_or_a_reason():
+    figures = _check_figures()
+    made = {name for _command, files in figures.MAKERS.values() for name in files}
+    assert figures.shipped_figures() - made == set(figures.NOT_CHECKED)
+    assert {"figures/sobol.png", "launch1.png", "disc_demo.png", "reliability.png"} <= made
+
+
+def test_a_changed_figure_is_out_of_date_and_a_redrawn_one_is_not(tmp_path):
+    matplotlib = pytest.importorskip("matplotlib")
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    figures = _check_figures()
+
+    def draw(path, height):
+        fig, ax = plt.subplots(figsize=(4, 3))
+        ax.bar(["a", "b"], [1.0, height])
+        ax.set_ylim(0, 2)
+        fig.savefig(path, dpi=90)
+        plt.close(fig)
+
+    draw(tmp_path / "shipped.png", 1.0)
+    draw(tmp_path / "same.png", 1.0)
+    draw(tmp_path / "taller.png", 1.02)  # a bar 2 % taller: a few pixel rows
+    assert figures.compare(tmp_path / "shipped.png", tmp_path / "same.png") == (True, "identical")
+    same, how = figures.compare(tmp_path / "shipped.png", tmp_path / "taller.png")
+    assert not same and how.startswith("out of date"), how
+    # one pixel off by more than the tolerance passes; the file is no longer byte-identical
+    from PIL import Image
+
+    image = Image.open(tmp_path / "shipped.png").convert("RGBA")
+    image.putpixel((5, 5), (0, 0, 0, 255))
+    image.save(tmp_path / "one_pixel.png")
+    same, how = figures.compare(tmp_path / "shipped.png", tmp_path / "one_pixel.png")
+    assert same and how.startswith("within tolerance"), how
