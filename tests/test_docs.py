@@ -31,8 +31,9 @@ def site(tmp_path_factory):
     pytest.importorskip("mkdocs", reason="the docs extra: pip install '.[docs]'")
     folder = tmp_path_factory.mktemp("site")
     env = dict(os.environ, RINGWING_DOCS_RUN="0", NO_MKDOCS_2_WARNING="1")
+    # not -q: MkDocs's -q drops warnings before --strict counts them (a broken reference passed)
     done = subprocess.run(
-        [sys.executable, "-m", "mkdocs", "build", "--strict", "-q", "-d", str(folder)],
+        [sys.executable, "-m", "mkdocs", "build", "--strict", "-d", str(folder)],
         cwd=ROOT, env=env, capture_output=True, text=True, check=False, timeout=600,
     )  # fmt: skip
     assert done.returncode == 0, f"mkdocs build --strict failed:\n{done.stderr[-4000:]}"
@@ -240,3 +241,40 @@ def test_a_changed_figure_is_out_of_date_and_a_redrawn_one_is_not(tmp_path):
     image.save(tmp_path / "one_pixel.png")
     same, how = figures.compare(tmp_path / "shipped.png", tmp_path / "one_pixel.png")
     assert same and how.startswith("within tolerance"), how
+
+
+def _build_small_site(tmp_path, docstring):
+    """A site of one module whose ``f`` has ``docstring``, built --strict with the roles hook."""
+    (tmp_path / "src" / "tinypkg").mkdir(parents=True)
+    (tmp_path / "src" / "tinypkg" / "__init__.py").write_text(
+        f'def f():\n    """{docstring}"""\n\n\ndef g():\n    """The other one."""\n'
+    )
+    (tmp_path / "docs").mkdir()
+    (tmp_path / "docs" / "index.md").write_text("# tiny\n\n::: tinypkg\n")
+    hook = (ROOT / "docs" / "hooks" / "sphinx_roles.py").as_posix()
+    (tmp_path / "mkdocs.yml").write_text(
+        "site_name: tiny\nplugins:\n  - mkdocstrings:\n      handlers:\n        python:\n"
+        "          paths: [src]\n          options:\n            docstring_style: numpy\n"
+        f"hooks:\n  - {hook}\n"
+    )
+    return subprocess.run(
+        [sys.executable, "-m", "mkdocs", "build", "--strict", "-d", str(tmp_path / "site")],
+        cwd=tmp_path, capture_output=True, text=True, check=False, timeout=300,
+        env=dict(os.environ, NO_MKDOCS_2_WARNING="1", PYTHONPATH=str(tmp_path / "src")),
+    )  # fmt: skip
+
+
+def test_a_broken_reference_fails_the_strict_build_naming_it(tmp_path):
+    pytest.importorskip("mkdocs", reason="the docs extra: pip install '.[docs]'")
+    done = _build_small_site(tmp_path, "Calls :func:`g` and :func:`gee`.")
+    assert done.returncode != 0
+    assert "the docstring of tinypkg.f" in done.stderr and ":func:`gee`" in done.stderr, done.stderr
+    assert "__init__.py" in done.stderr and ":func:`g`" not in done.stderr
+
+
+def test_a_relative_reference_becomes_a_link(tmp_path):
+    pytest.importorskip("mkdocs", reason="the docs extra: pip install '.[docs]'")
+    done = _build_small_site(tmp_path, "Calls :func:`g` (:func:`~tinypkg.g`).")
+    assert done.returncode == 0, done.stderr
+    page = (tmp_path / "site" / "index.html").read_text()
+    assert page.count('href="#tinypkg.g"><code>g</code></a>') == 2

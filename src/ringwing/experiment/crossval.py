@@ -2,9 +2,9 @@
 
 Every row of the launches file is held out once; the other rows are the training set of that fold,
 and every data-dependent choice is made again on them alone: the effective variances, the
-discrepancy sigmas, which scales are fitted (AICc over :data:`.predictive.CANDIDATES`) and their
-values and covariance.  The held-out launch's measured distance and time aloft enter nothing but
-the comparison.
+discrepancy sigmas, which scales are fitted (AICc over
+:data:`~ringwing.experiment.predictive.CANDIDATES`) and their values and covariance.  The held-out
+launch's measured distance and time aloft enter nothing but the comparison.
 
 Launch 5 of tab:LaunchComparisonStats and L3 of tab:AoAComparisonStats are one flight (identical
 values in both tables): the shipped launches file holds it once (id ``launch5``, alias ``L3``), so
@@ -146,7 +146,7 @@ def cross_validate(
     launches_path : path, optional
         A launches file in the shipped format (default the paper's 8 flights).
     base_model : str
-        The table whose scales each fold fits (default :data:`.predictive.BASE_MODEL`).
+        The table whose scales each fold fits (default :data:`~ringwing.experiment.predictive.BASE_MODEL`).
     candidates : sequence of tuple of str
         The scale sets each fold chooses from by AICc; ``()`` (the table as is) is always added,
         for the uncalibrated figures.
@@ -161,8 +161,8 @@ def cross_validate(
         ``mape_distance_pct``, ``mape_time_aloft_pct``, ``coverage_68``, ``coverage_95`` (fractions
         over the held-out quantities), ``coverage_68_binomial``/``_95_binomial`` (counts and exact
         95 % intervals), ``reliability`` (observed against nominal coverage), ``unseen`` (the
-        same figures over the folds whose launch no choice saw, :func:`.provenance.unseen`),
-        ``details`` (per fold
+        same figures over the folds whose launch no choice saw,
+        :func:`~ringwing.experiment.provenance.unseen`), ``details`` (per fold
         the choices made and every variance term), ``uncalibrated`` (the same for the table as is,
         with its own discrepancy), ``base_model``, ``candidates``, ``table_family`` (the shape
         parameters of the table term; empty for a model without a family, whose table term is 0),

@@ -104,9 +104,9 @@ def predict(
     launches_path : path, optional
         A launches file in the shipped format (default the paper's).
     base_model : str
-        The table whose scales are fitted (default :data:`.predictive.BASE_MODEL`).
+        The table whose scales are fitted (default :data:`~ringwing.experiment.predictive.BASE_MODEL`).
     candidates : sequence of tuple of str
-        The scale sets chosen from by AICc (default :data:`.predictive.CANDIDATES`).
+        The scale sets chosen from by AICc (default :data:`~ringwing.experiment.predictive.CANDIDATES`).
 
     Returns
     -------

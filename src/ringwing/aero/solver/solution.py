@@ -197,7 +197,10 @@ class RingSolution:
 
     # -- the table ------------------------------------------------------------------------------
     def table(self, *, separation_model: bool = True, name: str | None = None, **separation_options):
-        """A flyable :class:`~ringwing.aero.table.AeroTable` (:func:`~.solver.table.build_table`)."""
+        """A flyable :class:`~ringwing.aero.table.AeroTable` over 0 to 90 deg.
+
+        See :func:`~ringwing.aero.solver.table.build_table`.
+        """
         from .table import build_table
 
         return build_table(self, separation_model=separation_model, name=name, **separation_options)
