@@ -11,8 +11,9 @@ the page count and the number of public names checked, and exits 1 naming what i
   inventory), under the name it is exported by or where it is defined;
 * times: every gallery script ran in under :data:`SCRIPT_LIMIT_S` when the site was built;
 * tutorials: each ran and drew at least one figure;
-* units: every parameter and return value of the public API documented as a number or an array
-  (``float``, ``ndarray``, ``array_like`` ...) states its unit (:func:`quantities_without_units`).
+* units: every parameter, attribute and return value of the public API documented as a number or
+  an array (``float``, ``ndarray``, ``array_like`` ...) states its unit or that it has none
+  (:func:`quantities_without_units`).
 """
 
 from __future__ import annotations
@@ -98,6 +99,8 @@ def missing_names(site: Path) -> list[str]:
 NUMERIC_TYPE = re.compile(
     r"\b(float|floats|ndarray|array|arrays|array_like|array-like|number|real|scalar)\b", re.I
 )
+#: An array of whole numbers, text or truth values (frame numbers, statuses) is not a quantity.
+NOT_A_QUANTITY = re.compile(r"\bof (int|str|bool)\b", re.I)
 #: A name that carries its unit (``height_m``, ``spin_hz``), as the project's standards name them.
 UNIT_IN_NAME = re.compile(r"_(m|s|ms|mm|cm|deg|rad|hz|px|kg|n|pa|m2|m3|mps|per_s)$", re.I)
 #: A unit in the description: SI and its derived units, deg, Hz and px at the edges, spelt out or not.
@@ -110,7 +113,8 @@ UNIT = re.compile(
 DIMENSIONLESS = re.compile(
     r"\b(dimensionless|unitless|no unit|fractions?|ratios?|coefficients?|factors?|multipliers?|counts?|"
     r"number of|how many|index|indices|probability|probabilities|confidence|percent|share|relative|"
-    r"reynolds|mach|weights?|1|same units?|units? of)\b|%|as for :\w+:",
+    r"reynolds|mach|weights?|1|same units?|units? of|in (its|their|the \S+) units?)\b|%|as for :\w+:|"
+    r"in ``unit``",
     re.I,
 )
 
@@ -139,18 +143,24 @@ def _griffe_objects():
 
 
 def documented_quantities(objects=None) -> list[tuple[str, str, str, str]]:
-    """``(object, parameter or "return", type, description)`` of each numeric parameter and return."""
+    """``(object, name or "return", type, description)`` of each numeric parameter, attribute and return."""
     objects = _griffe_objects() if objects is None else objects
     quantities = []
     for path, obj in sorted(objects.items()):
         if obj.docstring is None:
             continue
         for section in obj.docstring.parse(parser="numpy"):
-            if section.kind.value not in ("parameters", "other parameters", "returns", "yields"):
+            if section.kind.value not in (
+                "parameters",
+                "other parameters",
+                "attributes",
+                "returns",
+                "yields",
+            ):
                 continue
             for item in section.value:
                 kind = str(item.annotation or "")
-                if NUMERIC_TYPE.search(kind):
+                if NUMERIC_TYPE.search(kind) and not NOT_A_QUANTITY.search(kind):
                     name = item.name if section.kind.value.endswith("parameters") else item.name or "return"
                     quantities.append((path, name, kind, item.description or ""))
     return quantities
@@ -162,7 +172,11 @@ def quantities_without_units(quantities=None) -> list[str]:
     return [
         f"{path}: {name} ({kind})"
         for path, name, kind, text in quantities
-        if not (UNIT_IN_NAME.search(name) or DIMENSIONLESS.search(name.replace("_", " ")))
+        if not (
+            UNIT_IN_NAME.search(name)
+            or UNIT.search(spelt := name.replace("_", " "))
+            or DIMENSIONLESS.search(spelt)
+        )
         and not (UNIT.search(text) or DIMENSIONLESS.search(text))
     ]
 

@@ -90,7 +90,7 @@ def _is_module(path: str) -> bool:
         return False
     try:
         return inspect.ismodule(importlib.import_module(path))
-    except ImportError:
+    except Exception:  # not a module, or one that does not import here: not a context to read in
         return False
 
 
@@ -128,6 +128,8 @@ def _defined_at(owner: str) -> tuple[str | None, str]:
             defined = f"{value.__module__}.{value.__qualname__}"
         else:  # an attribute: where the module or class that holds it is defined, and its name
             outer = chain[-2]
+            if outer is None:  # a name the module does not have (mkdocstrings read it statically)
+                return None, getattr(holder, "__file__", None) or "?"
             where = outer.__name__ if inspect.ismodule(outer) else f"{outer.__module__}.{outer.__qualname__}"
             defined, value = f"{where}.{parts[-1]}", outer
         try:

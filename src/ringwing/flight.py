@@ -229,8 +229,8 @@ class Flight:
     t : ndarray, shape (n,)
         Stored times, s (the integrator's steps; the last is the touchdown).
     states, derivatives : ndarray, shape (n, 9) or (n, 13)
-        ``(P_COM, v, L)`` and its time derivative at ``t``; the full rigid body's have its
-        orientation quaternion ``(w, x, y, z)`` after them.
+        ``(P_COM, v, L)`` (m, m/s, kg m^2/s) and its time derivative at ``t``; the full rigid
+        body's have its orientation quaternion ``(w, x, y, z)`` after them.
     dynamics : str
         ``"gyroscopic"`` or ``"rigid"`` (:func:`simulate`).
     termination : str

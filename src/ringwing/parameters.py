@@ -59,7 +59,7 @@ class Range:
     name, unit : str
         The quantity (the solver's name) and its unit.
     low, high : float
-        Allowed values: ``low <= value <= high`` (``low < value`` when not ``closed_low``).
+        Allowed values, in ``unit``: ``low <= value <= high`` (``low < value`` when not ``closed_low``).
     why : str
         Where the bounds come from, in a few words for the messages.
     """
@@ -161,13 +161,13 @@ class Parameter:
     description : str
         What it is, for help texts and messages.
     low, high : float
-        Domain: allowed values are ``> low`` (``>= low`` when ``closed_low``) and ``< high``
+        Domain, in ``unit``: allowed values are ``> low`` (``>= low`` when ``closed_low``) and ``< high``
         (``<= high`` when ``closed_high``).
     kind : {"flight", "aero"}
         ``"flight"``: an entry of each flight's state or parameter vector; ``"aero"``: selects
         the member of the aerodynamic model's family.
     nominal : float, optional
-        Nominal value of an ``"aero"`` parameter (a flight parameter's comes from the nominal
+        Nominal value (in ``unit``) of an ``"aero"`` parameter (a flight parameter's comes from the nominal
         ring, launch and air).
     launch_field, body_field, env_field, ring_field : str, optional
         The attribute of the :class:`~ringwing.Launch`, :class:`~ringwing.Body`,
@@ -176,17 +176,17 @@ class Parameter:
         Its index in the per-flight parameter vector (:mod:`ringwing.core.layout`), for a
         parameter that no domain object holds (the scale factors, nominally 1).
     refuse, warn : tuple of float, optional
-        Closed validity range of a flight (:mod:`ringwing.validity`): outside ``refuse`` the
+        Closed validity range (in ``unit``) of a flight (:mod:`ringwing.validity`): outside ``refuse`` the
         flight is refused, outside ``warn`` it warns.
     uncertainty : float, optional
         Default one-sigma uncertainty: the paper's for launch 1 (section 'Detailed Results for
         a single Launch'), in the parameter's unit (relative for a scale factor).
     search : tuple of float, optional
-        Default interval of :func:`ringwing.analysis.optimize`.
+        Default interval (in ``unit``) of :func:`ringwing.analysis.optimize`.
     fit_bounds : tuple of float, optional
-        Default bounds of a fit (:class:`ringwing.experiment.FitParameter`).
+        Default bounds (in ``unit``) of a fit (:class:`ringwing.experiment.FitParameter`).
     fit_step : float, optional
-        Typical scale of the parameter in a fit (its finite-difference step).
+        Typical scale (in ``unit``) of the parameter in a fit (its finite-difference step).
     flag : str, optional
         The command-line flag that sets its nominal value (``"--angle"``).
     field : str, optional

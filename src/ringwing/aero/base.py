@@ -128,7 +128,8 @@ class AeroModel(ABC):
         Length (m) used for the COP fraction and for the wall-shear law
         (the mean chord for every shipped model).
     spin_poly : ndarray, shape (3, 4)
-        Multiplicative spin corrections (see the module docstring).
+        Multiplicative spin corrections (see the module docstring): the coefficients of a
+        dimensionless factor, a polynomial in the spin rate (rad/s).
     aoa_max : float
         Largest angle of attack (rad) the model covers.
     """

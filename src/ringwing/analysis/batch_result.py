@@ -94,14 +94,14 @@ class BatchResult:
         The varied parameters (name -> array of length n, units of
         :data:`.parameters.PARAMETERS`).
     summaries : ndarray, shape (n, N_SUMMARY)
-        The compiled summaries (:mod:`ringwing.core.summary`).
+        The compiled summaries, SI (:mod:`ringwing.core.summary`).
     t_grid : ndarray, shape (m,) or (n, m)
         Sampling times as given (s): one grid common to all flights, or one
         row per flight; empty if no trajectories were asked for.  Flight
         ``i`` was sampled at ``t_grid - time_offset[i]`` s after its release
         (:attr:`times`).
     grid : ndarray, shape (n, m, k)
-        Sampled quantities: ``grid_codes`` (state components, then
+        Sampled quantities, SI: ``grid_codes`` (state components, then
         diagnostics); before its release a flight keeps its release values,
         after its end (touchdown) its last values (:attr:`aloft` tells them
         apart); NaN for a refused flight.

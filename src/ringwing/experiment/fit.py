@@ -73,13 +73,14 @@ class FitParameter:
     value : float
         Start value (the fixed value when ``fixed``), in the parameter's unit.
     low, high : float, optional
-        Bounds (default :data:`DEFAULT_BOUNDS`, else the parameter's domain).
+        Bounds, in the parameter's unit (default :data:`DEFAULT_BOUNDS`, else its domain).
     fixed : bool
         Held at ``value``.
     prior : float, optional
-        Centre of a Gaussian prior (default ``value``) when ``prior_sigma`` is given.
+        Centre of a Gaussian prior, in the parameter's unit (default ``value``) when ``prior_sigma`` is given.
     prior_sigma : float, optional
-        Width of the prior (a measured launch value and its uncertainty, for instance).
+        Width of the prior, in the parameter's unit (a measured launch value and its
+        uncertainty, for instance).
     """
 
     name: str
@@ -176,7 +177,7 @@ class FitResult:
     covariance, correlation : ndarray, shape (p, p)
         Of the free parameters (NaN when J^T J is singular).
     chi2 : float
-        Sum of squared weighted residuals (priors included).
+        Sum of squared weighted residuals (priors included; dimensionless).
     n_data : int
         Residuals (measurements and priors); ``dof = n_data - p``.
     nfev, njev : int
@@ -190,7 +191,7 @@ class FitResult:
     at_bounds : list of str
         Free parameters at a bound.
     residuals : ndarray
-        Weighted residuals at the estimate.
+        Weighted residuals at the estimate (each over its sigma: dimensionless).
     start : dict
         The start values of the free parameters.
     seconds : float

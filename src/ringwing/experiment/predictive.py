@@ -329,7 +329,7 @@ class Prediction:
     variances : dict
         Term (:data:`TERMS`) -> ndarray (2,), m^2 and s^2.
     measured : ndarray or None
-        The measured distance and time aloft, if it is a measured launch.
+        The measured distance (m) and time aloft (s), if it is a measured launch.
     scales : dict
         The scales flown; ``train`` the training launches' ids.
     """

@@ -27,7 +27,7 @@ class PotentialSolution:
     sectors : int
         Identical sectors used by the solver (1: none).
     circulations : ndarray, shape (N, 2)
-        Panel circulations per unit speed for the free streams along x and z.
+        Panel circulations per unit speed (m) for the free streams along x and z.
     force, moment : TrigQuadratic
         Kutta-Joukowski force and moment about the leading edge on the axis,
         per ``rho V**2`` (m^2, m^3), as closed forms in the angle.
@@ -68,7 +68,7 @@ class RingSolution:
     friction : str
         Skin-friction correlation (:data:`ringwing.aero.solver.viscous.CORRELATIONS`).
     cd0 : float
-        Skin-friction drag on ``d l`` at zero angle of attack.
+        Skin-friction drag coefficient (dimensionless) on ``d l`` at zero angle of attack.
     """
 
     potential: PotentialSolution

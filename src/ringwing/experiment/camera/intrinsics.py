@@ -54,7 +54,7 @@ class CameraModel:
     camera_matrix : ndarray, (3, 3)
         ``[[fx, 0, cx], [0, fy, cy], [0, 0, 1]]`` in pixels.
     distortion : ndarray
-        OpenCV's ``k1, k2, p1, p2[, k3[, k4, k5, k6[, s1..s4[, tx, ty]]]]``.
+        OpenCV's ``k1, k2, p1, p2[, k3[, k4, k5, k6[, s1..s4[, tx, ty]]]]`` (dimensionless).
     image_size : (int, int)
         ``(width, height)`` in pixels the calibration holds for.
     rms_px : float or None
@@ -275,7 +275,7 @@ class Pose:
     Attributes
     ----------
     rotation : ndarray, (3, 3)
-        World to camera.
+        World to camera (a rotation matrix: dimensionless).
     translation_m : ndarray, (3,)
     position_m : ndarray, (3,)
         The camera centre in the world frame, -R^T t.

@@ -38,7 +38,7 @@ class StereoModel:
     ----------
     left, right : CameraModel
     rotation : ndarray (3, 3)
-        ``x_R = R x_L + T``.
+        ``x_R = R x_L + T`` (a rotation matrix: dimensionless).
     translation_m : ndarray (3,)
     rms_px : float or None
         ``stereoCalibrate``'s RMS reprojection error over both cameras' corners.
@@ -46,6 +46,8 @@ class StereoModel:
         The pairs used (left image, right image).
     rejected : tuple of (name, reason)
     essential, fundamental : ndarray (3, 3) or None
+        OpenCV's essential matrix (``[T]x R``, in m) and fundamental matrix (on homogeneous
+        pixel coordinates); each is defined up to scale.
     """
 
     left: CameraModel

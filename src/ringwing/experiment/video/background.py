@@ -160,7 +160,7 @@ class MedianBackground:
     region : Region
         The rectangle the background covers (even corners).
     luma, cb, cr : numpy.ndarray
-        The background planes of the region (``uint8``; chroma at half resolution).
+        The background planes of the region (``uint8``, 8-bit levels; chroma at half resolution).
     noise : float
         Noise of one channel of ``d`` (8-bit levels), from the samples.
     samples : tuple of int

@@ -57,7 +57,7 @@ class FollowSettings:
     r : float
         Centroid noise (px).
     gate : float
-        Squared Mahalanobis distance that a candidate may have from the prediction.
+        Squared Mahalanobis distance (dimensionless) that a candidate may have from the prediction.
     gate_floor_px : float
         A candidate this close to the prediction is always in the gate.
     max_bridge : int
