@@ -60,6 +60,14 @@ def test_every_public_name_has_a_reference_entry(site):
     assert check_site.missing_names(site) == []
 
 
+def test_no_cross_reference_of_the_docstrings_is_broken(site):
+    roles = check_site.cross_references(site)
+    assert roles["broken"] == []
+    assert len(roles["linked"]) > 250  # 300 of 522 on 2026-12-22; the others name internal code
+    linked = {row["resolved"] for row in roles["linked"]}
+    assert "ringwing.analysis.simulate_many" in linked  # :func:`simulate_many` in ringwing.analysis
+
+
 def test_a_name_missing_from_the_inventory_is_reported(site, monkeypatch):
     documented = check_site.inventory(site)
     assert "ringwing.analysis.monte_carlo" in documented

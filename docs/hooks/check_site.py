@@ -9,6 +9,7 @@ the page count and the number of public names checked, and exits 1 naming what i
 * names: every name of :data:`PUBLIC_MODULES`' ``__all__``, and every public function and class
   defined in :data:`MODULES_WITHOUT_ALL`, is an object of the site's ``objects.inv`` (mkdocstrings'
   inventory), under the name it is exported by or where it is defined;
+* cross-references: none of the docstrings' roles is broken (``reference/crossrefs.json``);
 * times: every gallery script ran in under :data:`SCRIPT_LIMIT_S` when the site was built;
 * tutorials: each ran and drew at least one figure;
 * units: every parameter, attribute and return value of the public API documented as a number or
@@ -215,6 +216,17 @@ def tutorials_without_figures(site: Path) -> list[str]:
     return [uri for uri, output in outputs.items() if output["figures"] < 1]
 
 
+def cross_references(site: Path) -> dict[str, list]:
+    """The docstrings' roles by outcome (docs/hooks/sphinx_roles.py): linked, code, broken."""
+    rows = json.loads((site / "reference" / "crossrefs.json").read_text(encoding="utf-8"))
+    outcome = {"linked": [], "code": [], "broken": []}
+    for row in rows:
+        found = row["resolved"]
+        kind = "broken" if not found else "code" if found.startswith("code:") else "linked"
+        outcome[kind].append(row)
+    return outcome
+
+
 def main(argv: list[str]) -> int:
     site = Path(argv[0]) if argv else ROOT / "site"
     problems = []
@@ -223,11 +235,13 @@ def main(argv: list[str]) -> int:
         problems.append(f"pages missing: {sorted(expected - pages)}; unexpected: {sorted(pages - expected)}")
     missing = missing_names(site)
     quantities = documented_quantities()
+    roles = cross_references(site)
     checks = (
         ("public names without a reference entry", missing),
         (f"gallery scripts at or over {SCRIPT_LIMIT_S:.0f} s", slow_scripts(site)),
         ("tutorials without a figure", tutorials_without_figures(site)),
         ("documented quantities without a unit", quantities_without_units(quantities)),
+        ("broken cross-references", [f"{r['docstring_of']}: {r['target']}" for r in roles["broken"]]),
     )
     problems += [f"{what}: {found}" for what, found in checks if found]
     times = json.loads((site / "gallery" / "timings.json").read_text(encoding="utf-8"))
@@ -236,7 +250,9 @@ def main(argv: list[str]) -> int:
     )
     print(
         f"{len(pages)} pages; {len(public_names())} public names checked in the reference; "
-        f"{len(quantities)} documented quantities checked for units; {ran}"
+        f"{len(quantities)} documented quantities checked for units; cross-references: "
+        f"{len(roles['linked'])} linked, {len(roles['code'])} code without an entry, "
+        f"{len(roles['broken'])} broken; {ran}"
     )
     for problem in problems:
         print(problem, file=sys.stderr)

@@ -22,7 +22,8 @@ importable module or an attribute of one, and Python's builtins, which Sphinx wo
 intersphinx): a private module or an internal constant has no reference entry, and the role is
 shown as plain code, as Sphinx shows it.  A role that names nothing at all (a typo, a renamed or
 removed function) is broken: a warning naming the page, the docstring's object, its file and the
-name, which fails ``mkdocs build --strict``.  The build log (``INFO``) counts the three kinds.
+name, which fails ``mkdocs build --strict``.  The build log (``INFO``) counts the three kinds,
+and ``reference/crossrefs.json`` in the site lists every role with what it resolved to.
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ from __future__ import annotations
 import html
 import importlib
 import inspect
+import json
 import logging
 import re
 
@@ -252,3 +254,16 @@ def on_env(env, config, files):
         f"code without a reference entry (shown as code), {len(_roles) - linked - coded} broken"
     )
     return env
+
+
+def on_post_build(config):
+    """Write every role and what it resolved to into ``reference/crossrefs.json`` of the site."""
+    from pathlib import Path
+
+    rows = [
+        {"page": page, "docstring_of": owner, "role": role, "target": target, "resolved": found}
+        for page, owner, role, target, found in _roles
+    ]
+    path = Path(config["site_dir"]) / "reference" / "crossrefs.json"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(rows, indent=1), encoding="utf-8")
