@@ -128,7 +128,8 @@ class AeroModel(ABC):
         Length (m) used for the COP fraction and for the wall-shear law
         (the mean chord for every shipped model).
     spin_poly : ndarray, shape (3, 4)
-        Multiplicative spin corrections (see the module docstring).
+        Multiplicative spin corrections (see the module docstring): the coefficients of a
+        dimensionless factor, a polynomial in the spin rate (rad/s).
     aoa_max : float
         Largest angle of attack (rad) the model covers.
     """
@@ -228,6 +229,7 @@ class AeroModel(ABC):
         Returns
         -------
         ndarray or float
+            The lift coefficient (dimensionless).
         """
         a = self._check_aoa(aoa)
         return self._cl(a) * self._spin_factor(SPIN_CL, spin)
@@ -252,6 +254,7 @@ class AeroModel(ABC):
         Returns
         -------
         ndarray or float
+            The drag coefficient (dimensionless).
         """
         a = self._check_aoa(aoa)
         value = self._cd(a)

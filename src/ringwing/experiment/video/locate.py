@@ -163,12 +163,12 @@ def locate(frame, background, window: Region, thresholds: Thresholds, *, colour=
     frame : Frame
         The decoded frame.
     background : MedianBackground or SubtractorBackground
-        Its :meth:`difference` gives ``(dY, dC)`` over the window.
+        Its :meth:`~.background.MedianBackground.difference` gives ``(dY, dC)`` over the window.
     window : Region
         Where to look (even corners, inside the background's region).
     thresholds : Thresholds
     colour : array of 2 floats, optional
-        The colour prior's (Cb, Cr) direction (:func:`chroma_of`).
+        The colour prior's (Cb, Cr) direction (:func:`chroma_of`), a dimensionless unit vector.
     min_area : int
         Fewest pixels of a candidate.
     faint : bool
