@@ -550,3 +550,12 @@ def test_old_study_file_reruns_with_the_table_version_it_was_flown_with(tmp_path
     assert abs(v2["distance_m"].mean() - table["distance_m"].mean()) > 1.0
     # a file of this release names the current version
     assert flown_table({**study, "aero": "k-omega-sst", "versions": {"ringwing": "0.2.0"}}) == "k-omega-sst@2"
+
+
+def test_the_sobol_bootstrap_is_reproducible_with_the_default_seed():
+    """SALib takes seed 0 for no seed; the default study's confidence intervals must not change."""
+    launch = rw.Launch(speed=15.94, angle_deg=11.77, spin_hz=18.5)
+    terms = {"speed": 0.21, "angle": 0.34}
+    runs = [sobol_indices("xzylo-painted", launch, uncertainties=terms, n_base=16) for _ in range(2)]
+    first, second = (run.indices for run in runs)
+    assert first[["S1_conf", "ST_conf"]].equals(second[["S1_conf", "ST_conf"]])

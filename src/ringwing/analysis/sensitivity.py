@@ -20,6 +20,9 @@ DEFAULT_OUTPUTS = ("distance_m", "time_aloft_s", "drift_m")
 #: Smallest base sample: below it the indices are noise (their confidence half-widths exceed 1).
 MIN_N_BASE = 16
 
+#: The bootstrap's seed for the study seed 0, which SALib would take for no seed at all.
+BOOTSTRAP_SEED_FOR_0 = 2**32
+
 
 @dataclasses.dataclass
 class SensitivityResult:
@@ -150,9 +153,15 @@ def sobol_indices(
             batch,
         )
     rows = []
+    # SALib's analyze takes a seed of 0 for no seed (``if seed:``) and bootstraps with numpy's global
+    # generator, so the default seed's confidence intervals changed from run to run; 0 gets a
+    # fixed seed of its own (other seeds bootstrap as before)
+    bootstrap_seed = seed if seed else BOOTSTRAP_SEED_FOR_0
     for output in outputs:
         y = batch.column(output)
-        si = sobol_analyze.analyze(problem, y, calc_second_order=False, seed=seed, print_to_console=False)
+        si = sobol_analyze.analyze(
+            problem, y, calc_second_order=False, seed=bootstrap_seed, print_to_console=False
+        )
         for i, name in enumerate(names):
             rows.append(
                 {
