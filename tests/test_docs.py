@@ -133,6 +133,18 @@ def test_roles_resolve_as_sphinx_resolves_them(role, target, module, cls, expect
     assert roles.resolve(role, target, module, cls, OBJECTS) == expected
 
 
+def test_a_module_of_an_extra_not_installed_is_in_the_code(tmp_path, monkeypatch):
+    """``pip install '.[docs]'`` without dash: ``ringwing.app.layout`` cannot import, but it is code."""
+    package = tmp_path / "extra_pkg"
+    package.mkdir()
+    (package / "__init__.py").write_text("")
+    (package / "needs_extra.py").write_text("raise ImportError('an optional dependency is missing')\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    roles = _load_hook("sphinx_roles")
+    assert roles.in_code("extra_pkg.needs_extra")
+    assert not roles.in_code("extra_pkg.not_there") and not roles.in_code("extra_pkg.NOT_THERE")
+
+
 def test_a_role_naming_nothing_is_broken_and_one_naming_code_is_not():
     roles = _load_hook("sphinx_roles")
     assert roles.in_code("ringwing.core.layout.QW") and roles.in_code("ringwing.core.layout")

@@ -172,6 +172,10 @@ def in_code(name: str) -> bool:
         try:
             value = importlib.import_module(".".join(parts[:end]))
         except ImportError:
+            # a module of an extra that is not installed (``ringwing.app.layout`` without dash) is in
+            # the code all the same: its file is there (its attributes cannot be looked at)
+            if _module_file_exists(".".join(parts[:end])):
+                return True
             continue
         except Exception:  # a module that fails to import is not a target either
             return False
@@ -181,6 +185,16 @@ def in_code(name: str) -> bool:
             value = getattr(value, part)
         return True
     return False
+
+
+def _module_file_exists(name: str) -> bool:
+    """Whether ``name`` is a module whose file exists, found without running it."""
+    import importlib.util
+
+    try:
+        return importlib.util.find_spec(name) is not None
+    except (ImportError, ValueError):  # its parent package does not import, or no such package
+        return False
 
 
 class _InCode:
