@@ -354,17 +354,43 @@ def check_dynamics(dynamics, body: Body, launch: Launch) -> None:
     with a wobble (its axis turns with the torque alone).
     """
     check.choice("dynamics", dynamics, DYNAMICS)
-    if dynamics == "rigid" and body.transverse_inertia is None:
+    has_inertia = body.transverse_inertia is not None
+    check_wobbles(dynamics, launch.aoa_rate_deg_s, has_inertia, field="aoa_rate_deg_s")
+
+
+def check_wobbles(
+    dynamics: str, aoa_rate_deg_s, has_transverse_inertia, *, field: str, spin_hz=None
+) -> None:  # fmt: skip
+    """:func:`check_dynamics` of one flight or of a batch's (``aoa_rate_deg_s`` a scalar or an array).
+
+    ``has_transverse_inertia`` says, per flight, whether the body has one; ``field`` names the
+    wobble in the messages (a Launch's ``aoa_rate_deg_s``, a study's ``aoa_rate``); with
+    ``spin_hz`` a wobble faster than the spin is refused too (a Launch refuses that itself).
+    """
+    rates = np.atleast_1d(np.asarray(aoa_rate_deg_s, dtype=float))
+    if dynamics == "rigid" and not np.all(has_transverse_inertia):
         raise InputError(
             "transverse_inertia", "None: dynamics='rigid' needs the body's moment of inertia about a "
             "diameter (Body(transverse_inertia=...), in kg m^2); a Ring or a Disc has its own",
             value=None, allowed="> 0 kg m^2",
         )  # fmt: skip
-    if dynamics == "gyroscopic" and launch.aoa_rate_deg_s != 0.0:
+    wobbling = rates != 0.0
+    if dynamics == "gyroscopic" and wobbling.any():
+        first = float(rates[np.argmax(wobbling)])
         raise InputError(
-            "aoa_rate_deg_s", f"{show(launch.aoa_rate_deg_s)} deg/s needs dynamics='rigid': the "
-            "gyroscopic model's axis turns with the torque alone and cannot start with a wobble",
-            value=launch.aoa_rate_deg_s, allowed="0 deg/s with dynamics='gyroscopic'",
+            field, f"{show(first)} deg/s needs dynamics='rigid': the gyroscopic model's axis turns with "
+            "the torque alone and cannot start with a wobble",
+            value=first, allowed="0 deg/s with dynamics='gyroscopic'",
+        )  # fmt: skip
+    if spin_hz is None:
+        return
+    spin_deg_s = 360.0 * np.broadcast_to(np.asarray(spin_hz, dtype=float), rates.shape)
+    fast = np.abs(rates) > spin_deg_s
+    if fast.any():
+        i = int(np.argmax(fast))
+        raise InputError(
+            field, f"{show(float(rates[i]))} deg/s is faster than the spin, {show(float(spin_deg_s[i]))} "
+            "deg/s", value=float(rates[i]), allowed="at most the spin's rate, 360 spin_hz deg/s",
         )  # fmt: skip
 
 

@@ -82,6 +82,7 @@ from ..parameters import (
     paper_uncertainties,
     parameter,
 )
+from ..scenario import check_wobbles
 from ..wind import wind_components
 
 #: Parameters whose uncertainty is relative (a fraction of the nominal 1): the
@@ -436,35 +437,15 @@ def batch_inputs(
         disc,
         (launch.release_x, launch.release_y),
     )
-    _check_wobble(v["aoa_rate"], v["spin"], dynamics, flown["transverse_inertia"])
+    check_wobbles(
+        dynamics, v["aoa_rate"], ~np.isnan(flown["transverse_inertia"]), field="aoa_rate", spin_hz=v["spin"]
+    )
     if dynamics == "rigid":
         y0s = rigid_states(
             y0s, v["speed"], np.radians(v["angle"]), np.radians(v["aoa"]), headings, np.radians(v["roll"]),
             disc, np.radians(v["aoa_rate"]), flown["transverse_inertia"],
         )  # fmt: skip
     return np.ascontiguousarray(y0s), params, np.ascontiguousarray(headings), flown
-
-
-def _check_wobble(aoa_rate, spin_hz, dynamics: str, transverse_inertia) -> None:
-    """What a Launch and a Scenario refuse of a wobble and of the rigid body, flight by flight."""
-    if dynamics == "rigid" and np.isnan(transverse_inertia).any():
-        raise InputError(
-            "transverse_inertia", "None: dynamics='rigid' needs the body's moment of inertia about a "
-            "diameter (Body(transverse_inertia=...), in kg m^2)", value=None, allowed="> 0 kg m^2",
-        )  # fmt: skip
-    if dynamics == "gyroscopic" and np.any(aoa_rate != 0.0):
-        first = float(aoa_rate[np.argmax(aoa_rate != 0.0)])
-        raise InputError(
-            "aoa_rate", f"{first!r} deg/s needs dynamics='rigid': the gyroscopic model's axis turns "
-            "with the torque alone", value=first, allowed="0 deg/s with dynamics='gyroscopic'",
-        )  # fmt: skip
-    fast = np.abs(aoa_rate) > 360.0 * spin_hz
-    if fast.any():
-        i = int(np.argmax(fast))
-        raise InputError(
-            "aoa_rate", f"{float(aoa_rate[i])!r} deg/s is faster than the spin, {360.0 * spin_hz[i]!r} "
-            "deg/s", value=float(aoa_rate[i]), allowed="at most the spin's rate, 360 spin_hz deg/s",
-        )  # fmt: skip
 
 
 def _gust_rows(gusts, intensity: np.ndarray, seed: np.ndarray, varied: dict):
