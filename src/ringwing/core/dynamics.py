@@ -129,6 +129,41 @@ def _offset_torque(p, mx, my, mz, fx, fy, fz, axx, axy, axz, ex, ey, ez, enorm):
 
 
 @njit(cache=True, inline="always")
+def _disc_axes(nx, ny, nz, vx, vy, vz, speed, cos_aoa, sin_aoa):
+    """A disc's axes: ``x_d = (v_hat - n cos(theta)) / sin(theta)`` (the airspeed's direction in its
+    plane) and ``y_d = n x x_d``, for an axis ``n`` at the angle ``theta`` to the airspeed."""
+    xdx = (vx / speed - nx * cos_aoa) / sin_aoa
+    xdy = (vy / speed - ny * cos_aoa) / sin_aoa
+    xdz = (vz / speed - nz * cos_aoa) / sin_aoa
+    return xdx, xdy, xdz, ny * xdz - nz * xdy, nz * xdx - nx * xdz, nx * xdy - ny * xdx
+
+
+@njit(cache=True, inline="always")
+def _rigid_disc_damping(nx, ny, nz, vx, vy, vz, speed, wx, wy, wz, spin, p, kernel):
+    """A disc's damping of its axis' rates and its roll from the spin, N m (Hummel 2003, as FrisPy).
+
+    In the disc's axes ``x_d`` (the airspeed's direction in the disc's plane) and ``y_d = n x
+    x_d``: ``q S (k_r p + k_s omega_3) x_d + q S k_q q y_d``, with the roll and pitch rates ``p =
+    <omega, x_d>`` and ``q = <omega, y_d>`` of the body's own angular velocity (the gyroscopic
+    model solves for them from the torque, :func:`_disc_damping`).
+    """
+    cos_aoa = (nx * vx + ny * vy + nz * vz) / speed
+    ex = vx / speed - nx * cos_aoa
+    ey = vy / speed - ny * cos_aoa
+    ez = vz / speed - nz * cos_aoa
+    sin_aoa = math.sqrt(ex * ex + ey * ey + ez * ez)
+    if sin_aoa <= 1e-14:  # the air along the axis: no direction in the disc's plane
+        return 0.0, 0.0, 0.0
+    xdx, xdy, xdz, ydx, ydy, ydz = _disc_axes(nx, ny, nz, vx, vy, vz, speed, cos_aoa, sin_aoa)
+    qs = 0.5 * p[lay.RHO] * speed * speed * kernel.scalars[ak.REFERENCE_AREA]
+    roll_rate = wx * xdx + wy * xdy + wz * xdz
+    pitch_rate = wx * ydx + wy * ydy + wz * ydz
+    along_x = qs * (p[lay.ROLL_DAMPING] * roll_rate + p[lay.SPIN_ROLL] * spin)
+    along_y = qs * p[lay.PITCH_DAMPING] * pitch_rate
+    return along_x * xdx + along_y * ydx, along_x * xdy + along_y * ydy, along_x * xdz + along_y * ydz
+
+
+@njit(cache=True, inline="always")
 def _disc_damping(mx, my, mz, axx, axy, axz, vx, vy, vz, speed, cos_aoa, enorm, qs, omega, lmag, p):
     """The torque with a disc's rate damping and its roll from the spin (Hummel 2003, as FrisPy).
 
@@ -141,13 +176,8 @@ def _disc_damping(mx, my, mz, axx, axy, axz, vx, vy, vz, speed, cos_aoa, enorm, 
     q S k_r / |L|, q S k_q / |L|``) solve in closed form: ``M_x = (A_x - s a A_y) / (1 + a b)``.
     """
     sign = p[lay.SPIN_SIGN]
-    # x_d = (v_hat - n cos(theta)) / sin(theta); |v_hat - n cos(theta)| = sin(theta) = enorm
-    xdx = (vx / speed - axx * cos_aoa) / enorm
-    xdy = (vy / speed - axy * cos_aoa) / enorm
-    xdz = (vz / speed - axz * cos_aoa) / enorm
-    ydx = axy * xdz - axz * xdy
-    ydy = axz * xdx - axx * xdz
-    ydz = axx * xdy - axy * xdx
+    # |v_hat - n cos(theta)| = sin(theta) = enorm
+    xdx, xdy, xdz, ydx, ydy, ydz = _disc_axes(axx, axy, axz, vx, vy, vz, speed, cos_aoa, enorm)
     a_x = mx * xdx + my * xdy + mz * xdz + qs * p[lay.SPIN_ROLL] * sign * omega
     a_y = mx * ydx + my * ydy + mz * ydz
     a_n = mx * axx + my * axy + mz * axz
@@ -269,7 +299,7 @@ def rigid_rhs(y, p, kernel, dydt, diag):
         return status
     damped = extras and (p[lay.ROLL_DAMPING] != 0.0 or p[lay.PITCH_DAMPING] != 0.0 or p[lay.SPIN_ROLL] != 0.0)
     if damped and p[lay.AERO_ON] != 0.0 and speed > 0.0:  # (the parabola, and no air: no torque)
-        mx, my, mz = rigid.disc_rate_damping(axx, axy, axz, vx, vy, vz, speed, wx, wy, wz, spin, p, kernel)
+        mx, my, mz = _rigid_disc_damping(axx, axy, axz, vx, vy, vz, speed, wx, wy, wz, spin, p, kernel)
         dydt[lay.LX] += mx
         dydt[lay.LY] += my
         dydt[lay.LZ] += mz

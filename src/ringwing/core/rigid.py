@@ -30,7 +30,6 @@ import math
 
 import numpy as np
 
-from . import aerokernel as ak
 from . import layout as lay
 from ._cache import njit
 
@@ -95,36 +94,6 @@ def quaternion_rate(y, wx, wy, wz, dydt):
     dydt[lay.QX] = 0.5 * (w * wx + wy * z - wz * yq) + restore * x
     dydt[lay.QY] = 0.5 * (w * wy + wz * x - wx * z) + restore * yq
     dydt[lay.QZ] = 0.5 * (w * wz + wx * yq - wy * x) + restore * z
-
-
-@njit(cache=True, inline="always")
-def disc_rate_damping(nx, ny, nz, vx, vy, vz, speed, wx, wy, wz, spin, p, kernel):
-    """A disc's damping of its axis' rates and its roll from the spin, N m (Hummel 2003, as FrisPy).
-
-    In the disc's axes ``x_d`` (the airspeed's direction in the disc's plane) and ``y_d = n x
-    x_d``: ``q S (k_r p + k_s omega_3) x_d + q S k_q q y_d``, with the roll and pitch rates ``p =
-    <omega, x_d>`` and ``q = <omega, y_d>`` of the body's own angular velocity (the gyroscopic
-    model solves for them from the torque, :func:`ringwing.core.dynamics._disc_damping`).
-    """
-    cos_aoa = (nx * vx + ny * vy + nz * vz) / speed
-    ex = vx / speed - nx * cos_aoa
-    ey = vy / speed - ny * cos_aoa
-    ez = vz / speed - nz * cos_aoa
-    sin_aoa = math.sqrt(ex * ex + ey * ey + ez * ez)
-    if sin_aoa <= 1e-14:  # the air along the axis: no direction in the disc's plane
-        return 0.0, 0.0, 0.0
-    xdx = ex / sin_aoa
-    xdy = ey / sin_aoa
-    xdz = ez / sin_aoa
-    ydx = ny * xdz - nz * xdy
-    ydy = nz * xdx - nx * xdz
-    ydz = nx * xdy - ny * xdx
-    qs = 0.5 * p[lay.RHO] * speed * speed * kernel.scalars[ak.REFERENCE_AREA]
-    roll_rate = wx * xdx + wy * xdy + wz * xdz
-    pitch_rate = wx * ydx + wy * ydy + wz * ydz
-    along_x = qs * (p[lay.ROLL_DAMPING] * roll_rate + p[lay.SPIN_ROLL] * spin)
-    along_y = qs * p[lay.PITCH_DAMPING] * pitch_rate
-    return along_x * xdx + along_y * ydx, along_x * xdy + along_y * ydy, along_x * xdz + along_y * ydz
 
 
 @njit(cache=True)
